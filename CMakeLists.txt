@@ -1,0 +1,40 @@
+# MEMBRANE: a LAMMPS plugin package for stiff tethered membranes.
+#
+# Out-of-source build against a LAMMPS 4Feb2025 build with PLUGIN and BPM
+# (tools/setup/build_lammps.sh makes one and prints its prefix):
+#   cmake -S . -B build -D LAMMPS_ROOT=<prefix>
+#   cmake --build build
+cmake_minimum_required(VERSION 3.16)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "In-source builds are not allowed: use cmake -S . -B build")
+endif()
+
+project(MEMBRANE VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MEMBRANE_ENABLE_TESTS "Build the GoogleTest, MPI and Python test suite" ON)
+option(MEMBRANE_ENABLE_BENCH "Build the benchmarks under bench/" ON)
+set(MEMBRANE_SANITIZE "" CACHE STRING
+    "Sanitizers for the plugin and its tests: empty, or e.g. address,undefined")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(MembraneLAMMPS)      # imports LAMMPS::lammps, LAMMPS_SOURCE_DIR, LAMMPS_LMP
+include(MembraneSanitizers)  # membrane_sanitize(<target>)
+
+add_subdirectory(src/MEMBRANE)
+
+if(MEMBRANE_ENABLE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MEMBRANE_ENABLE_BENCH)
+  add_subdirectory(bench)
+endif()

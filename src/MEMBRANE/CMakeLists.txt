@@ -1,0 +1,34 @@
+# The MEMBRANE plugin: every style of the package in one membraneplugin.so,
+# registered by membraneplugin.cpp. Sources are listed explicitly.
+set(MEMBRANE_STYLE_SOURCES
+  bond_membrane_beam.cpp
+  fix_membrane_damping.cpp
+)
+set(MEMBRANE_KERNEL_HEADERS
+  membrane_beam_kernel.h
+  membrane_contact_kernel.h
+  membrane_damping_kernel.h
+  membrane_wall_kernel.h
+)
+
+add_library(membraneplugin MODULE membraneplugin.cpp ${MEMBRANE_STYLE_SOURCES})
+target_link_libraries(membraneplugin PRIVATE membrane_lammps_headers)
+target_include_directories(membraneplugin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(membraneplugin PRIVATE -Wall -Wextra)
+set_target_properties(membraneplugin PROPERTIES
+  PREFIX "" SUFFIX ".so"
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}"
+  CXX_VISIBILITY_PRESET default)
+membrane_sanitize(membraneplugin)
+
+# Header-only physics kernels (no LAMMPS includes), for the unit tests.
+add_library(membrane_kernels INTERFACE)
+target_include_directories(membrane_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# build/lmp: the pinned lmp with the plugin on LAMMPS_PLUGIN_PATH (auto-loaded).
+set(MEMBRANE_PLUGIN_DIR "${CMAKE_BINARY_DIR}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/lmp.in ${CMAKE_BINARY_DIR}/lmp @ONLY
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                WORLD_READ WORLD_EXECUTE)
+
+install(TARGETS membraneplugin LIBRARY DESTINATION lib/membrane)

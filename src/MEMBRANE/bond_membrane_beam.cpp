@@ -1,0 +1,439 @@
+/* ----------------------------------------------------------------------
+   MEMBRANE package: bond_style membrane/beam
+
+   LAMMPS glue for the corotational beam of membrane_beam_kernel.h: it gathers
+   positions, quaternions and the per-bond reference frame (kept by fix
+   BOND_HISTORY, so it migrates with atoms and lives in restart files), calls
+   the kernel, and applies and tallies forces, torques, energy and virial.
+------------------------------------------------------------------------- */
+
+#include "bond_membrane_beam.h"
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_bond_history.h"
+#include "force.h"
+#include "memory.h"
+#include "neighbor.h"
+
+#include <algorithm>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using membrane::BeamReference;
+using membrane::BeamResult;
+using membrane::BeamTheory;
+
+namespace {
+
+constexpr int kNumSingleExtra = 6;    // stretch, twist, theta_h1, theta_h2, theta_w1, theta_w2
+constexpr double kPoissonMin = -1.0;
+constexpr double kPoissonMax = 0.5;
+
+void history_to_reference(const double *h, BeamReference &ref)
+{
+  ref.L0 = h[BondMembraneBeam::kHistoryL0];
+  for (int a = 0; a < 2; ++a)
+    for (int k = 0; k < 3; ++k) {
+      ref.b1[a][k] = h[BondMembraneBeam::kHistoryEnd1 + 3 * a + k];
+      ref.b2[a][k] = h[BondMembraneBeam::kHistoryEnd2 + 3 * a + k];
+    }
+}
+
+void reference_to_history(const BeamReference &ref, double *h)
+{
+  h[BondMembraneBeam::kHistoryL0] = ref.L0;
+  for (int a = 0; a < 2; ++a)
+    for (int k = 0; k < 3; ++k) {
+      h[BondMembraneBeam::kHistoryEnd1 + 3 * a + k] = ref.b1[a][k];
+      h[BondMembraneBeam::kHistoryEnd2 + 3 * a + k] = ref.b2[a][k];
+    }
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+BondMembraneBeam::BondMembraneBeam(LAMMPS *_lmp) :
+    BondBPM(_lmp), theory(BeamTheory::euler), youngs(nullptr), poisson(nullptr), width(nullptr),
+    thickness(nullptr), section(nullptr)
+{
+  nhistory = kHistorySize;
+  update_flag = 0;
+  id_fix_bond_history = utils::strdup("HISTORY_MEMBRANE_BEAM");
+  break_flag = 0;             // beams do not break
+  ignore_special_flag = 1;    // exclusions are the user's special_bonds setting
+  writedata = 1;
+  single_extra = kNumSingleExtra;
+  svector = new double[kNumSingleExtra];
+}
+
+BondMembraneBeam::~BondMembraneBeam()
+{
+  delete[] svector;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(youngs);
+    memory->destroy(poisson);
+    memory->destroy(width);
+    memory->destroy(thickness);
+    delete[] section;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondMembraneBeam::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->nbondtypes + 1;
+  memory->create(youngs, np1, "bond:youngs");
+  memory->create(poisson, np1, "bond:poisson");
+  memory->create(width, np1, "bond:width");
+  memory->create(thickness, np1, "bond:thickness");
+  section = new membrane::BeamSection[np1];
+  memory->create(setflag, np1, "bond:setflag");
+  for (int i = 1; i < np1; i++) setflag[i] = 0;
+}
+
+/* ----------------------------------------------------------------------
+   bond_style membrane/beam [theory euler|timoshenko]
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::settings(int narg, char **arg)
+{
+  theory = BeamTheory::euler;
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "theory") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "bond_style membrane/beam theory", error);
+      if (strcmp(arg[iarg + 1], "euler") == 0)
+        theory = BeamTheory::euler;
+      else if (strcmp(arg[iarg + 1], "timoshenko") == 0)
+        theory = BeamTheory::timoshenko;
+      else
+        error->all(FLERR, "Bond style membrane/beam theory must be euler or timoshenko, not {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Unknown bond_style membrane/beam keyword {}", arg[iarg]);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   bond_coeff N E nu w h
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::coeff(int narg, char **arg)
+{
+  if (narg != 5)
+    error->all(FLERR,
+               "Bond style membrane/beam expects 5 bond_coeff arguments (N E nu w h), got {}",
+               narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
+
+  const double E = utils::numeric(FLERR, arg[1], false, lmp);
+  const double nu = utils::numeric(FLERR, arg[2], false, lmp);
+  const double w = utils::numeric(FLERR, arg[3], false, lmp);
+  const double h = utils::numeric(FLERR, arg[4], false, lmp);
+  if (E <= 0.0)
+    error->all(FLERR, "Bond style membrane/beam Young's modulus E must be > 0, got {}", E);
+  if (nu <= kPoissonMin || nu >= kPoissonMax)
+    error->all(FLERR, "Bond style membrane/beam Poisson ratio nu must be in (-1, 0.5), got {}", nu);
+  if (w <= 0.0)
+    error->all(FLERR, "Bond style membrane/beam section width w must be > 0, got {}", w);
+  if (h <= 0.0)
+    error->all(FLERR, "Bond style membrane/beam section thickness h must be > 0, got {}", h);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    youngs[i] = E;
+    poisson[i] = nu;
+    width[i] = w;
+    thickness[i] = h;
+    section[i] = membrane::beam_section(E, nu, w, h);
+    setflag[i] = 1;
+    count++;
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for bond coefficients");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondMembraneBeam::init_style()
+{
+  BondBPM::init_style();
+
+  if (!atom->quat_flag || !atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "Bond style membrane/beam requires atom style bpm/sphere "
+               "(per-atom quat, radius, omega and torque)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR,
+               "Bond style membrane/beam requires comm_modify vel yes "
+               "(ghost atoms need their quaternions)");
+  const auto &comm_vel = atom->avec->fields_comm_vel;
+  if (std::find(comm_vel.begin(), comm_vel.end(), "quat") == comm_vel.end())
+    error->all(FLERR,
+               "Bond style membrane/beam requires an atom style that communicates quaternions "
+               "of ghost atoms (atom_style bpm/sphere with fixed radii, not bpm/sphere 1)");
+}
+
+/* ----------------------------------------------------------------------
+   end 1 of a beam is the atom with the smaller ID, on every processor
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
+{
+  if (atom->tag[i2] < atom->tag[i1]) std::swap(i1, i2);
+}
+
+/* ----------------------------------------------------------------------
+   reference state of every bond of the local atoms, taken once
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::store_data()
+{
+  double **x = atom->x;
+  double **quat = atom->quat;
+  double history[kHistorySize];
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;
+      int j = atom->map(atom->bond_atom[i][m]);
+      if (j < 0)
+        error->one(FLERR, "Bond style membrane/beam: atom {} of a bond is missing",
+                   atom->bond_atom[i][m]);
+      j = domain->closest_image(i, j);
+      int i1 = i, i2 = j;
+      order_by_tag(i1, i2);
+      double dx[3] = {x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i2][2] - x[i1][2]};
+      BeamReference ref;
+      if (!membrane::beam_reference(dx, quat[i1], quat[i2], ref))
+        error->one(FLERR,
+                   "Bond style membrane/beam: atoms {} and {} of a bond are at the same place",
+                   atom->tag[i1], atom->tag[i2]);
+      reference_to_history(ref, history);
+      for (int k = 0; k < kHistorySize; k++)
+        fix_bond_history->update_atom_value(i, m, k, history[k]);
+    }
+  }
+  fix_bond_history->post_neighbor();
+}
+
+/* ----------------------------------------------------------------------
+   reference state of one bond met for the first time (e.g. created after
+   the first run): bondlist entry n, atoms ordered by tag
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::store_bond(int n, int i1, int i2)
+{
+  double **x = atom->x;
+  const double dx[3] = {x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i2][2] - x[i1][2]};
+  BeamReference ref;
+  if (!membrane::beam_reference(dx, atom->quat[i1], atom->quat[i2], ref))
+    error->one(FLERR, "Bond style membrane/beam: atoms {} and {} of a bond are at the same place",
+               atom->tag[i1], atom->tag[i2]);
+  double *history = fix_bond_history->bondstore[n];
+  reference_to_history(ref, history);
+
+  tagint *tag = atom->tag;
+  const int ends[2][2] = {{i1, i2}, {i2, i1}};
+  for (const auto &end : ends) {
+    const int i = end[0], j = end[1];
+    if (i >= atom->nlocal) continue;
+    for (int m = 0; m < atom->num_bond[i]; m++)
+      if (atom->bond_atom[i][m] == tag[j])
+        for (int k = 0; k < kHistorySize; k++)
+          fix_bond_history->update_atom_value(i, m, k, history[k]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondMembraneBeam::evaluate(int i1, int i2, int type, const double *history,
+                                BeamResult &result) const
+{
+  double **x = atom->x;
+  const double dx[3] = {x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i2][2] - x[i1][2]};
+  BeamReference ref;
+  history_to_reference(history, ref);
+  const auto stiffness = membrane::beam_stiffness(section[type], ref.L0, theory);
+  membrane::beam_compute(dx, atom->quat[i1], atom->quat[i2], ref, stiffness, result);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondMembraneBeam::compute(int eflag, int vflag)
+{
+  if (!fix_bond_history->stored_flag) {
+    fix_bond_history->stored_flag = true;
+    store_data();
+  }
+  if (hybrid_flag) fix_bond_history->compress_history();
+
+  ev_init(eflag, vflag);
+
+  double **x = atom->x;
+  double **f = atom->f;
+  double **torque = atom->torque;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  double **bondstore = fix_bond_history->bondstore;
+
+  BeamResult result;
+  for (int n = 0; n < nbondlist; n++) {
+    const int type = bondlist[n][2];
+    if (type <= 0) continue;
+    int i1 = bondlist[n][0], i2 = bondlist[n][1];
+    order_by_tag(i1, i2);
+    if (bondstore[n][kHistoryL0] <= 0.0) store_bond(n, i1, i2);
+
+    evaluate(i1, i2, type, bondstore[n], result);
+
+    if (newton_bond || i1 < nlocal)
+      for (int k = 0; k < 3; k++) {
+        f[i1][k] += result.f1[k];
+        torque[i1][k] += result.t1[k];
+      }
+    if (newton_bond || i2 < nlocal)
+      for (int k = 0; k < 3; k++) {
+        f[i2][k] += result.f2[k];
+        torque[i2][k] += result.t2[k];
+      }
+
+    // virial sum_i x_i f_i = (x1 - x2) f1 since f2 = -f1
+    if (evflag)
+      ev_tally_xyz(i1, i2, nlocal, newton_bond, result.energy, result.f1[0], result.f1[1],
+                   result.f1[2], x[i1][0] - x[i2][0], x[i1][1] - x[i2][1], x[i1][2] - x[i2][2]);
+  }
+
+  if (hybrid_flag) fix_bond_history->uncompress_history();
+}
+
+/* ----------------------------------------------------------------------
+   reference state of the bond between local atom i and atom j, from the
+   bond list of whichever of them is local and holds it
+------------------------------------------------------------------------- */
+
+bool BondMembraneBeam::reference_of(int i, int j, double *history) const
+{
+  tagint *tag = atom->tag;
+  const int ends[2][2] = {{i, j}, {j, i}};
+  for (const auto &end : ends) {
+    const int a = end[0], b = end[1];
+    if (a < 0 || a >= atom->nlocal) continue;
+    for (int m = 0; m < atom->num_bond[a]; m++)
+      if (atom->bond_atom[a][m] == tag[b]) {
+        for (int k = 0; k < kHistorySize; k++)
+          history[k] = fix_bond_history->get_atom_value(a, m, k);
+        return history[kHistoryL0] > 0.0;
+      }
+  }
+  return false;
+}
+
+/* ----------------------------------------------------------------------
+   energy; fforce is the central part of the force on i (f_i . del / r^2 with
+   del = x_i - x_j); svector: stretch, twist, theta_h1, theta_h2, theta_w1,
+   theta_w2 (end 1 = smaller atom ID)
+------------------------------------------------------------------------- */
+
+double BondMembraneBeam::single(int type, double rsq, int i, int j, double &fforce)
+{
+  fforce = 0.0;
+  std::fill(svector, svector + kNumSingleExtra, 0.0);
+  if (type <= 0) return 0.0;
+  double history[kHistorySize];
+  if (!reference_of(i, j, history)) return 0.0;    // not yet seen by a run
+
+  int i1 = i, i2 = j;
+  order_by_tag(i1, i2);
+  BeamResult result;
+  evaluate(i1, i2, type, history, result);
+
+  double **x = atom->x;
+  const double *fi = (i == i1) ? result.f1 : result.f2;
+  double dot = 0.0;
+  for (int k = 0; k < 3; k++) dot += fi[k] * (x[i][k] - x[j][k]);
+  fforce = dot / rsq;
+
+  svector[0] = result.stretch;
+  svector[1] = result.twist;
+  svector[2] = result.theta_h[0];
+  svector[3] = result.theta_h[1];
+  svector[4] = result.theta_w[0];
+  svector[5] = result.theta_w[1];
+  return result.energy;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondMembraneBeam::write_restart(FILE *fp)
+{
+  BondBPM::write_restart(fp);
+  const int theory_flag = static_cast<int>(theory);
+  fwrite(&theory_flag, sizeof(int), 1, fp);
+  fwrite(&youngs[1], sizeof(double), atom->nbondtypes, fp);
+  fwrite(&poisson[1], sizeof(double), atom->nbondtypes, fp);
+  fwrite(&width[1], sizeof(double), atom->nbondtypes, fp);
+  fwrite(&thickness[1], sizeof(double), atom->nbondtypes, fp);
+}
+
+void BondMembraneBeam::read_restart(FILE *fp)
+{
+  BondBPM::read_restart(fp);
+  int theory_flag = 0;
+  allocate();
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &theory_flag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &youngs[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+    utils::sfread(FLERR, &poisson[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+    utils::sfread(FLERR, &width[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+    utils::sfread(FLERR, &thickness[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+  }
+  MPI_Bcast(&theory_flag, 1, MPI_INT, 0, world);
+  MPI_Bcast(&youngs[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&poisson[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&width[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&thickness[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+  theory = static_cast<BeamTheory>(theory_flag);
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    section[i] = membrane::beam_section(youngs[i], poisson[i], width[i], thickness[i]);
+    setflag[i] = 1;
+  }
+}
+
+void BondMembraneBeam::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    fprintf(fp, "%d %.15g %.15g %.15g %.15g\n", i, youngs[i], poisson[i], width[i], thickness[i]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *BondMembraneBeam::extract(const char *str, int &dim)
+{
+  dim = 1;
+  if (strcmp(str, "E") == 0) return (void *) youngs;
+  if (strcmp(str, "nu") == 0) return (void *) poisson;
+  if (strcmp(str, "w") == 0) return (void *) width;
+  if (strcmp(str, "h") == 0) return (void *) thickness;
+  return nullptr;
+}
+
+double BondMembraneBeam::memory_usage()
+{
+  const double n = atom->nbondtypes + 1;
+  return n * (4 * sizeof(double) + sizeof(int) + sizeof(membrane::BeamSection));
+}

@@ -1,0 +1,160 @@
+/* ----------------------------------------------------------------------
+   MEMBRANE package: fix membrane/damping
+
+   LAMMPS glue for membrane_damping_kernel.h: per atom of the group it adds
+   f_d = -gamma_t v and t_d = -gamma_r omega at post_force and accumulates
+   the dissipated energy of the velocity-Verlet step (kernel, Eq. (*)).
+------------------------------------------------------------------------- */
+
+#include "fix_membrane_damping.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "update.h"
+
+#include "membrane_damping_kernel.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+constexpr int kTranslation = 0;
+constexpr int kRotation = 1;
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixMembraneDamping::FixMembraneDamping(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), gamma_t(0.0),
+    gamma_r(0.0), local_dissipated{0.0, 0.0}, restart_dissipated{0.0, 0.0}, dissipated{0.0, 0.0},
+    dissipated_step(-1)
+{
+  if (narg != 5)
+    error->all(FLERR, "Fix membrane/damping expects 2 arguments (gamma_t gamma_r), got {}",
+               narg - 3);
+  gamma_t = utils::numeric(FLERR, arg[3], false, lmp);
+  gamma_r = utils::numeric(FLERR, arg[4], false, lmp);
+  if (gamma_t < 0.0)
+    error->all(FLERR, "Fix membrane/damping gamma_t must be >= 0, got {}", gamma_t);
+  if (gamma_r < 0.0)
+    error->all(FLERR, "Fix membrane/damping gamma_r must be >= 0, got {}", gamma_r);
+  if (gamma_r > 0.0 && (!atom->omega_flag || !atom->torque_flag || !atom->radius_flag))
+    error->all(FLERR,
+               "Fix membrane/damping gamma_r > 0 requires atoms with omega, torque and radius "
+               "(e.g. atom_style bpm/sphere or sphere)");
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = 1;
+  restart_global = 1;
+  dynamic_group_allow = 1;
+}
+
+int FixMembraneDamping::setmask()
+{
+  return POST_FORCE;
+}
+
+void FixMembraneDamping::init()
+{
+  if (!atom->rmass_flag && !atom->mass_setflag)
+    error->all(FLERR, "Fix membrane/damping requires per-atom or per-type masses");
+}
+
+/* ----------------------------------------------------------------------
+   setup: the damping force enters the first force evaluation; no step has
+   been taken, so nothing is dissipated yet
+------------------------------------------------------------------------- */
+
+void FixMembraneDamping::setup(int /*vflag*/)
+{
+  apply(false);
+}
+
+void FixMembraneDamping::post_force(int /*vflag*/)
+{
+  apply(true);
+}
+
+void FixMembraneDamping::apply(bool tally)
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const bool rotation = gamma_r > 0.0;
+  const double dt = update->dt;
+  constexpr double zero[3] = {0.0, 0.0, 0.0};
+  double no_torque[3] = {0.0, 0.0, 0.0};
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    const double *omega = rotation ? atom->omega[i] : zero;
+    double *torque = rotation ? atom->torque[i] : no_torque;
+    const double inertia = rotation ? membrane::sphere_inertia(m, atom->radius[i]) : 1.0;
+
+    double fd[3], td[3];
+    membrane::damping_force(gamma_t, v[i], fd);      // f_d = -gamma_t v
+    membrane::damping_torque(gamma_r, omega, td);    // t_d = -gamma_r omega
+    for (int k = 0; k < 3; k++) {
+      f[i][k] += fd[k];
+      torque[k] += td[k];
+    }
+    if (!tally) continue;
+    local_dissipated[kTranslation] += membrane::dissipation_increment(gamma_t, v[i], f[i], m, dt);
+    if (rotation)
+      local_dissipated[kRotation] +=
+          membrane::dissipation_increment(gamma_r, omega, torque, inertia, dt);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMembraneDamping::sum_dissipated()
+{
+  if (dissipated_step == update->ntimestep) return;
+  MPI_Allreduce(local_dissipated, dissipated, 2, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < 2; k++) dissipated[k] += restart_dissipated[k];
+  dissipated_step = update->ntimestep;
+}
+
+double FixMembraneDamping::compute_scalar()
+{
+  sum_dissipated();
+  return dissipated[kTranslation] + dissipated[kRotation];
+}
+
+double FixMembraneDamping::compute_vector(int n)
+{
+  sum_dissipated();
+  return dissipated[n];
+}
+
+/* ----------------------------------------------------------------------
+   the tally continues across write_restart / read_restart
+------------------------------------------------------------------------- */
+
+void FixMembraneDamping::write_restart(FILE *fp)
+{
+  dissipated_step = -1;
+  sum_dissipated();
+  if (comm->me == 0) {
+    const int size = 2 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(dissipated, sizeof(double), 2, fp);
+  }
+}
+
+void FixMembraneDamping::restart(char *buf)
+{
+  std::memcpy(restart_dissipated, buf, 2 * sizeof(double));
+  local_dissipated[kTranslation] = local_dissipated[kRotation] = 0.0;
+  dissipated_step = -1;
+}

@@ -1,0 +1,47 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MEMBRANE package: fix membrane/damping
+   Viscous force -gamma_t v and torque -gamma_r omega, with the dissipated
+   energy tallied. Physics: membrane_damping_kernel.h;
+   documentation: doc/fix_membrane_damping.rst
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(membrane/damping,FixMembraneDamping);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_MEMBRANE_DAMPING_H
+#define LMP_FIX_MEMBRANE_DAMPING_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixMembraneDamping : public Fix {
+ public:
+  FixMembraneDamping(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+ private:
+  double gamma_t, gamma_r;
+  double local_dissipated[2];      // this rank's tally since the run began: translation, rotation
+  double restart_dissipated[2];    // the total read from a restart file
+  double dissipated[2];            // global totals, valid at step `dissipated_step`
+  bigint dissipated_step;
+
+  void apply(bool tally);
+  void sum_dissipated();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

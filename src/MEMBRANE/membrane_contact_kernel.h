@@ -1,0 +1,125 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MEMBRANE package: frictionless sphere contact laws (header-only kernel).
+
+   Shared by pair_style membrane/contact (sphere-sphere) and fix membrane/box
+   (sphere-wall).  No LAMMPS includes; plain numbers in and out.
+
+   Reference: DESIGN.md, section "Contact".
+     overlap  delta = r_i + r_j - r  (contact only for delta > 0)
+     hooke    F = Y delta,                      E = 1/2 Y delta^2     (the paper)
+     hertz    F = 4/3 E* sqrt(R*) delta^{3/2},  E = 8/15 E* sqrt(R*) delta^{5/2}
+              R* = r_i r_j / (r_i + r_j)
+   For a sphere against a flat wall (DESIGN.md, "Cube") the same law is used
+   with R* = r, the sphere radius.
+------------------------------------------------------------------------- */
+
+#ifndef MEMBRANE_CONTACT_KERNEL_H
+#define MEMBRANE_CONTACT_KERNEL_H
+
+#include <cmath>
+
+namespace membrane {
+
+enum class ContactLaw { hooke, hertz };
+
+// Law prefactors (DESIGN.md "Contact").
+constexpr double kHookeEnergyPrefactor = 0.5;           // E = 1/2 Y delta^2
+constexpr double kHertzForcePrefactor = 4.0 / 3.0;      // F = 4/3 E* sqrt(R*) delta^{3/2}
+constexpr double kHertzEnergyPrefactor = 8.0 / 15.0;    // E = 8/15 E* sqrt(R*) delta^{5/2}
+
+struct ContactResult {
+  double energy;    // stored elastic energy of the contact (>= 0)
+  double fmag;      // repulsive normal force magnitude (>= 0)
+};
+
+// R* = r_i r_j / (r_i + r_j)  (DESIGN.md "Contact")
+inline double effective_radius(double ri, double rj)
+{
+  return ri * rj / (ri + rj);
+}
+
+// Normal force and energy of one contact with overlap delta.
+// coeff = Y (hooke) or E* (hertz); rstar is used by hertz only.
+// delta <= 0 (no overlap, or exact touch) gives zero force and energy.
+inline ContactResult contact_law(ContactLaw law, double coeff, double rstar, double delta)
+{
+  ContactResult res{0.0, 0.0};
+  if (!(delta > 0.0)) return res;
+  if (law == ContactLaw::hooke) {
+    res.fmag = coeff * delta;                                      // F = Y delta
+    res.energy = kHookeEnergyPrefactor * coeff * delta * delta;    // E = 1/2 Y delta^2
+  } else {
+    const double sqrt_rd = std::sqrt(rstar * delta);
+    // F = 4/3 E* sqrt(R*) delta^{3/2},  E = 8/15 E* sqrt(R*) delta^{5/2}
+    res.fmag = kHertzForcePrefactor * coeff * sqrt_rd * delta;
+    res.energy = kHertzEnergyPrefactor * coeff * sqrt_rd * delta * delta;
+  }
+  return res;
+}
+
+// Pair helper for the inner loop of the pair style, LAMMPS convention:
+// with del = x_i - x_j and rsq = |del|^2, the force on i is del * fpair_over_r
+// (and -del * fpair_over_r on j); fpair_over_r >= 0 is repulsive.
+// Returns false (fpair_over_r = energy = 0) when the spheres do not overlap
+// (r >= r_i + r_j, DESIGN.md "Contact": contact only for delta > 0).
+// Coincident centres (rsq == 0) have no force direction: energy is returned,
+// fpair_over_r is 0.
+inline bool sphere_contact(ContactLaw law, double coeff, double ri, double rj, double rsq,
+                           double &fpair_over_r, double &energy)
+{
+  fpair_over_r = 0.0;
+  energy = 0.0;
+  const double radsum = ri + rj;
+  if (rsq >= radsum * radsum) return false;
+  const double r = std::sqrt(rsq);
+  const double delta = radsum - r;    // delta = r_i + r_j - r
+  const ContactResult res = contact_law(law, coeff, effective_radius(ri, rj), delta);
+  energy = res.energy;
+  if (r > 0.0) fpair_over_r = res.fmag / r;    // F_i = F (x_i - x_j)/r
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   Mapping to stock LAMMPS pair_style granular / fix wall/gran (normal force
+   only; use zero damping and zero friction, e.g.
+     pair_style granular
+     pair_coeff * * hertz/material E 0.0 nu damping viscoelastic
+                    tangential linear_nohistory 0.0 0.0
+   Read from LAMMPS 4Feb2025, src/GRANULAR:
+     GranularModel::calculate_forces()          (granular_model.cpp)
+        delta = radsum - r, dR = delta * Reff, Reff = ri rj/(ri+rj)
+        (for fix wall/gran flat walls radj = 0 and Reff = radi)
+     GranSubModNormal::calculate_contact_radius() a = sqrt(dR)
+     GranSubModNormalHooke::calculate_forces()     F = k delta
+     GranSubModNormalHertz::calculate_forces()     F = k a delta
+     GranSubModNormalHertzMaterial::coeffs_to_local()
+        pair:  k = 4/3 mix_stiffnessE(E, E, nu, nu)
+        wall:  k = 4/3 mix_stiffnessE_wall(E, nu)
+     GranSubMod::mix_stiffnessE(E1,E2,nu1,nu2) = 1/((1-nu1^2)/E1 + (1-nu2^2)/E2)
+     GranSubMod::mix_stiffnessE_wall(E, nu)    = E/(2(1-nu^2))   (gran_sub_mod.cpp)
+   so for one material, pair and wall alike, granular's E_eff = E/(2(1-nu^2)) and
+   F = 4/3 E_eff sqrt(Reff) delta^{3/2}: our E* is granular's E_eff.
+------------------------------------------------------------------------- */
+
+// granular "hooke k damp": F = k delta, equal to ours for k = Y.
+constexpr double granular_hooke_k(double Y)
+{
+  return Y;
+}
+
+// granular "hertz k damp": F = k sqrt(delta Reff) delta, equal to ours for k = 4/3 E*.
+constexpr double granular_hertz_k(double Estar)
+{
+  return kHertzForcePrefactor * Estar;
+}
+
+// granular "hertz/material E damp nu" (same E, nu on both sides, or a flat
+// wall of fix wall/gran): E_eff = E/(2(1-nu^2)) = E*, i.e. E = 2(1-nu^2) E*.
+constexpr double granular_hertz_material_E(double Estar, double nu)
+{
+  return 2.0 * (1.0 - nu * nu) * Estar;
+}
+
+}    // namespace membrane
+
+#endif

@@ -1,0 +1,120 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MEMBRANE package: viscous damping and its dissipated energy (header-only).
+
+   Used by fix membrane/damping.  No LAMMPS includes.
+
+   Reference: DESIGN.md, "The model in one paragraph" (force -gamma v on each
+   sphere) and "Measures of the paper" (E_d, energy balance
+   W_ext = E_b + E_s + E_ext + E_d + E_m).
+
+   Force   f_d = -gamma_t v           torque  t_d = -gamma_r omega
+
+   When it is called.  The fix runs at post_force of LAMMPS velocity Verlet
+   (half-kick, drift, forces, post_force, half-kick), so it sees the half-step
+   velocity u = v(n+1/2) and omega(n+1/2), and its force enters f_{n+1}.
+
+   Dissipated-energy tally (per atom, per step; no per-atom history).
+   Velocity Verlet satisfies exactly
+     KE(n+1) - KE(n) = dt/2 (f_n + f_{n+1}).u + dt^2/(8m) (|f_{n+1}|^2 - |f_n|^2)
+   (the last term telescopes, O(dt^2) overall).  The damping part of the first
+   term, with f_d,n = -gamma u' and u' = v(n-1/2), is
+     -gamma dt/2 (u' + u).u = -gamma dt |u|^2 + gamma dt/4 (|u|^2 - |u'|^2)
+                              + gamma dt/4 |u - u'|^2 .
+   The middle term telescopes to gamma dt/4 |u|^2, a boundary term of relative
+   size gamma dt/(2m): the plain tally dE_d = gamma dt |u|^2 (force times the
+   drift dt u) is therefore only first order (KE + E_d drifts to
+   -gamma dt/(2m) KE_0).  Since u - u' = dt f_n/m, the middle term equals
+   gamma dt^2/(2m) u.f_{n+1} + O(dt^3), which is computable at post_force.
+   The tally used here is
+     dE_d = -dt f_d.u + dt^2/(2m) f_d.f
+          =  gamma dt |u|^2 - gamma dt^2/(2m) u.f                           (*)
+   with f the total force on the atom at step n+1, f_d included.  Its error is
+   O(dt^3) per step, O(dt^2) over a run.  For a free damped body (f = f_d)
+     dE_d = gamma dt |u|^2 (1 + gamma dt/(2m))  >= 0,
+   and KE(n) + E_d(n) - KE(0) = KE(0) [ -a^2/4 + q^{2n} ((1 + a^2/(4q))^2 - 1 + a^2/4) ]
+   exactly for n >= 1, a = gamma dt/m, q = 1 - a: a relative error of at most
+   about a^2/2 (first step), tending to -a^2/4.  Rotation is the same with m ->
+   I (LAMMPS spheres: I = 2/5 m r^2, fix nve/bpm/sphere), u -> omega(n+1/2),
+   f -> torque, gamma -> gamma_r.
+   Caveats: (1) forces added to f after the tally (fixes later in the list)
+   are missing from the correction term, which brings back a first-order
+   error for their share; (2) do not tally in setup(): no step has been taken.
+
+   Accuracy of the decay itself (not of the tally): velocity Verlet with the
+   force taken from v(n+1/2) is explicit Euler for the damping, v(n+1)/v(n) =
+   1 - a instead of exp(-a), so a free body follows
+     v(n) = v0 (1 - a/2)^2 (1 - a)^{n-1}  (n >= 1),
+   a relative error of about gamma^2 t dt/(2 m^2) against v0 exp(-gamma t/m):
+   first order in dt, the same as stock fix viscous.
+------------------------------------------------------------------------- */
+
+#ifndef MEMBRANE_DAMPING_KERNEL_H
+#define MEMBRANE_DAMPING_KERNEL_H
+
+namespace membrane {
+
+constexpr double kSphereInertiaFactor = 0.4;        // I = 2/5 m r^2 (solid sphere, LAMMPS)
+constexpr double kDampingCorrectionFactor = 0.5;    // dt^2/(2m) in the tally (*)
+
+// I = 2/5 m r^2
+inline double sphere_inertia(double mass, double radius)
+{
+  return kSphereInertiaFactor * mass * radius * radius;
+}
+
+// f_d = -gamma_t v
+inline void damping_force(double gamma_t, const double v[3], double fd[3])
+{
+  for (int k = 0; k < 3; ++k) fd[k] = -gamma_t * v[k];    // f_d = -gamma_t v
+}
+
+// t_d = -gamma_r omega
+inline void damping_torque(double gamma_r, const double omega[3], double td[3])
+{
+  for (int k = 0; k < 3; ++k) td[k] = -gamma_r * omega[k];    // t_d = -gamma_r omega
+}
+
+// Dissipated-energy increment (*) for one degree-of-freedom set:
+// translation (gamma_t, u = v(n+1/2), ftot = total force incl. f_d, inertia = m)
+// or rotation (gamma_r, u = omega(n+1/2), ftot = total torque incl. t_d, inertia = I).
+inline double dissipation_increment(double gamma, const double u[3], const double ftot[3],
+                                    double inertia, double dt)
+{
+  double uu = 0.0, uf = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    uu += u[k] * u[k];
+    uf += u[k] * ftot[k];
+  }
+  // dE_d = gamma dt |u|^2 - gamma dt^2/(2m) u.f   (*)
+  return gamma * dt * (uu - kDampingCorrectionFactor * dt * uf / inertia);
+}
+
+// The same for a free damped body (ftot = -gamma u):
+// dE_d = gamma dt |u|^2 (1 + gamma dt/(2m))
+inline double dissipation_increment_free(double gamma, const double u[3], double inertia, double dt)
+{
+  double uu = 0.0;
+  for (int k = 0; k < 3; ++k) uu += u[k] * u[k];
+  return gamma * dt * uu * (1.0 + kDampingCorrectionFactor * gamma * dt / inertia);
+}
+
+// One call for the fix at post_force: adds f_d to f and t_d to torque (which
+// hold the forces/torques accumulated so far) and returns the dissipated-energy
+// increment, translation plus rotation, computed with the updated totals.
+inline double apply_damping(double gamma_t, double gamma_r, double mass, double inertia, double dt,
+                            const double v[3], const double omega[3], double f[3], double torque[3])
+{
+  double fd[3], td[3];
+  damping_force(gamma_t, v, fd);
+  damping_torque(gamma_r, omega, td);
+  for (int k = 0; k < 3; ++k) {
+    f[k] += fd[k];
+    torque[k] += td[k];
+  }
+  return dissipation_increment(gamma_t, v, f, mass, dt) +
+      dissipation_increment(gamma_r, omega, torque, inertia, dt);
+}
+
+}    // namespace membrane
+
+#endif

@@ -1,0 +1,91 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MEMBRANE package: the six walls of a cube (header-only kernel).
+
+   Used by fix membrane/box.  No LAMMPS includes.
+
+   Reference: DESIGN.md, section "Cube".
+     walls at c_k -/+ X/2 on each axis k
+     delta_w = r - d, d = distance from the sphere centre to the wall plane
+       wall lo: d = x_k - (c_k - X/2)      wall hi: d = (c_k + X/2) - x_k
+     hooke  F = Yw delta,  E_ext = 1/2 Yw delta^2 (default)
+     hertz  F = 4/3 Yw sqrt(r) delta^{3/2}, E = 8/15 Yw sqrt(r) delta^{5/2}
+            (contact_law of membrane_contact_kernel.h with R* = r)
+     total force F = sum of the six normal force magnitudes
+     W_ext = int sum_w F_w v_w dt,  v_w = inward wall speed = -1/2 dX/dt
+     phi = sum_i (pi/6) d_i^3 / X^3
+------------------------------------------------------------------------- */
+
+#ifndef MEMBRANE_WALL_KERNEL_H
+#define MEMBRANE_WALL_KERNEL_H
+
+#include "membrane_contact_kernel.h"
+
+namespace membrane {
+
+constexpr int kCubeNumWalls = 6;         // order xlo xhi ylo yhi zlo zhi
+constexpr double kCubeHalfSide = 0.5;    // walls at c -/+ X/2
+constexpr double kCubePi = 3.14159265358979323846;
+constexpr double kSphereVolumeFactor = kCubePi / 6.0;    // V = pi/6 d^3
+
+struct WallResult {
+  double f[3];                         // total wall force on the sphere (points into the cube)
+  double energy;                       // sum of the wall contact energies E_ext
+  double wall_force[kCubeNumWalls];    // force magnitudes, order xlo xhi ylo yhi zlo zhi
+  int ncontact;                        // number of walls with overlap > 0
+  bool escaped;                        // centre on or outside a wall plane (some d <= 0)
+};
+
+// Forces of the six walls of the cube (centre c, side X) on one sphere
+// (centre x, radius r).  Yw = wall stiffness (hooke) or modulus (hertz).
+inline void cube_walls(ContactLaw law, double Yw, const double c[3], double X, const double x[3],
+                       double r, WallResult &res)
+{
+  res.energy = 0.0;
+  res.ncontact = 0;
+  res.escaped = false;
+  const double halfX = kCubeHalfSide * X;
+  for (int k = 0; k < 3; ++k) {
+    res.f[k] = 0.0;
+    const double d_lo = x[k] - (c[k] - halfX);    // d = x_k - (c_k - X/2)
+    const double d_hi = (c[k] + halfX) - x[k];    // d = (c_k + X/2) - x_k
+    if (d_lo <= 0.0 || d_hi <= 0.0) res.escaped = true;
+    // delta_w = r - d; the wall is flat, so R* = r (DESIGN.md "Cube")
+    const ContactResult lo = contact_law(law, Yw, r, r - d_lo);
+    const ContactResult hi = contact_law(law, Yw, r, r - d_hi);
+    res.wall_force[2 * k] = lo.fmag;
+    res.wall_force[2 * k + 1] = hi.fmag;
+    res.f[k] = lo.fmag - hi.fmag;    // wall lo pushes +k, wall hi pushes -k (into the cube)
+    res.energy += lo.energy + hi.energy;
+    if (lo.fmag > 0.0) ++res.ncontact;
+    if (hi.fmag > 0.0) ++res.ncontact;
+  }
+}
+
+// F = sum of the normal force magnitudes on the six walls (DESIGN.md "Cube").
+inline double total_wall_force(const WallResult &res)
+{
+  double sum = 0.0;
+  for (double fw : res.wall_force) sum += fw;
+  return sum;
+}
+
+// Rate of work done by the moving walls on the sphere, dW_ext/dt = sum_w F_w v_w
+// (DESIGN.md "Cube"), each wall moving inward at v_w = -1/2 dX/dt; positive when
+// the cube shrinks (dXdt < 0) on a pressed sphere.  Equals -dE_ext/dX * dX/dt at
+// fixed x, since d(delta_w)/dX = -1/2 for every wall.
+inline double wall_power(const WallResult &res, double dXdt)
+{
+  const double v_in = -kCubeHalfSide * dXdt;    // inward wall speed
+  return total_wall_force(res) * v_in;          // sum_w F_w v_w
+}
+
+// Solid volume fraction phi = sum_i (pi/6) d_i^3 / X^3 (DESIGN.md "Cube"),
+// given sum_d3 = sum_i d_i^3 over the spheres (diameters, not radii).
+inline double packing_fraction(double sum_d3, double X)
+{
+  return kSphereVolumeFactor * sum_d3 / (X * X * X);
+}
+
+}    // namespace membrane
+
+#endif

@@ -1,0 +1,62 @@
+// Registers every MEMBRANE style with LAMMPS (plugin entry point).
+#include "lammpsplugin.h"
+#include "version.h"
+
+#include "bond_membrane_beam.h"
+#include "fix_membrane_damping.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// Factories: pair/bond styles take (lmp); fix/compute styles take (lmp, narg, arg).
+template <class Style> void *make_plain(void *lmp)
+{
+  return new Style(static_cast<LAMMPS *>(lmp));
+}
+template <class Style> void *make_with_args(void *lmp, int narg, char **arg)
+{
+  return new Style(static_cast<LAMMPS *>(lmp), narg, arg);
+}
+
+struct Registrar {
+  lammpsplugin_regfunc register_plugin;
+  void *lmp;
+  void *handle;
+
+  void add(const char *style, const char *name, const char *info, lammpsplugin_factory1 *make,
+           lammpsplugin_factory2 *make_args) const
+  {
+    lammpsplugin_t plugin;
+    plugin.version = LAMMPS_VERSION;
+    plugin.style = style;
+    plugin.name = name;
+    plugin.info = info;
+    plugin.author = "MEMBRANE developers";
+    if (make)
+      plugin.creator.v1 = make;
+    else
+      plugin.creator.v2 = make_args;
+    plugin.handle = handle;
+    (*register_plugin)(&plugin, lmp);
+  }
+  template <class Style> void plain(const char *style, const char *name, const char *info) const
+  {
+    add(style, name, info, &make_plain<Style>, nullptr);
+  }
+  template <class Style> void with_args(const char *style, const char *name, const char *info) const
+  {
+    add(style, name, info, nullptr, &make_with_args<Style>);
+  }
+};
+
+}    // namespace
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  const Registrar reg{reinterpret_cast<lammpsplugin_regfunc>(regfunc), lmp, handle};
+  reg.plain<BondMembraneBeam>("bond", "membrane/beam",
+                              "MEMBRANE corotational Euler-Bernoulli/Timoshenko beam");
+  reg.with_args<FixMembraneDamping>("fix", "membrane/damping",
+                                    "MEMBRANE viscous damping with dissipated-energy tally");
+}

@@ -1,0 +1,29 @@
+# The MEMBRANE test suite, all under one ctest run:
+#   unit/    header-only kernels, GoogleTest, no LAMMPS
+#   styles/  styles through the LAMMPS C++ library API with the plugin loaded
+#   mpi/     the same physics on 1, 2 and 4 MPI ranks compared with a serial run
+#   python/  pytest for tools/
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(MEMBRANE_PYTHON "/usr/bin/python3" CACHE FILEPATH
+    "Python interpreter with Debian's numpy/scipy/MDAnalysis/pytest")
+find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
+# Open MPI refuses root without these; --oversubscribe allows more ranks than cores.
+set(MEMBRANE_MPIEXEC ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe
+    --mca btl self,vader --mca rmaps_base_oversubscribe 1)
+
+# Test fixture shared by the LAMMPS-driven tests.
+add_library(membrane_test_fixture STATIC common/lammps_fixture.cpp common/gtest_mpi_main.cpp)
+target_include_directories(membrane_test_fixture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(membrane_test_fixture PUBLIC membrane_lammps_headers GTest::gtest)
+target_compile_definitions(membrane_test_fixture PRIVATE
+  MEMBRANE_PLUGIN_FILE="$<TARGET_FILE:membraneplugin>")
+add_dependencies(membrane_test_fixture membraneplugin)
+membrane_sanitize(membrane_test_fixture)
+
+add_subdirectory(unit)
+add_subdirectory(styles)
+add_subdirectory(mpi)
+add_subdirectory(python)
+add_subdirectory(examples)

@@ -1,0 +1,6 @@
+# Decks run through build/lmp: -in, stdin and mpirun; quick variants of the examples.
+set(_env "MEMBRANE_LMP=${CMAKE_BINARY_DIR}/lmp;MEMBRANE_SOURCE_DIR=${PROJECT_SOURCE_DIR};MEMBRANE_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+add_test(NAME examples.entry_points
+         COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_entry_points.py)
+set_tests_properties(examples.entry_points PROPERTIES LABELS "examples;mpi" ENVIRONMENT "${_env}")

@@ -1,0 +1,10 @@
+# Style tests: LAMMPS instances through the library API, plugin loaded by the fixture.
+set(MEMBRANE_STYLE_TESTS
+  test_plugin.cpp
+  test_fix_membrane_damping.cpp
+)
+add_executable(membrane_style_tests ${MEMBRANE_STYLE_TESTS})
+target_link_libraries(membrane_style_tests PRIVATE membrane_test_fixture)
+membrane_sanitize(membrane_style_tests)
+gtest_discover_tests(membrane_style_tests TEST_PREFIX "styles." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "styles")

@@ -1,0 +1,156 @@
+// fix membrane/damping: exponential decay, KE + E_d conservation, restart, bad input.
+#include "lammps_fixture.h"
+
+#include <cmath>
+#include <string>
+
+using membrane_test::LammpsTest;
+using membrane_test::rel_diff;
+
+namespace {
+
+constexpr double kMass = 2.0;
+constexpr double kDiameter = 1.0;
+constexpr double kGammaT = 1.5;
+constexpr double kGammaR = 0.05;
+constexpr double kDt = 1.0e-4;
+constexpr long kSteps = 10000;
+constexpr double kV0[3] = {0.3, -0.2, 0.1};
+constexpr double kW0[3] = {1.0, 2.0, -0.5};
+
+// One free sphere with velocity and spin, damped, nothing else.
+std::string free_sphere_deck(double gamma_t = kGammaT, double gamma_r = kGammaR)
+{
+  return "units lj\n"
+         "atom_style bpm/sphere\n"
+         "boundary f f f\n"
+         "region box block -10 10 -10 10 -10 10\n"
+         "create_box 1 box\n"
+         "create_atoms 1 single 0 0 0\n"
+         "set atom 1 diameter " +
+      std::to_string(kDiameter) +
+      "\n"
+      "set atom 1 mass " +
+      std::to_string(kMass) +
+      "\n"
+      "velocity all set " +
+      std::to_string(kV0[0]) + " " + std::to_string(kV0[1]) + " " + std::to_string(kV0[2]) +
+      "\n"
+      "set atom 1 omega " +
+      std::to_string(kW0[0]) + " " + std::to_string(kW0[1]) + " " + std::to_string(kW0[2]) +
+      "\n"
+      "timestep " +
+      std::to_string(kDt) +
+      "\n"
+      "fix nve all nve/bpm/sphere\n"
+      "fix damp all membrane/damping " +
+      std::to_string(gamma_t) + " " + std::to_string(gamma_r) +
+      "\n"
+      "compute ke all ke\n"
+      "compute rke all erotate/sphere\n"
+      "thermo_style custom step c_ke c_rke f_damp f_damp[1] f_damp[2]\n";
+}
+
+double norm3(const double *a)
+{
+  return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+}
+
+}    // namespace
+
+TEST_F(LammpsTest, DampingDecaysExponentially)
+{
+  commands(free_sphere_deck());
+  run(kSteps);
+  const double t = kSteps * kDt;
+  const double inertia = 0.4 * kMass * 0.25 * kDiameter * kDiameter;
+  const auto v = gather("v", 3);
+  const auto w = gather("omega", 3);
+  EXPECT_LT(rel_diff(norm3(v.data()), norm3(kV0) * std::exp(-kGammaT * t / kMass)), 1e-4);
+  EXPECT_LT(rel_diff(norm3(w.data()), norm3(kW0) * std::exp(-kGammaR * t / inertia)), 1e-4);
+  // direction unchanged
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(v[k] / norm3(v.data()), kV0[k] / norm3(kV0), 1e-12);
+}
+
+TEST_F(LammpsTest, DampingTallyClosesEnergyBalance)
+{
+  commands(free_sphere_deck());
+  run(0);
+  const double ke0 = equal("c_ke + c_rke");
+  ASSERT_GT(ke0, 0.0);
+  EXPECT_EQ(equal("f_damp"), 0.0);
+  for (int chunk = 0; chunk < 5; chunk++) {
+    run(kSteps / 5);
+    const double ke = equal("c_ke + c_rke");
+    const double ed = equal("f_damp");
+    EXPECT_LT(ke, ke0);
+    EXPECT_LT(rel_diff(ke + ed, ke0), 1e-4) << "chunk " << chunk;
+    EXPECT_NEAR(equal("f_damp[1] + f_damp[2]"), ed, 1e-14 * ke0);
+    // the parts are the translational and rotational kinetic energy lost
+    EXPECT_LT(rel_diff(equal("c_ke") + equal("f_damp[1]"), 0.5 * kMass * norm3(kV0) * norm3(kV0)),
+              1e-4);
+  }
+}
+
+TEST_F(LammpsTest, DampingWithoutRotationLeavesSpin)
+{
+  commands(free_sphere_deck(kGammaT, 0.0));
+  run(1000);
+  const auto w = gather("omega", 3);
+  for (int k = 0; k < 3; k++) EXPECT_DOUBLE_EQ(w[k], kW0[k]);
+  EXPECT_EQ(equal("f_damp[2]"), 0.0);
+  EXPECT_GT(equal("f_damp[1]"), 0.0);
+}
+
+TEST_F(LammpsTest, DampingTallySurvivesRestart)
+{
+  const std::string file = ::testing::TempDir() + "membrane_damping.restart";
+  commands(free_sphere_deck());
+  run(2000);
+  const double unsplit_mid = equal("f_damp");
+  run(2000);
+  const double unsplit = equal("f_damp");
+  const auto v_unsplit = gather("v", 3);
+
+  reopen();
+  commands(free_sphere_deck());
+  run(2000);
+  EXPECT_DOUBLE_EQ(equal("f_damp"), unsplit_mid);
+  command("write_restart " + file);
+  reopen();
+  command("read_restart " + file);
+  commands("fix nve all nve/bpm/sphere\n"
+           "fix damp all membrane/damping " +
+           std::to_string(kGammaT) + " " + std::to_string(kGammaR));
+  run(0);
+  EXPECT_DOUBLE_EQ(equal("f_damp"), unsplit_mid);
+  run(2000);
+  // After read_restart the first damping force is taken from the full-step v(n) instead of
+  // v(n-1/2) (as for any velocity-dependent force in LAMMPS): a difference of
+  // gamma dt^2/(2m^2) |f| in one force, O(1e-9) relative here, not round-off.
+  constexpr double kRestartTolerance = 1e-8;
+  EXPECT_LT(rel_diff(equal("f_damp"), unsplit), kRestartTolerance);
+  const auto v = gather("v", 3);
+  for (int k = 0; k < 3; k++) EXPECT_LT(rel_diff(v[k], v_unsplit[k]), kRestartTolerance);
+}
+
+TEST_F(LammpsTest, DampingBadInput)
+{
+  commands(free_sphere_deck());
+  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping 1.0", "expects 2 arguments");
+  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping 1.0 0.0 3.0", "expects 2 arguments");
+  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping -1.0 0.0", "gamma_t must be >= 0");
+  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping 1.0 -0.1", "gamma_r must be >= 0");
+  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping abc 0.0", "Expected floating point");
+}
+
+TEST_F(LammpsTest, DampingRotationNeedsSpheres)
+{
+  commands("units lj\n"
+           "atom_style atomic\n"
+           "region box block -1 1 -1 1 -1 1\n"
+           "create_box 1 box\n"
+           "mass 1 1.0\n");
+  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping 1.0 0.5", "requires atoms with omega");
+  EXPECT_EQ(error_of("fix ok all membrane/damping 1.0 0.0"), "");
+}

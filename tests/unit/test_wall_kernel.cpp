@@ -1,0 +1,264 @@
+// Unit tests of membrane_wall_kernel.h (DESIGN.md "Cube").
+
+#include "membrane_wall_kernel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using membrane::ContactLaw;
+using membrane::WallResult;
+
+namespace {
+
+constexpr double kRelTol = 1e-12;
+constexpr double kFdRelTol = 1e-7;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kYw = 1e6;
+const ContactLaw kLaws[] = {ContactLaw::hooke, ContactLaw::hertz};
+
+// wall law written out independently (DESIGN.md "Cube"; hertz with R* = r)
+double wall_force_ref(ContactLaw law, double r, double delta)
+{
+  if (delta <= 0.0) return 0.0;
+  if (law == ContactLaw::hooke) return kYw * delta;
+  return 4.0 / 3.0 * kYw * std::sqrt(r) * std::pow(delta, 1.5);
+}
+double wall_energy_ref(ContactLaw law, double r, double delta)
+{
+  if (delta <= 0.0) return 0.0;
+  if (law == ContactLaw::hooke) return 0.5 * kYw * delta * delta;
+  return 8.0 / 15.0 * kYw * std::sqrt(r) * std::pow(delta, 2.5);
+}
+
+WallResult walls(ContactLaw law, const double c[3], double X, const double x[3], double r)
+{
+  WallResult res;
+  membrane::cube_walls(law, kYw, c, X, x, r, res);
+  return res;
+}
+
+}    // namespace
+
+TEST(WallKernel, SphereAtCentreLoadsAllSixWalls)
+{
+  const double c[3] = {1.5, -2.0, 0.25};
+  const double r = 0.5, d = 2.0 * r;
+  for (ContactLaw law : kLaws) {
+    for (double delta : {1e-4, 1e-2, 0.1}) {
+      const double X = d - 2.0 * delta;
+      const WallResult res = walls(law, c, X, c, r);
+      // the centre of the cube is not exactly representable after c -/+ X/2,
+      // so compare with the overlaps the geometry gives on each wall
+      const double fref = wall_force_ref(law, r, delta);
+      const double eref = wall_energy_ref(law, r, delta);
+      for (int w = 0; w < 6; ++w) EXPECT_NEAR(res.wall_force[w], fref, 1e-10 * fref) << w;
+      EXPECT_NEAR(membrane::total_wall_force(res), 6.0 * fref, 1e-10 * 6.0 * fref);
+      EXPECT_NEAR(res.energy, 6.0 * eref, 1e-10 * 6.0 * eref);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(res.f[k], 0.0, 1e-10 * fref);
+      EXPECT_EQ(res.ncontact, 6);
+      EXPECT_FALSE(res.escaped);
+    }
+  }
+}
+
+TEST(WallKernel, SphereAtCentreExactGeometry)
+{
+  // c = 0 and dyadic numbers: every overlap is exact, so 1e-12 holds
+  const double c[3] = {0.0, 0.0, 0.0}, x[3] = {0.0, 0.0, 0.0};
+  const double r = 0.5, delta = 0.0625, X = 2.0 * r - 2.0 * delta;
+  for (ContactLaw law : kLaws) {
+    const WallResult res = walls(law, c, X, x, r);
+    const double fref = wall_force_ref(law, r, delta);
+    for (int w = 0; w < 6; ++w) EXPECT_NEAR(res.wall_force[w], fref, kRelTol * fref);
+    EXPECT_NEAR(membrane::total_wall_force(res), 6.0 * fref, kRelTol * 6.0 * fref);
+    EXPECT_NEAR(res.energy, 6.0 * wall_energy_ref(law, r, delta),
+                kRelTol * 6.0 * wall_energy_ref(law, r, delta));
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(res.f[k], 0.0);
+  }
+  // hooke: each wall Yw delta, energy 6 x 1/2 Yw delta^2
+  const WallResult h = walls(ContactLaw::hooke, c, X, x, r);
+  EXPECT_NEAR(h.wall_force[0], kYw * delta, kRelTol * kYw * delta);
+  EXPECT_NEAR(h.energy, 3.0 * kYw * delta * delta, kRelTol * 3.0 * kYw * delta * delta);
+}
+
+TEST(WallKernel, OffCentreSphereLoadsOnlyTouchedWallsWithSign)
+{
+  const double c[3] = {0.0, 0.0, 0.0};
+  const double X = 10.0, r = 0.5;
+  for (ContactLaw law : kLaws) {
+    // near xhi (overlap 0.1) and ylo (overlap 0.05), z free
+    const double x[3] = {5.0 - 0.4, -5.0 + 0.45, 1.0};
+    const WallResult res = walls(law, c, X, x, r);
+    const double dxhi = r - (c[0] + 0.5 * X - x[0]);
+    const double dylo = r - (x[1] - (c[1] - 0.5 * X));
+    EXPECT_EQ(res.ncontact, 2);
+    EXPECT_EQ(res.wall_force[0], 0.0);    // xlo
+    EXPECT_NEAR(res.wall_force[1], wall_force_ref(law, r, dxhi),
+                kRelTol * wall_force_ref(law, r, dxhi));    // xhi
+    EXPECT_NEAR(res.wall_force[2], wall_force_ref(law, r, dylo),
+                kRelTol * wall_force_ref(law, r, dylo));    // ylo
+    EXPECT_EQ(res.wall_force[3], 0.0);
+    EXPECT_EQ(res.wall_force[4], 0.0);
+    EXPECT_EQ(res.wall_force[5], 0.0);
+    // into the cube: xhi pushes -x, ylo pushes +y
+    EXPECT_LT(res.f[0], 0.0);
+    EXPECT_GT(res.f[1], 0.0);
+    EXPECT_EQ(res.f[2], 0.0);
+    EXPECT_DOUBLE_EQ(res.f[0], -res.wall_force[1]);
+    EXPECT_DOUBLE_EQ(res.f[1], res.wall_force[2]);
+    EXPECT_NEAR(res.energy, wall_energy_ref(law, r, dxhi) + wall_energy_ref(law, r, dylo),
+                kRelTol * res.energy);
+    EXPECT_FALSE(res.escaped);
+
+    // a corner: three walls
+    const double xc[3] = {-4.7, 4.8, -4.9};
+    const WallResult rc = walls(law, c, X, xc, r);
+    EXPECT_EQ(rc.ncontact, 3);
+    EXPECT_GT(rc.f[0], 0.0);    // xlo pushes +x
+    EXPECT_LT(rc.f[1], 0.0);    // yhi pushes -y
+    EXPECT_GT(rc.f[2], 0.0);    // zlo pushes +z
+    EXPECT_GT(rc.wall_force[0], 0.0);
+    EXPECT_GT(rc.wall_force[3], 0.0);
+    EXPECT_GT(rc.wall_force[4], 0.0);
+
+    // well inside: nothing
+    const double xi[3] = {1.0, -2.0, 3.0};
+    const WallResult ri = walls(law, c, X, xi, r);
+    EXPECT_EQ(ri.ncontact, 0);
+    EXPECT_EQ(ri.energy, 0.0);
+    EXPECT_EQ(membrane::total_wall_force(ri), 0.0);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(ri.f[k], 0.0);
+
+    // exact touch (d == r): no force
+    const double xt[3] = {5.0 - 0.5, 0.0, 0.0};
+    const WallResult rt = walls(law, c, X, xt, r);
+    EXPECT_EQ(rt.ncontact, 0);
+    EXPECT_EQ(rt.wall_force[1], 0.0);
+  }
+}
+
+TEST(WallKernel, ForceIsMinusEnergyGradient)
+{
+  const double c[3] = {0.2, -0.1, 0.3};
+  const double X = 3.0, r = 0.5;
+  // touches xlo, yhi and zhi
+  const double x0[3] = {c[0] - 1.5 + 0.42, c[1] + 1.5 - 0.37, c[2] + 1.5 - 0.45};
+  const double h = 1e-6;
+  for (ContactLaw law : kLaws) {
+    const WallResult res = walls(law, c, X, x0, r);
+    ASSERT_EQ(res.ncontact, 3);
+    for (int k = 0; k < 3; ++k) {
+      double xp[3] = {x0[0], x0[1], x0[2]}, xm[3] = {x0[0], x0[1], x0[2]};
+      xp[k] += h;
+      xm[k] -= h;
+      const double dEdx =
+          (walls(law, c, X, xp, r).energy - walls(law, c, X, xm, r).energy) / (2.0 * h);
+      EXPECT_NEAR(-dEdx, res.f[k], kFdRelTol * std::fabs(res.f[k])) << "axis " << k;
+    }
+  }
+}
+
+TEST(WallKernel, EnergyDerivativeInXIsMinusHalfTotalForce)
+{
+  // dE/dX = -(sum_w F_w)/2, so dE = sum_w F_w v_w dt with v_w = -dX/dt/2 (inward)
+  const double c[3] = {0.0, 0.0, 0.0};
+  const double r = 0.5;
+  const double x[3] = {0.07, -0.03, 0.11};
+  for (ContactLaw law : kLaws) {
+    const struct {
+      double X;
+      int ncontact;
+    } cases[] = {{0.76, 6}, {0.9, 4}, {1.02, 3}, {1.2, 1}};
+    for (const auto &cs : cases) {
+      const double X = cs.X;
+      const WallResult res = walls(law, c, X, x, r);
+      ASSERT_EQ(res.ncontact, cs.ncontact);
+      const double h = 1e-6;
+      const double dEdX =
+          (walls(law, c, X + h, x, r).energy - walls(law, c, X - h, x, r).energy) / (2.0 * h);
+      const double F = membrane::total_wall_force(res);
+      EXPECT_NEAR(dEdX, -0.5 * F, kFdRelTol * 0.5 * F) << "X " << X;
+      // wall_power: rate of work of the walls = dE/dt at fixed sphere position
+      for (double dXdt : {-0.3, 0.2}) {
+        EXPECT_NEAR(membrane::wall_power(res, dXdt), dEdX * dXdt,
+                    kFdRelTol * std::fabs(dEdX * dXdt));
+      }
+      // shrinking cube does positive work on a pressed sphere
+      EXPECT_GT(membrane::wall_power(res, -1.0), 0.0);
+      EXPECT_LT(membrane::wall_power(res, +1.0), 0.0);
+      EXPECT_DOUBLE_EQ(membrane::wall_power(res, -2.0), F);
+    }
+  }
+}
+
+TEST(WallKernel, WorkIntegralMatchesEnergyForQuasiStaticCompression)
+{
+  // fixed sphere, X shrinking linearly: integral of wall_power dt equals the
+  // change of E_ext (the walls' work goes into the wall energy)
+  const double c[3] = {0.0, 0.0, 0.0};
+  const double x[3] = {0.05, 0.0, -0.02};
+  const double r = 0.5;
+  for (ContactLaw law : kLaws) {
+    const double X0 = 1.0, X1 = 0.9;
+    const int n = 20000;
+    const double T = 1.0, dt = T / n, dXdt = (X1 - X0) / T;
+    double W = 0.0;
+    for (int i = 0; i < n; ++i) {
+      // midpoint rule
+      const double Xm = X0 + dXdt * (i + 0.5) * dt;
+      W += membrane::wall_power(walls(law, c, Xm, x, r), dXdt) * dt;
+    }
+    const double dE = walls(law, c, X1, x, r).energy - walls(law, c, X0, x, r).energy;
+    EXPECT_GT(W, 0.0);
+    EXPECT_NEAR(W, dE, 1e-6 * dE);
+  }
+}
+
+TEST(WallKernel, EscapedFlag)
+{
+  const double c[3] = {0.0, 0.0, 0.0};
+  const double X = 2.0, r = 0.5;
+  for (ContactLaw law : kLaws) {
+    const double inside[3] = {0.99, 0.0, 0.0};
+    EXPECT_FALSE(walls(law, c, X, inside, r).escaped);
+    const double on_plane[3] = {0.0, -1.0, 0.0};    // d = 0 on ylo
+    const WallResult on = walls(law, c, X, on_plane, r);
+    EXPECT_TRUE(on.escaped);
+    EXPECT_GT(on.f[1], 0.0);                      // still pushed back in
+    const double outside[3] = {0.0, 0.0, 1.2};    // beyond zhi
+    const WallResult out = walls(law, c, X, outside, r);
+    EXPECT_TRUE(out.escaped);
+    EXPECT_LT(out.f[2], 0.0);
+  }
+}
+
+TEST(WallKernel, HertzUsesContactLawWithRstarEqualR)
+{
+  const double c[3] = {0.0, 0.0, 0.0};
+  const double X = 2.0, r = 0.45, delta = 0.03;
+  const double x[3] = {1.0 - r + delta, 0.0, 0.0};    // xhi overlap delta
+  const WallResult res = walls(ContactLaw::hertz, c, X, x, r);
+  const double dgeo = r - (c[0] + 0.5 * X - x[0]);
+  const membrane::ContactResult cr = membrane::contact_law(ContactLaw::hertz, kYw, r, dgeo);
+  EXPECT_EQ(res.wall_force[1], cr.fmag);
+  EXPECT_EQ(res.energy, cr.energy);
+}
+
+TEST(WallKernel, PackingFraction)
+{
+  // one sphere of diameter 1 in a unit cube: pi/6
+  EXPECT_NEAR(membrane::packing_fraction(1.0, 1.0), kPi / 6.0, 1e-15);
+  // fcc: 4 spheres of diameter a/sqrt(2) in a cube of side a: pi/(3 sqrt 2)
+  const double a = 2.7, dfcc = a / std::sqrt(2.0);
+  EXPECT_NEAR(membrane::packing_fraction(4.0 * dfcc * dfcc * dfcc, a), kPi / (3.0 * std::sqrt(2.0)),
+              kRelTol);
+  // a mixed set: diameters 1, 0.8, 1.2 in X = 3
+  const double ds[3] = {1.0, 0.8, 1.2};
+  double sum_d3 = 0.0, vol = 0.0;
+  for (double d : ds) {
+    sum_d3 += d * d * d;
+    vol += 4.0 / 3.0 * kPi * std::pow(0.5 * d, 3);
+  }
+  EXPECT_NEAR(membrane::packing_fraction(sum_d3, 3.0), vol / 27.0, kRelTol * vol / 27.0);
+}

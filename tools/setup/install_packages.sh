@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Install the Debian packages MEMBRANE needs, only those that are missing.
+# Needs root (or sudo) when something is missing; does nothing otherwise.
+set -euo pipefail
+packages=(
+  cmake g++ make pkg-config ccache xz-utils
+  libopenmpi-dev openmpi-bin
+  libfftw3-dev libpng-dev libjpeg-dev zlib1g-dev
+  libgtest-dev libgmock-dev
+  python3 python3-pytest python3-numpy python3-scipy python3-matplotlib python3-mdanalysis
+  clang-format
+)
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [ "$status" = "install ok installed" ] || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install_packages: installing ${missing[*]}" >&2
+sudo=()
+[ "$(id -u)" -eq 0 ] || sudo=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update >&2 || true
+"${sudo[@]}" apt-get install -y --no-install-recommends "${missing[@]}" >&2
