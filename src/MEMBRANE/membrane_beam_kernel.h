@@ -41,6 +41,14 @@
 #include <algorithm>
 #include <cmath>
 
+// Hot-path functions are forced inline: at -O2 g++ 12 otherwise keeps them out of
+// line, which costs ~10 % per bond (measured).
+#if defined(__GNUC__)
+#define MEMBRANE_BEAM_INLINE inline __attribute__((always_inline))
+#else
+#define MEMBRANE_BEAM_INLINE inline
+#endif
+
 namespace membrane {
 
 enum class BeamTheory { euler, timoshenko };
@@ -63,9 +71,9 @@ struct BeamSection {    // from E, nu, w, h (B9)
 struct BeamStiffness {    // per bond, from section, L0 and theory
   double k_axial;         // EA/L0
   double k_twist;         // GJ/L0
-  double kh_diag,
-      kh_off;    // bending about e2: energy 0.5 [t1 t2] K [t1 t2]^T, K = [[d, o], [o, d]]
-  double kw_diag, kw_off;    // bending about e3, same layout
+  // Bending about e2 (h) and e3 (w): energy 0.5 [t1 t2] K [t1 t2]^T, K = [[diag, off], [off, diag]]
+  double kh_diag, kh_off;
+  double kw_diag, kw_off;
 };
 
 struct BeamReference {
@@ -164,13 +172,14 @@ namespace detail {
 
   // Current chord and end vectors (B2) and the deformation measures (B3).
   struct BeamKinematics {
-    double L, e[3];
+    double L, inv_L, e[3];
     double a12[3], a13[3], a22[3], a23[3];
     double s, phi, th[2], tw[2];
   };
 
-  inline void beam_kinematics(const double dx[3], const double q1[4], const double q2[4],
-                              const BeamReference &ref, BeamKinematics &k)
+  MEMBRANE_BEAM_INLINE void beam_kinematics(const double dx[3], const double q1[4],
+                                            const double q2[4], const BeamReference &ref,
+                                            BeamKinematics &k)
   {
     double R1[3][3], R2[3][3];
     quat_to_mat(q1, R1);
@@ -180,10 +189,10 @@ namespace detail {
     mat_vec(R2, ref.b2[0], k.a22);
     mat_vec(R2, ref.b2[1], k.a23);
     k.L = std::sqrt(dot3(dx, dx));
-    const double inv_L = 1.0 / k.L;
-    k.e[0] = dx[0] * inv_L;
-    k.e[1] = dx[1] * inv_L;
-    k.e[2] = dx[2] * inv_L;
+    k.inv_L = 1.0 / k.L;
+    k.e[0] = dx[0] * k.inv_L;
+    k.e[1] = dx[1] * k.inv_L;
+    k.e[2] = dx[2] * k.inv_L;
     k.s = k.L - ref.L0;
     k.th[0] = dot3(k.e, k.a13);
     k.th[1] = dot3(k.e, k.a23);
@@ -236,8 +245,8 @@ inline bool beam_reference(const double dx[3], const double q1[4], const double 
 }
 
 // Energy only (B4); same inputs as beam_compute. Requires |dx| > 0.
-inline double beam_energy(const double dx[3], const double q1[4], const double q2[4],
-                          const BeamReference &ref, const BeamStiffness &k)
+MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const double q1[4], const double q2[4],
+                                        const BeamReference &ref, const BeamStiffness &k)
 {
   detail::BeamKinematics kin;
   detail::beam_kinematics(dx, q1, q2, ref, kin);
@@ -250,8 +259,9 @@ inline double beam_energy(const double dx[3], const double q1[4], const double q
 
 // Energy, forces and torques: exact derivatives of (B4) via (B7), (B8).
 // Requires |dx| > 0 (the result is NaN otherwise; the caller checks).
-inline void beam_compute(const double dx[3], const double q1[4], const double q2[4],
-                         const BeamReference &ref, const BeamStiffness &k, BeamResult &r)
+MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const double q1[4], const double q2[4],
+                                       const BeamReference &ref, const BeamStiffness &k,
+                                       BeamResult &r)
 {
   using namespace detail;
   BeamKinematics kin;
@@ -286,9 +296,8 @@ inline void beam_compute(const double dx[3], const double q1[4], const double q2
 
   // dU/dx2 = N e + (g - (e.g) e)/L (B7); f2 = -dU/dx2, f1 = -f2.
   const double eg = dot3(e, g);
-  const double inv_L = 1.0 / kin.L;
   for (int i = 0; i < 3; ++i) {
-    const double dUdx2 = N * e[i] + (g[i] - eg * e[i]) * inv_L;
+    const double dUdx2 = N * e[i] + (g[i] - eg * e[i]) * kin.inv_L;
     r.f2[i] = -dUdx2;
     r.f1[i] = dUdx2;
   }

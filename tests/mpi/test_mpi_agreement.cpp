@@ -1,6 +1,8 @@
 // The same decks on the ranks of this mpirun and serially on rank 0 agree.
 #include "mpi_compare.h"
 
+#include "../styles/beam_decks.h"
+
 #include <string>
 
 using membrane_test::MpiCompareTest;
@@ -54,4 +56,44 @@ TEST_F(MpiCompareTest, DampingTallyAndTrajectoryAgree)
     EXPECT_NEAR(many.values.at(name), value, 1e-12 * std::abs(value)) << name << " on " << nprocs();
   for (const auto &[name, data] : one.atoms)
     EXPECT_LT(max_rel_diff(data, many.atoms.at(name)), 1e-12) << name << " on " << nprocs();
+}
+
+namespace {
+
+// A vibrating 12x12 beam sheet: bonds cross sub-domain boundaries, atoms migrate.
+std::string beam_sheet_deck(const std::string &newton, const std::string &processors)
+{
+  return "newton " + newton + "\n" + (processors.empty() ? "" : "processors " + processors + "\n") +
+      membrane_test::beam_box(-4, 16) + membrane_test::beam_sheet(12, 12, 1.0, 0.0) +
+      "bond_style membrane/beam\n"
+      "bond_coeff 1 5000 0.333333 1.0 0.5\n"
+      "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+      "velocity all create 0.5 4928459 loop geom\n"
+      "fix nve all nve/bpm/sphere\n"
+      "fix damp all membrane/damping 0.01 0.001\n"
+      "thermo_style custom step pe ebond\nthermo_modify norm no\n"
+      "timestep 5e-4\n"
+      "run 100\n";
+}
+
+}    // namespace
+
+TEST_F(MpiCompareTest, BeamSheetAgreesOnAllRankCountsAndNewtonSettings)
+{
+  const SnapshotRequest request{{{"x", 3}, {"f", 3}, {"torque", 3}, {"quat", 4}},
+                                {"ebond", "pe", "f_damp"}};
+  const auto reference = serial(beam_sheet_deck("on off", ""), request);
+  ASSERT_GT(reference.values.at("ebond"), 0.0);
+  for (const std::string newton : {"on off", "on on"}) {
+    // the second grid cuts the sheet along x and y whatever the rank count
+    for (const std::string grid : {"", "* * 1"}) {
+      const auto many = parallel(beam_sheet_deck(newton, grid), request);
+      for (const auto &[name, value] : reference.values)
+        EXPECT_NEAR(many.values.at(name), value, 1e-10 * std::abs(value))
+            << name << " newton " << newton << " grid '" << grid << "' on " << nprocs();
+      for (const auto &[name, data] : reference.atoms)
+        EXPECT_LT(max_rel_diff(data, many.atoms.at(name)), 1e-10)
+            << name << " newton " << newton << " grid '" << grid << "' on " << nprocs();
+    }
+  }
 }

@@ -1,6 +1,7 @@
 # Style tests: LAMMPS instances through the library API, plugin loaded by the fixture.
 set(MEMBRANE_STYLE_TESTS
   test_plugin.cpp
+  test_bond_membrane_beam.cpp
   test_fix_membrane_damping.cpp
 )
 add_executable(membrane_style_tests ${MEMBRANE_STYLE_TESTS})

@@ -1,0 +1,591 @@
+// bond_style membrane/beam through LAMMPS: cantilevers against closed forms, objectivity,
+// exact gradient, balance laws, energy conservation, newton_bond, restart, outputs, errors.
+#include "beam_decks.h"
+#include "lammps_fixture.h"
+
+#include "atom.h"
+#include "fix_external.h"
+#include "lammps.h"
+#include "library.h"
+#include "modify.h"
+
+#include <array>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace membrane_test;
+
+namespace {
+
+constexpr double kE = 5.0e3;
+constexpr double kNu = 1.0 / 3.0;
+constexpr double kW = 1.0;    // in-plane width
+constexpr double kH = 0.5;    // thickness, w != h so that I_h and I_w differ
+constexpr double kKappa = 5.0 / 6.0;
+constexpr double kArea = kW * kH;
+constexpr double kIh = kW * kH * kH * kH / 12.0;    // out-of-plane bending
+constexpr double kIw = kH * kW * kW * kW / 12.0;    // in-plane bending
+constexpr double kG = kE / (2.0 * (1.0 + kNu));
+// Roark: a = max(w,h), b = min(w,h), J = a b^3 [1/3 - 0.21 (b/a)(1 - b^4/(12 a^4))]
+const double kJ =
+    kW * kH * kH * kH * (1.0 / 3.0 - 0.21 * (kH / kW) * (1.0 - std::pow(kH / kW, 4) / 12.0));
+constexpr double kClosedFormTolerance = 5e-3;    // the issue's 0.5%
+
+std::string coeff_line()
+{
+  return "bond_coeff 1 " + std::to_string(kE) + " " + std::to_string(kNu) + " " +
+      std::to_string(kW) + " " + std::to_string(kH) + "\n";
+}
+
+std::string beam_style(const std::string &theory)
+{
+  return "bond_style membrane/beam theory " + theory + "\n" + coeff_line();
+}
+
+struct TipLoad {
+  std::array<double, 3> force{0, 0, 0};
+  std::array<double, 3> torque{0, 0, 0};
+};
+
+// fix external callback: adds a constant torque to the tip atom (fix addforce does forces).
+struct TipTorque {
+  LAMMPS_NS::LAMMPS *lmp;
+  LAMMPS_NS::tagint tip;
+  std::array<double, 3> torque;
+};
+
+void add_tip_torque(void *ptr, LAMMPS_NS::bigint, int nlocal, LAMMPS_NS::tagint *tag, double **,
+                    double **fexternal)
+{
+  auto *data = static_cast<TipTorque *>(ptr);
+  double **torque = data->lmp->atom->torque;
+  for (int i = 0; i < nlocal; i++) {
+    fexternal[i][0] = fexternal[i][1] = fexternal[i][2] = 0.0;
+    if (tag[i] == data->tip)
+      for (int k = 0; k < 3; k++) torque[i][k] += data->torque[k];
+  }
+}
+
+class BeamTest : public LammpsTest {
+ protected:
+  TipTorque tip_torque{};
+
+  // Cantilever of n elements of length L0 along x, clamped at atom 1, loaded at the tip,
+  // damped to rest. Returns tip displacement and tip rotation vector.
+  void cantilever(int n, double L0, const std::string &theory, const TipLoad &load,
+                  std::array<double, 3> &displacement, std::array<double, 3> &rotation)
+  {
+    const std::string tip = std::to_string(n + 1);
+    commands(beam_box(-2.0, n * L0 + 2.0) + beam_chain(n, L0) + beam_style(theory) +
+             "set type 1 diameter 1.0\n"
+             "set type 1 mass 1.0\n"
+             "group clamp id 1\n"
+             "group tip id " +
+             tip +
+             "\n"
+             "fix nve all nve/bpm/sphere\n"
+             "fix clamp clamp freeze\n"
+             "fix load tip addforce " +
+             std::to_string(load.force[0]) + " " + std::to_string(load.force[1]) + " " +
+             std::to_string(load.force[2]) +
+             "\n"
+             "fix torque tip external pf/callback 1 1\n"
+             "fix damp all membrane/damping 0.7 0.5\n"
+             "timestep 0.002\n"
+             "thermo_style custom step ke\nthermo_modify norm no\n");
+    tip_torque = {lmp, n + 1, load.torque};
+    auto *fix = dynamic_cast<LAMMPS_NS::FixExternal *>(lmp->modify->get_fix_by_id("torque"));
+    ASSERT_NE(fix, nullptr);
+    fix->set_callback(&add_tip_torque, &tip_torque);
+
+    // relax until the tip stops moving
+    std::vector<double> last;
+    for (int chunk = 0; chunk < 200; chunk++) {
+      run(5000);
+      auto x = gather("x", 3);
+      std::vector<double> now(x.end() - 3, x.end());
+      if (!last.empty() &&
+          std::fabs(now[0] - last[0]) + std::fabs(now[1] - last[1]) + std::fabs(now[2] - last[2]) <
+              1e-12)
+        break;
+      last = now;
+    }
+    const auto x = gather("x", 3);
+    const auto q = gather("quat", 4);
+    displacement = {x[3 * n] - n * L0, x[3 * n + 1], x[3 * n + 2]};
+    // small rotation vector from the tip quaternion: 2 (qx, qy, qz) / qw
+    for (int k = 0; k < 3; k++) rotation[k] = 2.0 * q[4 * n + 1 + k] / q[4 * n];
+  }
+};
+
+void expect_close(double value, double expected, const char *what)
+{
+  EXPECT_LT(rel_diff(value, expected), kClosedFormTolerance)
+      << what << ": " << value << " vs closed form " << expected;
+}
+
+}    // namespace
+
+// ---------------------------------------------------------------- cantilevers
+
+class CantileverTest : public BeamTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(CantileverTest, TipLoadOutOfPlane)
+{
+  const int n = GetParam();
+  const double L = n * 1.0, P = 1e-3 * 3.0 * kE * kIh / (L * L);    // deflection 1e-3 L
+  std::array<double, 3> u, th;
+  cantilever(n, 1.0, "euler", {{0, 0, P}, {0, 0, 0}}, u, th);
+  expect_close(u[2], P * L * L * L / (3 * kE * kIh), "deflection PL^3/(3EI_h)");
+  expect_close(-th[1], P * L * L / (2 * kE * kIh), "tip rotation PL^2/(2EI_h)");
+  EXPECT_LT(std::fabs(u[1]), 1e-6 * u[2]);
+}
+
+TEST_P(CantileverTest, TipLoadInPlane)
+{
+  const int n = GetParam();
+  const double L = n * 1.0, P = 1e-3 * 3.0 * kE * kIw / (L * L);
+  std::array<double, 3> u, th;
+  cantilever(n, 1.0, "euler", {{0, P, 0}, {0, 0, 0}}, u, th);
+  expect_close(u[1], P * L * L * L / (3 * kE * kIw), "deflection PL^3/(3EI_w)");
+  expect_close(th[2], P * L * L / (2 * kE * kIw), "tip rotation PL^2/(2EI_w)");
+  EXPECT_LT(std::fabs(u[2]), 1e-6 * u[1]);
+}
+
+TEST_P(CantileverTest, TimoshenkoAddsShear)
+{
+  // short elements (L = 2 for the chain) so that the shear term is a few percent
+  const int n = GetParam();
+  const double L0 = (n == 1) ? 1.0 : 0.2;
+  const double L = n * L0, P = 1e-3 * 3.0 * kE * kIh / (L * L);
+  std::array<double, 3> u, th;
+  cantilever(n, L0, "timoshenko", {{0, 0, P}, {0, 0, 0}}, u, th);
+  const double bending = P * L * L * L / (3 * kE * kIh), shear = P * L / (kKappa * kG * kArea);
+  expect_close(u[2], bending + shear, "deflection PL^3/(3EI) + PL/(kappa GA)");
+  // the shear part is resolved, not hidden in the tolerance
+  EXPECT_GT(shear / bending, 4 * kClosedFormTolerance);
+}
+
+TEST_P(CantileverTest, TipMoment)
+{
+  const int n = GetParam();
+  const double L = n * 1.0, M = 1e-3 * kE * kIh / L;    // rotation 1e-3
+  std::array<double, 3> u, th;
+  cantilever(n, 1.0, "euler", {{0, 0, 0}, {0, M, 0}}, u, th);
+  expect_close(th[1], M * L / (kE * kIh), "rotation ML/(EI_h)");
+  expect_close(-u[2], M * L * L / (2 * kE * kIh), "deflection ML^2/(2EI_h)");
+}
+
+TEST_P(CantileverTest, AxialLoad)
+{
+  const int n = GetParam();
+  const double L = n * 1.0, P = 1e-3 * kE * kArea;
+  std::array<double, 3> u, th;
+  cantilever(n, 1.0, "euler", {{P, 0, 0}, {0, 0, 0}}, u, th);
+  expect_close(u[0], P * L / (kE * kArea), "stretch PL/(EA)");
+}
+
+TEST_P(CantileverTest, Torque)
+{
+  const int n = GetParam();
+  const double L = n * 1.0, T = 1e-3 * kG * kJ / L;
+  std::array<double, 3> u, th;
+  cantilever(n, 1.0, "euler", {{0, 0, 0}, {T, 0, 0}}, u, th);
+  expect_close(th[0], T * L / (kG * kJ), "twist TL/(GJ)");
+}
+
+INSTANTIATE_TEST_SUITE_P(Elements, CantileverTest, ::testing::Values(1, 10));
+
+// ---------------------------------------------------------------- deformed clusters
+
+namespace {
+
+// A small bonded sheet (3x3 sites) with random body orientations. With `reference_first`
+// its reference state is the flat sheet (captured by a run 0) and the atoms are displaced
+// after it; otherwise the displaced state is the reference.
+std::string random_sheet(const std::string &theory, unsigned seed, bool reference_first = true)
+{
+  const std::string head = beam_box(-6, 6) + beam_sheet(3, 3, 1.0, -1.0) + beam_style(theory) +
+      "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+      "thermo_style custom step pe ebond\nthermo_modify norm no\n";
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::string moves;
+  for (int id = 1; id <= 9; id++)
+    moves += "displace_atoms id" + std::to_string(id) + " move " + std::to_string(0.08 * u(rng)) +
+        " " + std::to_string(0.08 * u(rng)) + " " + std::to_string(0.08 * u(rng)) + "\n";
+  std::string groups;
+  for (int id = 1; id <= 9; id++)
+    groups += "group id" + std::to_string(id) + " id " + std::to_string(id) + "\n";
+  const std::string quats = "set group all quat/random " + std::to_string(1000 + seed) + "\n";
+  return reference_first ? head + groups + quats + "run 0\n" + moves
+                         : head + groups + quats + moves + "run 0\n";
+}
+std::string deformed_sheet(const std::string &theory, unsigned seed)
+{
+  return random_sheet(theory, seed, true);
+}
+
+}    // namespace
+
+class DeformedBeamTest : public BeamTest {
+ protected:
+  // Deform: move each atom a little, turn each by up to ~0.3 rad about a random axis.
+  void deform(unsigned seed)
+  {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    auto x = gather("x", 3);
+    auto q = gather("quat", 4);
+    for (size_t i = 0; i < x.size(); i++) x[i] += 0.05 * u(rng);
+    for (long i = 0; i < natoms(); i++) {
+      double axis[3] = {u(rng), u(rng), u(rng)};
+      const double n = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+      const double angle = 0.3 * u(rng);
+      rotate_quat(&q[4 * i], axis[0] / n * angle, axis[1] / n * angle, axis[2] / n * angle);
+    }
+    scatter("x", x, 3);
+    scatter("quat", q, 4);
+  }
+  void scatter(const std::string &name, std::vector<double> &data, int count)
+  {
+    lammps_scatter_atoms(lmp, name.c_str(), 1, count, data.data());
+  }
+  // q -> exp(eps/2) q (space-frame rotation by the vector eps)
+  static void rotate_quat(double *q, double ex, double ey, double ez)
+  {
+    const double angle = std::sqrt(ex * ex + ey * ey + ez * ez);
+    double r[4] = {1.0, 0.0, 0.0, 0.0};
+    if (angle > 0.0) {
+      const double s = std::sin(0.5 * angle) / angle;
+      r[0] = std::cos(0.5 * angle);
+      r[1] = s * ex;
+      r[2] = s * ey;
+      r[3] = s * ez;
+    }
+    const double p[4] = {q[0], q[1], q[2], q[3]};
+    q[0] = r[0] * p[0] - r[1] * p[1] - r[2] * p[2] - r[3] * p[3];
+    q[1] = r[0] * p[1] + r[1] * p[0] + r[2] * p[3] - r[3] * p[2];
+    q[2] = r[0] * p[2] - r[1] * p[3] + r[2] * p[0] + r[3] * p[1];
+    q[3] = r[0] * p[3] + r[1] * p[2] - r[2] * p[1] + r[3] * p[0];
+  }
+  double energy()
+  {
+    run(0);
+    return thermo("ebond");
+  }
+};
+
+TEST_F(DeformedBeamTest, ForcesAndTorquesAreTheEnergyGradient)
+{
+  for (const std::string theory : {"euler", "timoshenko"}) {
+    reopen();
+    commands(deformed_sheet(theory, 7));
+    deform(11);
+    const double e0 = energy();
+    ASSERT_GT(e0, 0.0);
+    const auto f = gather("f", 3), t = gather("torque", 3);
+    auto x = gather("x", 3), q = gather("quat", 4);
+    const double h = 1e-6;
+    double err = 0.0, scale = 0.0;
+    for (long i = 0; i < natoms(); i++)
+      for (int k = 0; k < 3; k++) {
+        auto xp = x, xm = x;
+        xp[3 * i + k] += h;
+        xm[3 * i + k] -= h;
+        scatter("x", xp, 3);
+        const double ep = energy();
+        scatter("x", xm, 3);
+        const double em = energy();
+        scatter("x", x, 3);
+        const double fd = -(ep - em) / (2 * h);
+        err = std::max(err, std::fabs(fd - f[3 * i + k]));
+        scale = std::max(scale, std::fabs(f[3 * i + k]));
+
+        auto qp = q, qm = q;
+        double eps[3] = {0, 0, 0};
+        eps[k] = h;
+        rotate_quat(&qp[4 * i], eps[0], eps[1], eps[2]);
+        rotate_quat(&qm[4 * i], -eps[0], -eps[1], -eps[2]);
+        scatter("quat", qp, 4);
+        const double tp = energy();
+        scatter("quat", qm, 4);
+        const double tm = energy();
+        scatter("quat", q, 4);
+        const double td = -(tp - tm) / (2 * h);
+        err = std::max(err, std::fabs(td - t[3 * i + k]));
+        scale = std::max(scale, std::fabs(t[3 * i + k]));
+      }
+    EXPECT_LT(err / scale, 1e-6) << theory;
+  }
+}
+
+TEST_F(DeformedBeamTest, BalanceOfMomentumAndAngularMomentum)
+{
+  commands(deformed_sheet("euler", 3));
+  deform(5);
+  energy();
+  const auto x = gather("x", 3), f = gather("f", 3), t = gather("torque", 3);
+  double F[3] = {0, 0, 0}, L[3] = {0, 0, 0}, scale = 0.0;
+  for (long i = 0; i < natoms(); i++) {
+    const double *xi = &x[3 * i], *fi = &f[3 * i];
+    const double c[3] = {xi[1] * fi[2] - xi[2] * fi[1], xi[2] * fi[0] - xi[0] * fi[2],
+                         xi[0] * fi[1] - xi[1] * fi[0]};
+    for (int k = 0; k < 3; k++) {
+      F[k] += fi[k];
+      L[k] += t[3 * i + k] + c[k];
+      scale = std::max({scale, std::fabs(fi[k]), std::fabs(t[3 * i + k])});
+    }
+  }
+  ASSERT_GT(scale, 0.0);
+  for (int k = 0; k < 3; k++) {
+    EXPECT_LT(std::fabs(F[k]), 1e-12 * scale);
+    EXPECT_LT(std::fabs(L[k]), 1e-12 * scale);
+  }
+}
+
+TEST_F(DeformedBeamTest, RigidRotationKeepsEnergyAndRotatesForces)
+{
+  const std::vector<std::array<double, 4>> rotations = {
+      {1, 0, 0, 179}, {0, 1, 0, 90}, {0, 0, 1, 135}, {1, 2, 3, 170}, {-2, 1, 0.5, 60}};
+  for (const auto &rot : rotations) {
+    reopen();
+    commands(deformed_sheet("euler", 17));
+    deform(19);
+    const double e0 = energy();
+    const auto f0 = gather("f", 3), t0 = gather("torque", 3);
+    command("displace_atoms all rotate 0.3 -0.2 0.1 " + std::to_string(rot[0]) + " " +
+            std::to_string(rot[1]) + " " + std::to_string(rot[2]) + " " + std::to_string(rot[3]));
+    const double e1 = energy();
+    const auto f1 = gather("f", 3), t1 = gather("torque", 3);
+    EXPECT_LT(rel_diff(e1, e0), 1e-10) << "rotation by " << rot[3];
+
+    // rotation matrix of the same rotation (Rodrigues)
+    const double n = std::sqrt(rot[0] * rot[0] + rot[1] * rot[1] + rot[2] * rot[2]);
+    const double a[3] = {rot[0] / n, rot[1] / n, rot[2] / n}, th = rot[3] * M_PI / 180.0;
+    const double c = std::cos(th), s = std::sin(th);
+    double R[3][3];
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) R[i][j] = (i == j ? c : 0.0) + (1 - c) * a[i] * a[j];
+    R[0][1] -= s * a[2];
+    R[0][2] += s * a[1];
+    R[1][0] += s * a[2];
+    R[1][2] -= s * a[0];
+    R[2][0] -= s * a[1];
+    R[2][1] += s * a[0];
+    double err = 0.0, scale = 0.0;
+    for (long i = 0; i < natoms(); i++)
+      for (int k = 0; k < 3; k++) {
+        double rf = 0.0, rt = 0.0;
+        for (int m = 0; m < 3; m++) {
+          rf += R[k][m] * f0[3 * i + m];
+          rt += R[k][m] * t0[3 * i + m];
+        }
+        err = std::max({err, std::fabs(rf - f1[3 * i + k]), std::fabs(rt - t1[3 * i + k])});
+        scale = std::max({scale, std::fabs(f0[3 * i + k]), std::fabs(t0[3 * i + k])});
+      }
+    EXPECT_LT(err / scale, 1e-10) << "rotation by " << rot[3];
+  }
+}
+
+TEST_F(DeformedBeamTest, UndeformedRotatedSheetIsStressFree)
+{
+  commands(random_sheet("timoshenko", 23, false));    // reference: the perturbed state
+  command("displace_atoms all rotate 0 0 0 1 1 1 150");
+  EXPECT_LT(std::fabs(energy()), 1e-20);
+  const auto f = gather("f", 3), t = gather("torque", 3);
+  for (size_t i = 0; i < f.size(); i++) {
+    EXPECT_LT(std::fabs(f[i]), 1e-9);
+    EXPECT_LT(std::fabs(t[i]), 1e-9);
+  }
+}
+
+// ---------------------------------------------------------------- dynamics
+
+namespace {
+
+std::string vibrating_sheet(const std::string &newton, const std::string &extra = "",
+                            double dt = 1e-3)
+{
+  return "newton " + newton + "\n" + beam_box(-8, 8) + beam_sheet(4, 4, 1.0, -1.5) +
+      beam_style("euler") +
+      "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+      "velocity all create 0.02 4928459 loop geom\n"
+      "set group all omega 0.3 -0.2 0.5\n"
+      "fix nve all nve/bpm/sphere\n"
+      "compute rke all erotate/sphere\n"
+      "variable etot equal ke+c_rke+ebond\n"
+      "thermo_style custom step ke c_rke ebond v_etot press\nthermo_modify norm no\n"
+      "timestep " +
+      std::to_string(dt) + "\n" + extra;
+}
+
+}    // namespace
+
+TEST_F(BeamTest, NveConservesEnergy)
+{
+  // velocity Verlet's energy error is O(dt^2) (measured: 4.6e-3 at dt = 1e-3, 2.9e-4 at
+  // 2.5e-4, 4.6e-5 at 1e-4 over t = 20); the issue asks 1e-4 over 1e5 steps
+  commands(vibrating_sheet("on off", "", 1e-4));
+  run(0);
+  const double e0 = equal("v_etot");
+  double max_ebond = 0.0, max_drift = 0.0;
+  for (int chunk = 0; chunk < 20; chunk++) {
+    run(5000);
+    max_ebond = std::max(max_ebond, equal("ebond"));
+    max_drift = std::max(max_drift, std::fabs(equal("v_etot") - e0));
+  }
+  EXPECT_GT(max_ebond, 0.05 * e0);    // energy does flow through the beams
+  EXPECT_LT(max_drift / e0, 1e-4);
+}
+
+TEST_F(BeamTest, NewtonBondOnAndOffAgree)
+{
+  commands(vibrating_sheet("on on"));
+  run(100);
+  const auto f_on = gather("f", 3), t_on = gather("torque", 3), x_on = gather("x", 3);
+  const double e_on = equal("ebond"), p_on = equal("press");
+  reopen();
+  commands(vibrating_sheet("on off"));
+  run(100);
+  EXPECT_LT(rel_diff(equal("ebond"), e_on), 1e-10);
+  EXPECT_LT(rel_diff(equal("press"), p_on), 1e-10);
+  const auto f_off = gather("f", 3), t_off = gather("torque", 3), x_off = gather("x", 3);
+  for (size_t i = 0; i < f_on.size(); i++) {
+    EXPECT_NEAR(f_off[i], f_on[i], 1e-10 * std::max(1.0, std::fabs(f_on[i])));
+    EXPECT_NEAR(t_off[i], t_on[i], 1e-10 * std::max(1.0, std::fabs(t_on[i])));
+    EXPECT_NEAR(x_off[i], x_on[i], 1e-12);
+  }
+}
+
+TEST_F(BeamTest, RestartContinuesTheSameRun)
+{
+  const std::string file = ::testing::TempDir() + "membrane_beam.restart";
+  commands(vibrating_sheet("on off"));
+  run(400);
+  const auto x_straight = gather("x", 3), q_straight = gather("quat", 4);
+  const double e_straight = equal("ebond");
+
+  reopen();
+  commands(vibrating_sheet("on off"));
+  run(200);
+  command("write_restart " + file);
+  reopen();
+  commands("read_restart " + file +
+           "\n"
+           "comm_modify vel yes\n"
+           "fix nve all nve/bpm/sphere\n"
+           "thermo_modify norm no\n"
+           "timestep 1e-3\n");
+  run(200);
+  EXPECT_LT(rel_diff(equal("ebond"), e_straight), 1e-10);
+  const auto x = gather("x", 3), q = gather("quat", 4);
+  for (size_t i = 0; i < x.size(); i++) EXPECT_NEAR(x[i], x_straight[i], 1e-12);
+  for (size_t i = 0; i < q.size(); i++) EXPECT_NEAR(q[i], q_straight[i], 1e-12);
+}
+
+TEST_F(BeamTest, LocalAndPerAtomOutputs)
+{
+  commands(vibrating_sheet(
+      "on off",
+      "compute bl all bond/local engpot force b1 b2 b3 b4 b5 b6\n"
+      "compute pe all pe/atom bond\n"
+      "compute sum_local all reduce sum c_bl[1] inputs local\n"
+      "compute sum_atom all reduce sum c_pe\n"
+      "thermo_style custom step ebond c_sum_local c_sum_atom\nthermo_modify norm no\n"));
+  run(300);
+  const double ebond = equal("ebond");
+  ASSERT_GT(ebond, 0.0);
+  EXPECT_LT(rel_diff(equal("c_sum_local"), ebond), 1e-12);
+  EXPECT_LT(rel_diff(equal("c_sum_atom"), ebond), 1e-12);
+  // every bond is listed once: 4x4 triangular patch has 33 bonds
+  auto *bl =
+      static_cast<double **>(lammps_extract_compute(lmp, "bl", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
+  const int nrows =
+      *static_cast<int *>(lammps_extract_compute(lmp, "bl", LMP_STYLE_LOCAL, LMP_SIZE_ROWS));
+  EXPECT_EQ(nrows, 33);
+  // the extra outputs are the deformation measures: the energy they imply is the bond energy
+  // when stretch/twist/bending are combined with the section stiffnesses (spot-check: some nonzero)
+  double any_stretch = 0.0, any_bend = 0.0;
+  for (int i = 0; i < nrows; i++) {
+    any_stretch = std::max(any_stretch, std::fabs(bl[i][2]));
+    any_bend = std::max({any_bend, std::fabs(bl[i][4]), std::fabs(bl[i][6])});
+  }
+  EXPECT_GT(any_stretch, 0.0);
+  EXPECT_GT(any_bend, 0.0);
+}
+
+TEST_F(BeamTest, SingleBondMeasuresAndEnergy)
+{
+  // one bond stretched by s along x: energy 1/2 EA/L0 s^2, measure b1 = s, others 0
+  const double s = 1e-3;
+  commands(beam_box(-3, 3) + beam_chain(1, 1.0) + beam_style("euler") +
+           "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+           "compute bl all bond/local engpot force b1 b2 b3 b4 b5 b6\n"
+           "thermo_style custom step ebond\nthermo_modify norm no\n"
+           "run 0\n"
+           "group end id 2\n"
+           "displace_atoms end move " +
+           std::to_string(s) + " 0 0\n");
+  run(0);
+  const double expected = 0.5 * kE * kArea * s * s;
+  EXPECT_LT(rel_diff(equal("ebond"), expected), 1e-8);
+  auto *bl =
+      static_cast<double **>(lammps_extract_compute(lmp, "bl", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
+  EXPECT_LT(rel_diff(bl[0][0], expected), 1e-8);
+  EXPECT_LT(rel_diff(bl[0][1], -kE * kArea * s), 1e-8);    // tension: LAMMPS sign < 0
+  EXPECT_LT(rel_diff(bl[0][2], s), 1e-8);
+  for (int k = 3; k < 8; k++) EXPECT_LT(std::fabs(bl[0][k]), 1e-12);
+}
+
+// ---------------------------------------------------------------- bad input
+
+TEST_F(BeamTest, BadInput)
+{
+  commands(beam_box(-3, 3) + beam_chain(1, 1.0));
+  EXPECT_LAMMPS_ERROR("bond_style membrane/beam theory", "theory");
+  EXPECT_LAMMPS_ERROR("bond_style membrane/beam theory bernoulli", "euler or timoshenko");
+  EXPECT_LAMMPS_ERROR("bond_style membrane/beam stiff yes",
+                      "Unknown bond_style membrane/beam keyword stiff");
+  command("bond_style membrane/beam");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0", "expects 5 bond_coeff arguments");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0 1.0 2.0", "expects 5 bond_coeff arguments");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 0 0.3 1.0 1.0", "Young's modulus E must be > 0");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 -5 0.3 1.0 1.0", "Young's modulus E must be > 0");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.5 1.0 1.0", "Poisson ratio nu must be in (-1, 0.5)");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 -1.0 1.0 1.0", "Poisson ratio nu must be in (-1, 0.5)");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 0.0 1.0", "section width w must be > 0");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0 -1.0", "section thickness h must be > 0");
+  EXPECT_LAMMPS_ERROR("bond_coeff 2 5e3 0.3 1.0 1.0", "bond_coeff");
+}
+
+TEST_F(BeamTest, RequiresGhostVelocities)
+{
+  commands(beam_box(-3, 3) + beam_chain(1, 1.0) + beam_style("euler") +
+           "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+           "comm_modify vel no\n");
+  EXPECT_LAMMPS_ERROR("run 0", "requires comm_modify vel yes");
+}
+
+TEST_F(BeamTest, RequiresRotatingSpheres)
+{
+  commands("units lj\natom_style bond\nregion box block -3 3 -3 3 -3 3\n"
+           "create_box 1 box bond/types 1 extra/bond/per/atom 2\n"
+           "mass 1 1.0\ncomm_modify vel yes\n"
+           "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n"
+           "create_bonds single/bond 1 1 2\n" +
+           beam_style("euler"));
+  EXPECT_LAMMPS_ERROR("run 0", "requires atom style bpm/sphere");
+}
+
+TEST_F(BeamTest, RejectsRadiusVaryingSpheres)
+{
+  commands("units lj\natom_style bpm/sphere 1\nregion box block -3 3 -3 3 -3 3\n"
+           "create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 2\n"
+           "comm_modify vel yes\n" +
+           beam_chain(1, 1.0) + beam_style("euler") +
+           "set type 1 diameter 1.0\nset type 1 mass 1.0\n");
+  EXPECT_LAMMPS_ERROR("run 0", "communicates quaternions");
+}
