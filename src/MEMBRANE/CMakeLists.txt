@@ -3,6 +3,7 @@
 set(MEMBRANE_STYLE_SOURCES
   bond_membrane_beam.cpp
   fix_membrane_damping.cpp
+  pair_membrane_contact.cpp
 )
 set(MEMBRANE_KERNEL_HEADERS
   membrane_beam_kernel.h

@@ -4,6 +4,7 @@
 
 #include "bond_membrane_beam.h"
 #include "fix_membrane_damping.h"
+#include "pair_membrane_contact.h"
 
 using namespace LAMMPS_NS;
 
@@ -59,4 +60,6 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
                               "MEMBRANE corotational Euler-Bernoulli/Timoshenko beam");
   reg.with_args<FixMembraneDamping>("fix", "membrane/damping",
                                     "MEMBRANE viscous damping with dissipated-energy tally");
+  reg.plain<PairMembraneContact>("pair", "membrane/contact",
+                                 "MEMBRANE frictionless Hooke/Hertz sphere contact");
 }

@@ -3,9 +3,10 @@ set(MEMBRANE_STYLE_TESTS
   test_plugin.cpp
   test_bond_membrane_beam.cpp
   test_fix_membrane_damping.cpp
+  test_pair_membrane_contact.cpp
 )
 add_executable(membrane_style_tests ${MEMBRANE_STYLE_TESTS})
-target_link_libraries(membrane_style_tests PRIVATE membrane_test_fixture)
+target_link_libraries(membrane_style_tests PRIVATE membrane_test_fixture membrane_kernels)
 membrane_sanitize(membrane_style_tests)
 gtest_discover_tests(membrane_style_tests TEST_PREFIX "styles." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS "styles")

@@ -14,6 +14,7 @@ namespace {
 const std::set<std::string> kExpectedStyles = {
     "bond membrane/beam",
     "fix membrane/damping",
+    "pair membrane/contact",
 };
 
 std::set<std::string> registered_membrane_styles()

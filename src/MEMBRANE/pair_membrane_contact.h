@@ -1,0 +1,50 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MEMBRANE package: pair_style membrane/contact
+   Frictionless Hooke or Hertz contact between spheres of any radii.
+   Physics: membrane_contact_kernel.h;
+   documentation: doc/pair_membrane_contact.rst
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(membrane/contact,PairMembraneContact);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_MEMBRANE_CONTACT_H
+#define LMP_PAIR_MEMBRANE_CONTACT_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class PairMembraneContact : public Pair {
+ public:
+  PairMembraneContact(class LAMMPS *);
+  ~PairMembraneContact() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void *extract(const char *, int &) override;
+  double atom2cut(int) override;
+  double radii2cut(double, double) override;
+
+ protected:
+  int **law;         // per type pair: membrane::ContactLaw as int
+  double **stiff;    // per type pair: Y (hooke) or E* (hertz)
+  double *maxrad;    // per type: largest radius of current (and poured/deposited) atoms
+
+  void allocate();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
