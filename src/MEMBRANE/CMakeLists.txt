@@ -3,6 +3,7 @@
 set(MEMBRANE_STYLE_SOURCES
   bond_membrane_beam.cpp
   fix_membrane_damping.cpp
+  fix_membrane_box.cpp
   pair_membrane_contact.cpp
 )
 set(MEMBRANE_KERNEL_HEADERS

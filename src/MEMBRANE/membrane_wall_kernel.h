@@ -86,6 +86,57 @@ inline double packing_fraction(double sum_d3, double X)
   return kSphereVolumeFactor * sum_d3 / (X * X * X);
 }
 
+// Diagonal virial of the wall forces on one sphere, as the stock LAMMPS wall fixes
+// tally it (force times the distance from the wall plane to the centre):
+//   vir_k = F_lo,k d_lo,k + F_hi,k d_hi,k   (d as in cube_walls)
+inline void cube_wall_virial(const double c[3], double X, const double x[3], const WallResult &res,
+                             double vir[3])
+{
+  const double halfX = kCubeHalfSide * X;
+  for (int k = 0; k < 3; ++k) {
+    const double d_lo = x[k] - (c[k] - halfX);
+    const double d_hi = (c[k] + halfX) - x[k];
+    vir[k] = res.wall_force[2 * k] * d_lo + res.wall_force[2 * k + 1] * d_hi;
+  }
+}
+
+// Mean wall pressure p = F / (6 X^2): total wall force over the six faces.
+inline double mean_wall_pressure(double F, double X)
+{
+  return F / (kCubeNumWalls * X * X);
+}
+
+// Work of the walls on the spheres over one velocity-Verlet step in which the
+// side goes from X_prev to X_now and the total wall force from F_prev to F_now:
+// the trapezoidal rule for int F v_w dt with v_w dt = -1/2 dX (DESIGN.md "Cube"),
+//   dW = 1/2 (F_prev + F_now) * (-1/2) (X_now - X_prev).
+// Together with the trapezoidal work of velocity Verlet on the atoms this closes
+// the energy balance to O(dt^2); for forces linear in X at fixed x it is exact.
+inline double wall_work_increment(double F_prev, double F_now, double X_prev, double X_now)
+{
+  return 0.5 * (F_prev + F_now) * (-kCubeHalfSide * (X_now - X_prev));
+}
+
+// Side length of a linear ramp from X0 (at step `begin`) to X1 (at step `end`),
+// held at X0 before and X1 after; a degenerate ramp (end <= begin) gives X0.
+inline double ramp_side(double X0, double X1, double step, double begin, double end)
+{
+  if (!(end > begin)) return X0;
+  double frac = (step - begin) / (end - begin);
+  if (frac <= 0.0) return X0;
+  if (frac >= 1.0) return X1;    // exactly X1 at and after the end
+  return X0 + (X1 - X0) * frac;
+}
+
+// Stress control of the side: dX/dt = X (p - P) / (P tau), target P > 0, tau > 0.
+// The cube shrinks while the mean wall pressure p is below P and grows while it is
+// above; tau is the time in which X changes by a factor e at a pressure error of P
+// (at p = 0 the cube shrinks as X0 exp(-t/tau)).
+inline double pressure_control_rate(double p, double P, double tau, double X)
+{
+  return X * (p - P) / (P * tau);
+}
+
 }    // namespace membrane
 
 #endif

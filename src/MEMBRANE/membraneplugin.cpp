@@ -3,6 +3,7 @@
 #include "version.h"
 
 #include "bond_membrane_beam.h"
+#include "fix_membrane_box.h"
 #include "fix_membrane_damping.h"
 #include "pair_membrane_contact.h"
 
@@ -60,6 +61,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
                               "MEMBRANE corotational Euler-Bernoulli/Timoshenko beam");
   reg.with_args<FixMembraneDamping>("fix", "membrane/damping",
                                     "MEMBRANE viscous damping with dissipated-energy tally");
+  reg.with_args<FixMembraneBox>(
+      "fix", "membrane/box",
+      "MEMBRANE shrinking cube: wall forces, energy, work, packing fraction");
   reg.plain<PairMembraneContact>("pair", "membrane/contact",
                                  "MEMBRANE frictionless Hooke/Hertz sphere contact");
 }

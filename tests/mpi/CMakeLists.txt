@@ -3,6 +3,7 @@
 set(MEMBRANE_MPI_TESTS
   mpi_compare.cpp
   test_mpi_agreement.cpp
+  test_mpi_box.cpp
   test_mpi_contact.cpp
 )
 add_executable(membrane_mpi_tests ${MEMBRANE_MPI_TESTS})

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 
 using membrane::ContactLaw;
 using membrane::WallResult;
@@ -261,4 +262,81 @@ TEST(WallKernel, PackingFraction)
     vol += 4.0 / 3.0 * kPi * std::pow(0.5 * d, 3);
   }
   EXPECT_NEAR(membrane::packing_fraction(sum_d3, 3.0), vol / 27.0, kRelTol * vol / 27.0);
+}
+
+TEST(WallKernel, MeanWallPressure)
+{
+  // one sphere at the centre, hooke: F = 6 Yw delta on a cube of side X
+  const double c[3] = {0.0, 0.0, 0.0};
+  const double r = 0.5, delta = 0.01, X = 2.0 * (r - delta);
+  const WallResult res = walls(ContactLaw::hooke, c, X, c, r);
+  const double F = membrane::total_wall_force(res);
+  EXPECT_NEAR(membrane::mean_wall_pressure(F, X), 6.0 * kYw * delta / (6.0 * X * X),
+              kRelTol * kYw * delta / (X * X));
+  EXPECT_DOUBLE_EQ(membrane::mean_wall_pressure(12.0, 0.5), 12.0 / 1.5);
+}
+
+TEST(WallKernel, WorkIncrementIsTrapezoidalAndExactForLinearForce)
+{
+  // constant force: equals wall_power * dt
+  const double c[3] = {0.0, 0.0, 0.0};
+  const double r = 0.5;
+  const WallResult res = walls(ContactLaw::hooke, c, 0.98, c, r);
+  const double F = membrane::total_wall_force(res), dt = 1e-3, dXdt = -0.2;
+  EXPECT_NEAR(membrane::wall_work_increment(F, F, 0.98, 0.98 + dXdt * dt),
+              membrane::wall_power(res, dXdt) * dt, kRelTol * F * dt);
+  // hooke sphere held at the centre: F linear in X, so the sum of increments
+  // equals the change of E_ext exactly (any step size, shrink and release)
+  const double path[] = {1.0, 0.99, 0.97, 0.96, 0.965, 0.98, 0.975};
+  double W = 0.0;
+  for (std::size_t i = 1; i < sizeof(path) / sizeof(path[0]); ++i) {
+    const double Fp = membrane::total_wall_force(walls(ContactLaw::hooke, c, path[i - 1], c, r));
+    const double Fn = membrane::total_wall_force(walls(ContactLaw::hooke, c, path[i], c, r));
+    W += membrane::wall_work_increment(Fp, Fn, path[i - 1], path[i]);
+  }
+  const double dE = walls(ContactLaw::hooke, c, 0.975, c, r).energy -
+      walls(ContactLaw::hooke, c, 1.0, c, r).energy;
+  EXPECT_GT(dE, 0.0);
+  EXPECT_NEAR(W, dE, kRelTol * dE);
+  // sign: expanding against a pressed sphere takes work out
+  EXPECT_LT(membrane::wall_work_increment(F, F, 0.98, 0.985), 0.0);
+  EXPECT_EQ(membrane::wall_work_increment(F, F, 0.98, 0.98), 0.0);
+}
+
+TEST(WallKernel, RampSide)
+{
+  EXPECT_EQ(membrane::ramp_side(2.0, 1.0, 0.0, 0.0, 100.0), 2.0);
+  EXPECT_EQ(membrane::ramp_side(2.0, 1.0, 100.0, 0.0, 100.0), 1.0);
+  EXPECT_DOUBLE_EQ(membrane::ramp_side(2.0, 1.0, 25.0, 0.0, 100.0), 1.75);
+  EXPECT_DOUBLE_EQ(membrane::ramp_side(2.0, 1.0, 1075.0, 1000.0, 1100.0), 1.25);
+  EXPECT_EQ(membrane::ramp_side(2.0, 1.0, -5.0, 0.0, 100.0), 2.0);     // before: X0
+  EXPECT_EQ(membrane::ramp_side(2.0, 1.0, 500.0, 0.0, 100.0), 1.0);    // after: X1
+  EXPECT_EQ(membrane::ramp_side(2.0, 1.0, 5.0, 10.0, 10.0), 2.0);      // degenerate
+}
+
+TEST(WallKernel, PressureControlRate)
+{
+  const double P = 4.0, tau = 0.5, X = 3.0;
+  EXPECT_EQ(membrane::pressure_control_rate(P, P, tau, X), 0.0);
+  EXPECT_DOUBLE_EQ(membrane::pressure_control_rate(0.0, P, tau, X), -X / tau);       // shrink
+  EXPECT_DOUBLE_EQ(membrane::pressure_control_rate(2.0 * P, P, tau, X), X / tau);    // grow
+  EXPECT_GT(membrane::pressure_control_rate(1.1 * P, P, tau, X), 0.0);
+  EXPECT_LT(membrane::pressure_control_rate(0.9 * P, P, tau, X), 0.0);
+}
+
+TEST(WallKernel, WallVirialIsForceTimesDistance)
+{
+  // sphere pressed against xlo and zhi only: vir_k = F_w d_w, d = r - delta
+  const double c[3] = {0.0, 0.0, 0.0};
+  const double X = 2.0, r = 0.5, dx = 0.02, dz = 0.03;
+  const double x[3] = {-1.0 + r - dx, 0.1, 1.0 - r + dz};
+  const WallResult res = walls(ContactLaw::hooke, c, X, x, r);
+  double vir[3];
+  membrane::cube_wall_virial(c, X, x, res, vir);
+  EXPECT_NEAR(vir[0], kYw * dx * (r - dx), kRelTol * kYw);
+  EXPECT_EQ(vir[1], 0.0);
+  EXPECT_NEAR(vir[2], kYw * dz * (r - dz), kRelTol * kYw);
+  // equals sum_k (x_k - x_wall) f_k over the walls
+  EXPECT_NEAR(vir[0], (x[0] - (-1.0)) * res.f[0], kRelTol * kYw);
+  EXPECT_NEAR(vir[2], (x[2] - 1.0) * res.f[2], kRelTol * kYw);
 }

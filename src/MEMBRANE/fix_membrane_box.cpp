@@ -1,0 +1,469 @@
+/* ----------------------------------------------------------------------
+   MEMBRANE package: fix membrane/box
+
+   LAMMPS glue for membrane_wall_kernel.h: per step it sets the side X of the
+   cube (ramp, variable, rate or pressure control), applies the six wall
+   forces of cube_walls() to the atoms of the group at post_force, tallies the
+   energy and virial, reduces the wall forces over the ranks and integrates the
+   work of the moving walls with wall_work_increment() (trapezoidal in the
+   wall force, consistent with velocity Verlet).
+------------------------------------------------------------------------- */
+
+#include "fix_membrane_box.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "input.h"
+#include "modify.h"
+#include "update.h"
+#include "variable.h"
+
+#include "membrane_wall_kernel.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+// global vector, in the documented order (1-based in LAMMPS: f_ID[1] = X ...)
+constexpr int kVecSide = 0;
+constexpr int kVecForce = 1;
+constexpr int kVecWall0 = 2;    // 2..7: xlo xhi ylo yhi zlo zhi
+constexpr int kVecEnergy = 8;
+constexpr int kVecWork = 9;
+constexpr int kVecPhi = 10;
+constexpr int kVecContacts = 11;
+constexpr int kVecPressure = 12;
+constexpr int kVecSize = 13;
+
+// per-step sums over the atoms of the group, reduced over the ranks
+constexpr int kSumWall0 = 0;    // 0..5 wall forces
+constexpr int kSumEnergy = 6;
+constexpr int kSumContacts = 7;
+constexpr int kSumD3 = 8;    // sum of d^3 (packing fraction)
+constexpr int kSumEscaped = 9;
+constexpr int kNumSums = 10;
+
+// the walls warn when one wall moves more than this fraction of the smallest
+// radius of the group in one timestep
+constexpr double kMaxWallStepFraction = 0.01;
+
+// restart record: doubles in this order
+enum RestartField {
+  kRsMode,
+  kRsX0,
+  kRsX1,
+  kRsLatched,
+  kRsBegin,
+  kRsEnd,
+  kRsSide,
+  kRsHaveSide,
+  kRsWork,
+  kRsCx,
+  kRsCy,
+  kRsCz,
+  kRsSize
+};
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixMembraneBox::FixMembraneBox(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), mode(Mode::ramp), law(membrane::ContactLaw::hooke), Yw(0.0), X0(0.0),
+    X1(0.0), dXdt(0.0), P_target(0.0), tau(0.0), vname(nullptr), ivar(-1), center{0.0, 0.0, 0.0},
+    center_given(false), ramp_latched(false), ramp_begin(0), ramp_end(0), have_side(false), X(0.0),
+    Fsum(0.0), W_ext(0.0), sums{}, rmin(0.0), speed_warned(false)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, "fix membrane/box", error);
+  Yw = utils::numeric(FLERR, arg[3], false, lmp);
+  if (Yw <= 0.0) error->all(FLERR, "Fix membrane/box wall stiffness Yw must be > 0, got {}", Yw);
+
+  int nmodes = 0;
+  int iarg = 4;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "size") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box size", error);
+      ++nmodes;
+      if (utils::strmatch(arg[iarg + 1], "^v_")) {
+        mode = Mode::variable;
+        vname = utils::strdup(arg[iarg + 1] + 2);
+        iarg += 2;
+      } else {
+        if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box size", error);
+        mode = Mode::ramp;
+        X0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        X1 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        if (X0 <= 0.0 || X1 <= 0.0)
+          error->all(FLERR, "Fix membrane/box size X0 X1 must be > 0, got {} {}", X0, X1);
+        iarg += 3;
+      }
+    } else if (strcmp(arg[iarg], "rate") == 0) {
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box rate", error);
+      ++nmodes;
+      mode = Mode::rate;
+      X0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      dXdt = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (X0 <= 0.0) error->all(FLERR, "Fix membrane/box rate X0 must be > 0, got {}", X0);
+      iarg += 3;
+    } else if (strcmp(arg[iarg], "pressure") == 0) {
+      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box pressure", error);
+      ++nmodes;
+      mode = Mode::pressure;
+      P_target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      X0 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      tau = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      if (P_target <= 0.0)
+        error->all(FLERR, "Fix membrane/box pressure P must be > 0, got {}", P_target);
+      if (X0 <= 0.0) error->all(FLERR, "Fix membrane/box pressure X0 must be > 0, got {}", X0);
+      if (tau <= 0.0) error->all(FLERR, "Fix membrane/box pressure tau must be > 0, got {}", tau);
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "center") == 0) {
+      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box center", error);
+      for (int k = 0; k < 3; k++) center[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+      center_given = true;
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "wall") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box wall", error);
+      if (strcmp(arg[iarg + 1], "hooke") == 0)
+        law = membrane::ContactLaw::hooke;
+      else if (strcmp(arg[iarg + 1], "hertz") == 0)
+        law = membrane::ContactLaw::hertz;
+      else
+        error->all(FLERR, "Fix membrane/box wall law must be hooke or hertz, got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Unknown fix membrane/box keyword: {}", arg[iarg]);
+  }
+  if (nmodes != 1)
+    error->all(FLERR,
+               "Fix membrane/box needs exactly one of the keywords size, rate, pressure; got {}",
+               nmodes);
+
+  if (domain->dimension != 3) error->all(FLERR, "Fix membrane/box requires a 3d simulation");
+  if (domain->triclinic) error->all(FLERR, "Fix membrane/box requires an orthogonal box");
+  if (!atom->radius_flag)
+    error->all(FLERR, "Fix membrane/box requires atoms with a radius (e.g. atom_style bpm/sphere)");
+  if (!center_given)
+    for (int k = 0; k < 3; k++) center[k] = 0.5 * (domain->boxlo[k] + domain->boxhi[k]);
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = kVecSize;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = -1;
+  extlist = new int[kVecSize];
+  for (int n = 0; n < kVecSize; n++) extlist[n] = 1;
+  extlist[kVecSide] = extlist[kVecPhi] = extlist[kVecPressure] = 0;
+  energy_global_flag = 1;
+  virial_global_flag = virial_peratom_flag = 1;
+  restart_global = 1;
+  time_depend = 1;
+  dynamic_group_allow = 1;
+}
+
+FixMembraneBox::~FixMembraneBox()
+{
+  delete[] vname;
+}
+
+int FixMembraneBox::setmask()
+{
+  return POST_FORCE | MIN_POST_FORCE;
+}
+
+std::string FixMembraneBox::mode_name() const
+{
+  switch (mode) {
+    case Mode::ramp:
+      return "size X0 X1";
+    case Mode::variable:
+      return "size v_name";
+    case Mode::rate:
+      return "rate";
+    case Mode::pressure:
+      return "pressure";
+  }
+  return "";
+}
+
+void FixMembraneBox::init()
+{
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix membrane/box does not support run_style respa");
+  if (mode == Mode::variable) {
+    ivar = input->variable->find(vname);
+    if (ivar < 0) error->all(FLERR, "Variable {} for fix membrane/box size does not exist", vname);
+    if (!input->variable->equalstyle(ivar))
+      error->all(FLERR, "Variable {} for fix membrane/box size is not equal-style", vname);
+  }
+
+  // smallest radius of the group, for the wall-speed guard
+  double rmin_local = std::numeric_limits<double>::max();
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) rmin_local = std::fmin(rmin_local, atom->radius[i]);
+  MPI_Allreduce(&rmin_local, &rmin, 1, MPI_DOUBLE, MPI_MIN, world);
+}
+
+/* ----------------------------------------------------------------------
+   setup of a run: the ramp is fixed by the first run with N > 0 (its start
+   and stop steps, as fix deform uses them); forces at the current X, no work
+------------------------------------------------------------------------- */
+
+void FixMembraneBox::setup(int vflag)
+{
+  if (mode == Mode::ramp && !ramp_latched && update->endstep > update->beginstep) {
+    ramp_latched = true;
+    ramp_begin = update->beginstep;
+    ramp_end = update->endstep;
+  }
+  speed_warned = false;
+  v_init(vflag);
+  apply(Stage::setup);
+}
+
+void FixMembraneBox::min_setup(int vflag)
+{
+  v_init(vflag);
+  apply(Stage::minimize);
+}
+
+void FixMembraneBox::post_force(int vflag)
+{
+  v_init(vflag);
+  apply(Stage::step);
+}
+
+// minimization: the walls stand still at the current X
+void FixMembraneBox::min_post_force(int vflag)
+{
+  v_init(vflag);
+  apply(Stage::minimize);
+}
+
+/* ----------------------------------------------------------------------
+   side length at the current step, without advancing rate/pressure control
+------------------------------------------------------------------------- */
+
+double FixMembraneBox::current_side()
+{
+  switch (mode) {
+    case Mode::ramp:
+      if (!ramp_latched) return X0;
+      return membrane::ramp_side(X0, X1, static_cast<double>(update->ntimestep),
+                                 static_cast<double>(ramp_begin), static_cast<double>(ramp_end));
+    case Mode::variable: {
+      modify->clearstep_compute();
+      const double value = input->variable->compute_equal(ivar);
+      modify->addstep_compute(update->ntimestep + 1);
+      return value;
+    }
+    case Mode::rate:
+    case Mode::pressure:
+      return have_side ? X : X0;
+  }
+  return X;
+}
+
+/* ----------------------------------------------------------------------
+   side length of a new timestep (X, Fsum hold the previous step)
+------------------------------------------------------------------------- */
+
+double FixMembraneBox::next_side()
+{
+  const double dt = update->dt;
+  switch (mode) {
+    case Mode::ramp:
+    case Mode::variable:
+      return current_side();
+    case Mode::rate:
+      return X + dXdt * dt;
+    case Mode::pressure: {
+      const double p = membrane::mean_wall_pressure(Fsum, X);
+      return X + dt * membrane::pressure_control_rate(p, P_target, tau, X);
+    }
+  }
+  return X;
+}
+
+/* ----------------------------------------------------------------------
+   X > 0 and the cube inside the simulation box
+------------------------------------------------------------------------- */
+
+void FixMembraneBox::check_cube()
+{
+  if (!(X > 0.0))
+    error->all(FLERR, "Fix membrane/box side length X = {} at step {} must be > 0", X,
+               update->ntimestep);
+  const char axes[3] = {'x', 'y', 'z'};
+  for (int k = 0; k < 3; k++) {
+    const double lo = center[k] - membrane::kCubeHalfSide * X;
+    const double hi = center[k] + membrane::kCubeHalfSide * X;
+    if (lo < domain->boxlo[k] || hi > domain->boxhi[k])
+      error->all(FLERR,
+                 "Fix membrane/box cube [{}, {}] along {} at step {} extends outside the "
+                 "simulation box [{}, {}]: the cube must lie inside the box",
+                 lo, hi, axes[k], update->ntimestep, domain->boxlo[k], domain->boxhi[k]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMembraneBox::apply(Stage stage)
+{
+  const double X_prev = X;
+  const double F_prev = Fsum;
+  if (stage == Stage::step)
+    X = next_side();
+  else if (stage == Stage::setup || !have_side)
+    X = current_side();
+  check_cube();
+
+  if (stage == Stage::step && have_side && !speed_warned) {
+    const double wall_step = membrane::kCubeHalfSide * std::fabs(X - X_prev);
+    if (wall_step > kMaxWallStepFraction * rmin) {
+      speed_warned = true;
+      if (comm->me == 0)
+        error->warning(FLERR,
+                       "Fix membrane/box walls moved {} in one timestep at step {}, more than "
+                       "{} of the smallest radius {}: the wall motion is too fast for the "
+                       "timestep",
+                       wall_step, update->ntimestep, kMaxWallStepFraction, rmin);
+    }
+  }
+
+  double **x = atom->x;
+  double **f = atom->f;
+  double *radius = atom->radius;
+  int *mask = atom->mask;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+
+  double local[kNumSums] = {};
+  tagint escaped_tag = std::numeric_limits<tagint>::max();
+  membrane::WallResult res;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    membrane::cube_walls(law, Yw, center, X, x[i], radius[i], res);
+    const double d = 2.0 * radius[i];
+    local[kSumD3] += d * d * d;
+    if (res.escaped) {
+      local[kSumEscaped] += 1.0;
+      if (tag[i] < escaped_tag) escaped_tag = tag[i];
+    }
+    if (res.ncontact == 0) continue;
+    for (int k = 0; k < 3; k++) f[i][k] += res.f[k];
+    for (int w = 0; w < membrane::kCubeNumWalls; w++) local[kSumWall0 + w] += res.wall_force[w];
+    local[kSumEnergy] += res.energy;
+    local[kSumContacts] += res.ncontact;
+    if (evflag) {
+      double vir[3];
+      membrane::cube_wall_virial(center, X, x[i], res, vir);
+      for (int k = 0; k < 3; k++) v_tally(k, i, vir[k]);
+    }
+  }
+  MPI_Allreduce(local, sums, kNumSums, MPI_DOUBLE, MPI_SUM, world);
+
+  if (sums[kSumEscaped] > 0.0) {
+    tagint first = 0;
+    MPI_Allreduce(&escaped_tag, &first, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+    error->all(FLERR,
+               "Fix membrane/box: atom {} is on or outside a wall of the cube (side {}) at step "
+               "{}: it went through the wall ({} atoms outside); reduce the timestep or the wall "
+               "speed, or raise Yw",
+               first, X, update->ntimestep, static_cast<bigint>(sums[kSumEscaped]));
+  }
+
+  Fsum = 0.0;
+  for (int w = 0; w < membrane::kCubeNumWalls; w++) Fsum += sums[kSumWall0 + w];
+  if (stage == Stage::step && have_side)
+    W_ext += membrane::wall_work_increment(F_prev, Fsum, X_prev, X);
+  have_side = true;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixMembraneBox::compute_scalar()
+{
+  return sums[kSumEnergy];
+}
+
+double FixMembraneBox::compute_vector(int n)
+{
+  if (n == kVecSide) return X;
+  if (n == kVecForce) return Fsum;
+  if (n >= kVecWall0 && n < kVecWall0 + membrane::kCubeNumWalls)
+    return sums[kSumWall0 + n - kVecWall0];
+  if (n == kVecEnergy) return sums[kSumEnergy];
+  if (n == kVecWork) return W_ext;
+  if (n == kVecPhi) return have_side ? membrane::packing_fraction(sums[kSumD3], X) : 0.0;
+  if (n == kVecContacts) return sums[kSumContacts];
+  if (n == kVecPressure) return have_side ? membrane::mean_wall_pressure(Fsum, X) : 0.0;
+  return 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   restart: mode, ramp (X0, X1, start and stop step), X, W_ext, centre
+------------------------------------------------------------------------- */
+
+void FixMembraneBox::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  double list[kRsSize];
+  list[kRsMode] = static_cast<double>(static_cast<int>(mode));
+  list[kRsX0] = X0;
+  list[kRsX1] = X1;
+  list[kRsLatched] = ramp_latched ? 1.0 : 0.0;
+  list[kRsBegin] = static_cast<double>(ramp_begin);
+  list[kRsEnd] = static_cast<double>(ramp_end);
+  list[kRsSide] = X;
+  list[kRsHaveSide] = have_side ? 1.0 : 0.0;
+  list[kRsWork] = W_ext;
+  for (int k = 0; k < 3; k++) list[kRsCx + k] = center[k];
+  const int size = kRsSize * sizeof(double);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), kRsSize, fp);
+}
+
+void FixMembraneBox::restart(char *buf)
+{
+  double list[kRsSize];
+  std::memcpy(list, buf, sizeof(list));
+  W_ext = list[kRsWork];
+  if (!center_given)
+    for (int k = 0; k < 3; k++) center[k] = list[kRsCx + k];
+  const Mode stored = static_cast<Mode>(static_cast<int>(list[kRsMode]));
+  // the side continues whatever the mode; the ramp only in ramp mode
+  if (list[kRsHaveSide] > 0.0) {
+    X = list[kRsSide];
+    have_side = true;
+  }
+  if (stored != mode) {
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix membrane/box {}: the restart file was written in another mode; only X "
+                     "and W_ext continue",
+                     id);
+    return;
+  }
+  if (mode == Mode::ramp && list[kRsLatched] > 0.0) {
+    if ((list[kRsX0] != X0 || list[kRsX1] != X1) && comm->me == 0)
+      error->warning(FLERR,
+                     "Fix membrane/box {}: continuing the ramp of the restart file from X0 = {} to "
+                     "X1 = {} (not {} to {})",
+                     id, list[kRsX0], list[kRsX1], X0, X1);
+    X0 = list[kRsX0];
+    X1 = list[kRsX1];
+    ramp_latched = true;
+    ramp_begin = static_cast<bigint>(list[kRsBegin]);
+    ramp_end = static_cast<bigint>(list[kRsEnd]);
+  }
+}

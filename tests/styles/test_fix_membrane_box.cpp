@@ -1,0 +1,380 @@
+// fix membrane/box: wall forces of a squeezed sphere, virial, work-energy balance
+// (with and without damping), packing fraction, pressure control, restart mid-ramp,
+// and the guards (cube outside the box, X <= 0, escaped atom, wall speed).
+#include "lammps_fixture.h"
+
+#include "lammps.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+using membrane_test::LammpsTest;
+using membrane_test::rel_diff;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kYw = 1.0e4;
+constexpr double kEnergyTolerance = 1e-3;    // the issue's work-energy tolerance
+// The trapezoidal W_ext of the decks below closes the balance to <= 4.1e-6 of the squeeze
+// work (dt = 1e-4, O(dt^2)); a rectangle rule in F (dW = F^{n+1} v_w dt) leaves 2e-4..6e-4,
+// inside kEnergyTolerance, so this tighter bound is what tests the integration rule.
+constexpr double kVerletConsistentTolerance = 2e-5;
+
+// 1-based indices of the global vector (doc/fix_membrane_box.rst)
+constexpr int kX = 1, kF = 2, kWall0 = 3, kEext = 9, kWext = 10, kPhi = 11, kNcontact = 12,
+              kPressure = 13;
+
+std::string num(double v)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+std::string fbox(int n)
+{
+  return "f_box[" + std::to_string(n) + "]";
+}
+
+// An empty box [-2, 2]^3 of bpm/sphere atoms, velocity Verlet with rotation.
+std::string box_deck(double dt = 1e-4)
+{
+  return "units lj\n"
+         "atom_style bpm/sphere\n"
+         "boundary f f f\n"
+         "comm_modify vel yes\n"
+         "region box block -2 2 -2 2 -2 2\n"
+         "create_box 1 box\n"
+         "timestep " +
+      num(dt) +
+      "\n"
+      "fix nve all nve/bpm/sphere\n"
+      "compute ke all ke\n"
+      "compute rke all erotate/sphere\n";
+}
+
+std::string sphere(int id, double x, double y, double z, double d, double mass = 1.0)
+{
+  const std::string a = "set atom " + std::to_string(id);
+  return "create_atoms 1 single " + num(x) + " " + num(y) + " " + num(z) + "\n" + a + " diameter " +
+      num(d) + "\n" + a + " mass " + num(mass) + "\n";
+}
+
+double hertz_force(double r, double delta)
+{
+  return 4.0 / 3.0 * kYw * std::sqrt(r) * std::pow(delta, 1.5);
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+TEST_F(LammpsTest, BoxCentredSphereLoadsSixWallsEqually)
+{
+  const double d = 1.0, r = 0.5, delta = 0.01, X1 = d - 2.0 * delta;
+  for (const std::string law : {"hooke", "hertz"}) {
+    reopen();
+    commands(box_deck() + sphere(1, 0, 0, 0, d));
+    command("fix box all membrane/box " + num(kYw) + " size 1.1 " + num(X1) + " wall " + law);
+    command("fix_modify box energy yes");
+    run(2000);
+    const double fw = law == "hooke" ? kYw * delta : hertz_force(r, delta);
+    const double ew = law == "hooke" ? 0.5 * kYw * delta * delta
+                                     : 8.0 / 15.0 * kYw * std::sqrt(r) * std::pow(delta, 2.5);
+    EXPECT_DOUBLE_EQ(equal(fbox(kX)), X1) << law;
+    for (int w = 0; w < 6; w++) EXPECT_LT(rel_diff(equal(fbox(kWall0 + w)), fw), 1e-10) << law;
+    EXPECT_LT(rel_diff(equal(fbox(kF)), 6.0 * fw), 1e-10) << law;
+    EXPECT_LT(rel_diff(equal(fbox(kEext)), 6.0 * ew), 1e-10) << law;
+    EXPECT_LT(rel_diff(equal("f_box"), 6.0 * ew), 1e-10) << law;
+    EXPECT_LT(rel_diff(equal("pe"), 6.0 * ew / natoms()), 1e-10) << "fix_modify energy " << law;
+    EXPECT_EQ(equal(fbox(kNcontact)), 6.0);
+    EXPECT_LT(rel_diff(equal(fbox(kPressure)), 6.0 * fw / (6.0 * X1 * X1)), 1e-10);
+    // the forces cancel: the sphere has not moved
+    const auto x = gather("x", 3);
+    for (int k = 0; k < 3; k++) EXPECT_EQ(x[k], 0.0);
+  }
+}
+
+TEST_F(LammpsTest, BoxOffCentreSpheresLoadOnlyTheWallsTheyTouch)
+{
+  // X = 1.56: walls at +-0.78.  Sphere 1 (r 0.5) at x = 0.3 presses xhi by 0.02;
+  // sphere 2 (r 0.3) at (-0.2, -0.5, 0.5) presses ylo and zhi by 0.02 each.
+  const double X = 1.56, dl = 0.02, fw = kYw * dl;
+  commands(box_deck() + sphere(1, 0.3, 0, 0, 1.0) + sphere(2, -0.2, -0.5, 0.5, 0.6));
+  command("fix box all membrane/box " + num(kYw) + " rate " + num(X) + " 0.0");
+  commands("thermo_style custom step pe press pxx pyy pzz\n"
+           "thermo_modify norm no\n");
+  run(0);
+  const double expected[6] = {0.0, fw, fw, 0.0, 0.0, fw};
+  for (int w = 0; w < 6; w++) EXPECT_NEAR(equal(fbox(kWall0 + w)), expected[w], 1e-9 * fw) << w;
+  EXPECT_NEAR(equal(fbox(kF)), 3.0 * fw, 1e-9 * fw);
+  EXPECT_EQ(equal(fbox(kNcontact)), 3.0);
+  const auto f = gather("f", 3);
+  const double f_expected[6] = {-fw, 0.0, 0.0, 0.0, fw, -fw};
+  for (int n = 0; n < 6; n++) EXPECT_NEAR(f[n], f_expected[n], 1e-9 * fw) << n;
+  // no fix_modify: E_ext and the virial are not in pe / press
+  EXPECT_EQ(equal("pe"), 0.0);
+  EXPECT_EQ(equal("pxx"), 0.0);
+  EXPECT_GT(equal("f_box"), 0.0);
+
+  // fix_modify virial yes: stock wall convention, P_kk = sum F_w d_w / V (atoms at rest)
+  command("fix_modify box virial yes energy yes");
+  run(0);
+  const double volume = 64.0;
+  EXPECT_NEAR(equal("pxx"), fw * (0.5 - dl) / volume, 1e-9 * fw / volume);
+  EXPECT_NEAR(equal("pyy"), fw * (0.3 - dl) / volume, 1e-9 * fw / volume);
+  EXPECT_NEAR(equal("pzz"), fw * (0.3 - dl) / volume, 1e-9 * fw / volume);
+  EXPECT_NEAR(equal("pe"), 3.0 * 0.5 * kYw * dl * dl, 1e-9 * kYw * dl * dl);
+}
+
+/* ----------------------------------------------------------------------
+   work-energy balance: two rattling spheres (diameters 1 and 0.8, with
+   velocity and spin, passing through each other: no pair style) squeezed by
+   a variable side X(t) = 1.1 - 0.13 sin^2(pi step / N) down to 0.97 and
+   released; W_ext = delta(KE + KE_rot + E_ext) [+ E_d with damping]
+------------------------------------------------------------------------- */
+
+namespace {
+
+std::string rattling_spheres()
+{
+  return sphere(1, 0.05, -0.03, 0.02, 1.0) + sphere(2, -0.1, 0.08, 0.0, 0.8, 0.7) +
+      "velocity all set 0.3 -0.2 0.1\n"
+      "set atom 2 vx -0.4\n"
+      "set atom 1 omega 1.0 -2.0 0.5\n";
+}
+
+constexpr long kSqueezeSteps = 20000;
+
+}    // namespace
+
+TEST_F(LammpsTest, BoxWorkEqualsEnergyChange)
+{
+  for (const std::string law : {"hooke", "hertz"}) {
+    for (const bool damped : {false, true}) {
+      reopen();
+      commands(box_deck() + rattling_spheres());
+      commands("variable side equal \"1.1 - 0.13*sin(PI*step/" + std::to_string(kSqueezeSteps) +
+               ")^2\"\n"
+               "fix box all membrane/box " +
+               num(kYw) + " size v_side wall " + law + "\n");
+      if (damped) command("fix damp all membrane/damping 0.5 0.0");
+      const std::string energy = "c_ke + c_rke + f_box[9]";
+      const std::string dissipated = damped ? " + f_damp" : "";
+      run(0);
+      const double e0 = equal(energy);
+      EXPECT_EQ(equal(fbox(kWext)), 0.0);
+      // the scale of the balance is the work of the squeeze (half 0): after the release
+      // W_ext returns close to 0 (undamped), so |W| itself is no scale there
+      double W_squeeze = 0.0;
+      for (int half = 0; half < 2; half++) {
+        run(kSqueezeSteps / 2);
+        const double W = equal(fbox(kWext));
+        const double dE = equal(energy + dissipated) - e0;
+        const std::string what = law + (damped ? " damped" : "") + " half " + std::to_string(half);
+        if (half == 0) {
+          // squeezed to X = 0.97: the walls did work, part of it stored in E_ext
+          EXPECT_DOUBLE_EQ(equal(fbox(kX)), 1.1 - 0.13);
+          EXPECT_GT(equal(fbox(kEext)), 0.0) << what;
+          EXPECT_GT(W, 0.0) << what;
+          W_squeeze = W;
+        } else {
+          EXPECT_DOUBLE_EQ(equal(fbox(kX)), 1.1);
+          EXPECT_EQ(equal(fbox(kEext)), 0.0) << what;    // released
+          EXPECT_LT(W, W_squeeze) << what;               // the walls took work back
+        }
+        EXPECT_LT(std::fabs(W - dE), kEnergyTolerance * W_squeeze)
+            << what << " W " << W << " dE " << dE;
+        EXPECT_LT(std::fabs(W - dE), kVerletConsistentTolerance * W_squeeze) << what;
+        std::printf("[ box ] %s: W_ext %.9g  dE %.9g  |W - dE| / W_squeeze %.3g\n", what.c_str(), W,
+                    dE, std::fabs(W - dE) / W_squeeze);
+      }
+      if (damped) { EXPECT_GT(equal("f_damp"), 0.0); }
+    }
+  }
+}
+
+TEST_F(LammpsTest, BoxWorkEqualsEnergyChangeOnARamp)
+{
+  commands(box_deck() + rattling_spheres());
+  command("fix box all membrane/box " + num(kYw) + " size 1.1 0.97 wall hertz");
+  const std::string energy = "c_ke + c_rke + f_box[9]";
+  run(0);
+  const double e0 = equal(energy);
+  run(10000);
+  const double W = equal(fbox(kWext));
+  EXPECT_GT(W, 0.0);
+  EXPECT_LT(std::fabs(W - (equal(energy) - e0)), kEnergyTolerance * W);
+  EXPECT_DOUBLE_EQ(equal(fbox(kX)), 0.97);
+}
+
+/* ---------------------------------------------------------------------- */
+
+TEST_F(LammpsTest, BoxPackingFractionOverTheGroup)
+{
+  commands(box_deck() + sphere(1, 0, 0, 0, 1.0) + sphere(2, 0.5, 0.5, 0.5, 0.8) +
+           sphere(3, -0.5, 0.3, 0.2, 0.6) + sphere(4, 1.0, 1.0, 1.0, 1.5) +
+           "group inside id 1:3\n");
+  const double X = 3.0;
+  command("fix box inside membrane/box " + num(kYw) + " rate " + num(X) + " 0.0");
+  run(0);
+  const double sum_d3 = 1.0 + 0.512 + 0.216;    // atom 4 is not in the group
+  EXPECT_NEAR(equal(fbox(kPhi)), kPi / 6.0 * sum_d3 / (X * X * X), 1e-14);
+  EXPECT_EQ(equal(fbox(kNcontact)), 0.0);
+  EXPECT_EQ(equal(fbox(kF)), 0.0);
+  EXPECT_EQ(equal("f_box"), 0.0);
+}
+
+TEST_F(LammpsTest, BoxPressureControlHoldsTarget)
+{
+  // a damped off-centre hertz sphere: X relaxes until F / (6 X^2) = P
+  const double P = 20.0, r = 0.5;
+  commands(box_deck() + sphere(1, 0.03, -0.02, 0.01, 2.0 * r) + "velocity all set 0.2 0.1 0\n");
+  command("fix box all membrane/box " + num(kYw) + " pressure " + num(P) + " 1.05 0.5 wall hertz");
+  command("fix damp all membrane/damping 5.0 0.0");
+  run(0);
+  EXPECT_DOUBLE_EQ(equal(fbox(kX)), 1.05);
+  run(5000);
+  EXPECT_LT(equal(fbox(kX)), 1.0);    // it shrank into contact
+  for (int sample = 0; sample < 5; sample++) {
+    run(1000);
+    EXPECT_LT(rel_diff(equal(fbox(kPressure)), P), 0.01) << "sample " << sample;
+  }
+  // the centred sphere in equilibrium: P = 6 F_w(delta) / (6 X^2), X = 2 (r - delta)
+  const double X = equal(fbox(kX)), delta = r - 0.5 * X;
+  EXPECT_LT(rel_diff(hertz_force(r, delta) / (X * X), P), 0.01);
+}
+
+/* ----------------------------------------------------------------------
+   restart in the middle of a ramp: the run writes restart files at steps
+   1000 and 2000 (restart 1000 file.*); continuing file.1000 with
+   `run 2000 upto` gives the identical X(t), W_ext and trajectory
+------------------------------------------------------------------------- */
+
+TEST_F(LammpsTest, BoxRestartMidRampContinuesIdentically)
+{
+  const std::string base = ::testing::TempDir() + "membrane_box.restart.";
+  const std::string fix = "fix box all membrane/box " + num(kYw) + " size 1.1 0.97 wall hertz";
+  commands(box_deck() + rattling_spheres());
+  command(fix);
+  command("restart 1000 " + base + "*");
+  run(2000);
+  const double X_full = equal(fbox(kX));
+  const double W_full = equal(fbox(kWext));
+  const auto x_full = gather("x", 3);
+  EXPECT_DOUBLE_EQ(X_full, 0.97);
+  ASSERT_GT(W_full, 0.0);
+
+  reopen();
+  command("read_restart " + base + "1000");
+  commands("fix nve all nve/bpm/sphere\n"
+           "compute ke all ke\n"
+           "compute rke all erotate/sphere\n" +
+           fix);
+  run(0);
+  EXPECT_DOUBLE_EQ(equal(fbox(kX)), 1.1 + (0.97 - 1.1) * 0.5);    // mid-ramp, not X0
+  run(1500, "upto");
+  EXPECT_DOUBLE_EQ(equal(fbox(kX)), 1.1 + (0.97 - 1.1) * 0.75);
+  run(2000, "upto");
+  EXPECT_DOUBLE_EQ(equal(fbox(kX)), X_full);
+  EXPECT_DOUBLE_EQ(equal(fbox(kWext)), W_full);
+  const auto x = gather("x", 3);
+  for (size_t n = 0; n < x.size(); n++) EXPECT_DOUBLE_EQ(x[n], x_full[n]) << n;
+  std::remove((base + "1000").c_str());
+  std::remove((base + "2000").c_str());
+}
+
+/* ----------------------------------------------------------------------
+   guards
+------------------------------------------------------------------------- */
+
+TEST_F(LammpsTest, BoxBadInput)
+{
+  commands(box_deck() + sphere(1, 0, 0, 0, 1.0));
+  const std::string fix = "fix bad all membrane/box ";
+  EXPECT_LAMMPS_ERROR(fix + "1e4", "exactly one of the keywords size, rate, pressure; got 0");
+  EXPECT_LAMMPS_ERROR(fix + "1e4 size 1.2 1.0 rate 1.0 0.0", "exactly one of");
+  EXPECT_LAMMPS_ERROR(fix + "-1 size 1.2 1.0", "Yw must be > 0");
+  EXPECT_LAMMPS_ERROR(fix + "1e4 size 1.2 0.0", "size X0 X1 must be > 0");
+  EXPECT_LAMMPS_ERROR(fix + "1e4 rate -1.0 0.1", "rate X0 must be > 0");
+  EXPECT_LAMMPS_ERROR(fix + "1e4 pressure 0.0 1.2 0.1", "pressure P must be > 0");
+  EXPECT_LAMMPS_ERROR(fix + "1e4 pressure 1.0 1.2 0.0", "pressure tau must be > 0");
+  EXPECT_LAMMPS_ERROR(fix + "1e4 size 1.2 1.0 wall soft", "wall law must be hooke or hertz");
+  EXPECT_LAMMPS_ERROR(fix + "1e4 size 1.2 1.0 push 1", "Unknown fix membrane/box keyword: push");
+  EXPECT_LAMMPS_ERROR(fix + "1e4 size 1.2", "Illegal fix membrane/box size command");
+  EXPECT_LAMMPS_ERROR(fix + "1e4 size v_nothing\nrun 0", "Variable nothing for fix");
+}
+
+TEST_F(LammpsTest, BoxCubeMustLieInsideTheBox)
+{
+  commands(box_deck() + sphere(1, 0, 0, 0, 1.0));
+  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1e4 size 4.5 1.0\nrun 0",
+                      "cube [-2.25, 2.25] along x at step 0 extends outside the simulation box");
+  reopen();
+  commands(box_deck() + sphere(1, 1.5, 0, 0, 1.0));
+  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1e4 rate 1.2 0.0 center 1.5 0 0\nrun 0",
+                      "cube [0.9, 2.1] along x at step 0 extends outside");
+  // a domain that contains the cube is fine whatever the boundary
+  reopen();
+  commands("units lj\natom_style bpm/sphere\nboundary p p p\n"
+           "region box block -2 2 -2 2 -2 2\ncreate_box 1 box\n" +
+           sphere(1, 0, 0, 0, 1.0) + "fix nve all nve/bpm/sphere\n");
+  EXPECT_EQ(error_of("fix box all membrane/box 1e4 rate 3.9 0.0\nrun 0"), "");
+}
+
+TEST_F(LammpsTest, BoxSideMustStayPositive)
+{
+  // centred sphere: symmetric, never escapes; the cube shrinks to X <= 0
+  commands(box_deck(1e-3) + sphere(1, 0, 0, 0, 1.0));
+  const std::string msg = error_of("fix box all membrane/box 1.0 rate 1.0 -1.0\nrun 1200");
+  EXPECT_NE(msg.find("Fix membrane/box side length X = "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("must be > 0"), std::string::npos) << msg;
+}
+
+TEST_F(LammpsTest, BoxEscapedAtomIsAnError)
+{
+  // atom 2 flies through the soft xhi wall
+  commands(box_deck(1e-3) + sphere(1, 0, 0, 0, 0.5) + sphere(2, 0.3, 0.3, 0.3, 0.5) +
+           "set atom 2 vx 47.0\n");
+  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1.0 rate 1.5 0.0\nrun 100",
+                      "atom 2 is on or outside a wall of the cube (side 1.5) at step 10");
+  // an atom outside the cube at the start
+  reopen();
+  commands(box_deck() + sphere(1, 0, 0, 0, 0.5) + sphere(2, 0.3, 0.3, 1.2, 0.5));
+  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1.0 rate 1.5 0.0\nrun 0",
+                      "atom 2 is on or outside a wall of the cube (side 1.5) at step 0");
+}
+
+TEST_F(LammpsTest, BoxFastWallsWarn)
+{
+  // capture the warning: LAMMPS writes warnings to lmp->screen
+  const std::string file = ::testing::TempDir() + "membrane_box_warning.txt";
+  commands(box_deck(1e-3) + sphere(1, 0, 0, 0, 1.0));
+  FILE *capture = std::fopen(file.c_str(), "w");
+  ASSERT_NE(capture, nullptr);
+  lmp->screen = capture;
+  // walls move 0.5 * 2 * 1e-3 = 1e-3 per step < 0.01 * r: no warning
+  command("fix slow all membrane/box 1e4 rate 1.5 -2.0");
+  run(10);
+  command("unfix slow");
+  // 0.5 * 20 * 1e-3 = 0.01 per step > 0.01 * r = 0.005: too fast
+  command("fix fast all membrane/box 1e4 rate 1.5 -20.0");
+  run(10);
+  lmp->screen = nullptr;
+  std::fclose(capture);
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string out = text.str();
+  const std::string warning = "in one timestep at step 11, more than 0.01 of the smallest radius "
+                              "0.5: the wall motion is too fast for the timestep";
+  EXPECT_NE(out.find(warning), std::string::npos) << out;
+  // only once per run, and not for the slow fix
+  EXPECT_EQ(out.find("walls moved"), out.rfind("walls moved")) << out;
+  std::remove(file.c_str());
+}
