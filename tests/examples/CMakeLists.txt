@@ -4,3 +4,7 @@ add_test(NAME examples.entry_points
          COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_entry_points.py)
 set_tests_properties(examples.entry_points PROPERTIES LABELS "examples;mpi" ENVIRONMENT "${_env}")
+add_test(NAME examples.potentials
+         COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_potentials.py)
+set_tests_properties(examples.potentials PROPERTIES LABELS "examples" ENVIRONMENT "${_env}")

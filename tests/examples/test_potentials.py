@@ -1,0 +1,49 @@
+"""The parameter sets in potentials/ load and give the stiffnesses they state."""
+
+import pytest
+
+from conftest import SOURCE, run_lmp
+from membrane.thermo import parse_thermo
+
+POTENTIALS = SOURCE / "potentials"
+
+# Two bonded spheres (bond stretched by s) and two unbonded touching spheres (overlap delta).
+DECK = """
+units lj
+atom_style bpm/sphere
+boundary f f f
+region box block -5 5 -5 5 -5 5
+create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 2
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1 0 0
+create_atoms 1 single 0 3 0
+create_atoms 1 single {touch} 3 0
+set type 1 diameter 1.0
+set type 1 mass 1.0
+create_bonds single/bond 1 1 2
+variable membrane_dir index {potentials}
+include {potentials}/{name}
+group end id 2
+run 0
+displace_atoms end move {s} 0 0
+thermo_style custom step ebond evdwl dt
+thermo_modify norm no
+run 0
+"""
+
+
+@pytest.mark.parametrize(
+    "name, h",
+    [("paper.membrane", 1.0), ("thin.membrane", 0.4)],
+)
+def test_parameter_set(lmp, tmp_path, name, h):
+    s, delta = 1e-3, 2e-3
+    deck = DECK.format(potentials=POTENTIALS, name=name, s=s, touch=1.0 - delta)
+    out = run_lmp([lmp, "-log", "none"], tmp_path, stdin=deck).stdout
+    table = parse_thermo(out)[-1]
+    young, width, ys = 5.0e3, 1.0, 1.0e7
+    # beam: U = 1/2 E A / L0 s^2 with A = w h (potentials: E = 5e3, w = 1)
+    assert table["E_bond"][-1] == pytest.approx(0.5 * young * width * h * s * s, rel=1e-8)
+    # contact: E = 1/2 Y_s delta^2 (Hooke, Y_s = 1e7)
+    assert table["E_vdwl"][-1] == pytest.approx(0.5 * ys * delta * delta, rel=1e-8)
+    assert table["Dt"][-1] == pytest.approx(1e-4)
