@@ -517,6 +517,25 @@ TEST_F(BeamTest, LocalAndPerAtomOutputs)
   EXPECT_GT(any_bend, 0.0);
 }
 
+TEST_F(BeamTest, PerAtomStressSumsToVirial)
+{
+  commands(vibrating_sheet("on off",
+                           "compute s all stress/atom NULL bond\n"
+                           "compute ssum all reduce sum c_s[1] c_s[2] c_s[3] c_s[4]\n"
+                           "compute pv all pressure NULL bond\n"
+                           "thermo_style custom step c_pv c_pv[1] c_pv[4] c_ssum[1]\n"
+                           "thermo_modify norm no\n"));
+  run(300);
+  const double volume = equal("vol");
+  // sum of per-atom stresses = - (bond virial) = - P_bond V, component by component
+  EXPECT_GT(std::fabs(equal("c_pv[1]")), 0.0);
+  EXPECT_LT(rel_diff(-equal("c_ssum[1]") / volume, equal("c_pv[1]")), 1e-10);
+  EXPECT_LT(rel_diff(-equal("c_ssum[4]") / volume, equal("c_pv[4]")), 1e-10);
+  EXPECT_LT(rel_diff(-(equal("c_ssum[1]") + equal("c_ssum[2]") + equal("c_ssum[3]")) / (3 * volume),
+                     equal("c_pv")),
+            1e-10);
+}
+
 TEST_F(BeamTest, SingleBondMeasuresAndEnergy)
 {
   // one bond stretched by s along x: energy 1/2 EA/L0 s^2, measure b1 = s, others 0
