@@ -18,8 +18,10 @@
 #include "force.h"
 #include "memory.h"
 #include "neighbor.h"
+#include "update.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -300,6 +302,11 @@ void BondMembraneBeam::compute(int eflag, int vflag)
     if (bondstore[n][kHistoryL0] <= 0.0) store_bond(n, i1, i2);
 
     evaluate(i1, i2, type, bondstore[n], result);
+    if (!std::isfinite(result.energy))
+      error->one(FLERR,
+                 "Bond style membrane/beam: non-finite energy for the bond of atoms {} and {} at "
+                 "step {}: the run is unstable (reduce the time step) or the atoms coincide",
+                 atom->tag[i1], atom->tag[i2], update->ntimestep);
 
     if (newton_bond || i1 < nlocal)
       for (int k = 0; k < 3; k++) {

@@ -20,9 +20,11 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "update.h"
 
 #include "membrane_contact_kernel.h"
 
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -33,7 +35,12 @@ using membrane::ContactLaw;
 
 constexpr int kHooke = static_cast<int>(ContactLaw::hooke);
 constexpr int kHertz = static_cast<int>(ContactLaw::hertz);
+constexpr double BIG = 1.0e300;
 constexpr int kCoeffArgs = 4;    // pair_coeff I J law stiffness
+// velocity Verlet is unstable for omega dt > 2; a Hooke contact of two spheres of mass m
+// has omega = sqrt(Y / mu) with reduced mass mu >= m_min/2
+constexpr double kVerletStabilityLimit = 2.0;
+constexpr double kVerletAccuracyLimit = 1.0;
 
 const char *law_name(int law)
 {
@@ -45,7 +52,7 @@ const char *law_name(int law)
 /* ---------------------------------------------------------------------- */
 
 PairMembraneContact::PairMembraneContact(LAMMPS *lmp) :
-    Pair(lmp), law(nullptr), stiff(nullptr), maxrad(nullptr)
+    Pair(lmp), law(nullptr), stiff(nullptr), maxrad(nullptr), check_overlap(1)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -112,6 +119,16 @@ void PairMembraneContact::compute(int eflag, int vflag)
       if (!membrane::sphere_contact(static_cast<ContactLaw>(lawi[jtype]), stiffi[jtype], radi,
                                     radius[j], rsq, fpair, energy))
         continue;
+      // an overlap beyond the smaller radius (centre distance below the larger radius) means
+      // the integration has gone unstable: stop instead of producing garbage
+      const double rbig = MAX(radi, radius[j]);
+      if (check_overlap && rsq < rbig * rbig)
+        error->one(
+            FLERR,
+            "Pair membrane/contact: atoms {} and {} overlap by {:.6g}, more than the smaller "
+            "radius, at step {}: the run is unstable (time step too large for the contact "
+            "stiffness, or atoms pushed together too fast)",
+            atom->tag[i], atom->tag[j], radi + radius[j] - sqrt(rsq), update->ntimestep);
       fpair *= factor_lj;
 
       f[i][0] += delx * fpair;
@@ -155,9 +172,20 @@ void PairMembraneContact::allocate()
 
 void PairMembraneContact::settings(int narg, char **arg)
 {
-  if (narg != 0)
-    error->all(FLERR, "Pair style membrane/contact takes no arguments, got {} (first: {})", narg,
-               arg[0]);
+  check_overlap = 1;
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "check/overlap") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style membrane/contact check/overlap", error);
+      check_overlap = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else {
+      error->all(FLERR,
+                 "Pair style membrane/contact takes only the keyword check/overlap yes|no, got {}",
+                 arg[iarg]);
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -233,6 +261,41 @@ void PairMembraneContact::init_style()
   for (int i = 0; i < atom->nlocal; i++) onerad[type[i]] = MAX(onerad[type[i]], radius[i]);
   MPI_Allreduce(&onerad[1], &maxrad[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
   delete[] onerad;
+
+  check_timestep();
+}
+
+/* ----------------------------------------------------------------------
+   the time step must resolve the stiffest Hooke contact: omega = sqrt(2 Y / m_min)
+------------------------------------------------------------------------- */
+
+void PairMembraneContact::check_timestep()
+{
+  double ymax = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && law[i][j] == kHooke) ymax = MAX(ymax, stiff[i][j]);
+  if (ymax <= 0.0 || atom->natoms == 0) return;
+
+  double mmin_local = BIG;
+  for (int i = 0; i < atom->nlocal; i++)
+    mmin_local = MIN(mmin_local, atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
+  double mmin = BIG;
+  MPI_Allreduce(&mmin_local, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (mmin >= BIG || mmin <= 0.0) return;
+
+  const double omega_dt = sqrt(2.0 * ymax / mmin) * update->dt;
+  if (omega_dt > kVerletStabilityLimit)
+    error->all(FLERR,
+               "Pair membrane/contact: time step {} is too large for contact stiffness {} and "
+               "mass {}: omega*dt = {:.3g} > 2, velocity Verlet is unstable; use a time step "
+               "below {:.3g}",
+               update->dt, ymax, mmin, omega_dt, kVerletAccuracyLimit / sqrt(2.0 * ymax / mmin));
+  if (omega_dt > kVerletAccuracyLimit && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair membrane/contact: time step {} resolves the stiffest contact poorly "
+                   "(omega*dt = {:.3g}); a time step below {:.3g} is recommended",
+                   update->dt, omega_dt, kVerletAccuracyLimit / sqrt(2.0 * ymax / mmin));
 }
 
 /* ----------------------------------------------------------------------
@@ -278,6 +341,7 @@ double PairMembraneContact::radii2cut(double r1, double r2)
 
 void PairMembraneContact::write_restart(FILE *fp)
 {
+  fwrite(&check_overlap, sizeof(int), 1, fp);
   for (int i = 1; i <= atom->ntypes; i++) {
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -293,6 +357,8 @@ void PairMembraneContact::read_restart(FILE *fp)
 {
   allocate();
   const int me = comm->me;
+  if (me == 0) utils::sfread(FLERR, &check_overlap, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&check_overlap, 1, MPI_INT, 0, world);
   for (int i = 1; i <= atom->ntypes; i++) {
     for (int j = i; j <= atom->ntypes; j++) {
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);

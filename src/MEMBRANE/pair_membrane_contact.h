@@ -37,11 +37,13 @@ class PairMembraneContact : public Pair {
   double radii2cut(double, double) override;
 
  protected:
-  int **law;         // per type pair: membrane::ContactLaw as int
-  double **stiff;    // per type pair: Y (hooke) or E* (hertz)
-  double *maxrad;    // per type: largest radius of current (and poured/deposited) atoms
+  int **law;            // per type pair: membrane::ContactLaw as int
+  double **stiff;       // per type pair: Y (hooke) or E* (hertz)
+  double *maxrad;       // per type: largest radius of current (and poured/deposited) atoms
+  int check_overlap;    // stop when an overlap exceeds the smaller radius (instability)
 
   void allocate();
+  void check_timestep();
 };
 
 }    // namespace LAMMPS_NS

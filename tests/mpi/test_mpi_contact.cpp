@@ -42,7 +42,7 @@ std::string packing_deck(const std::string &newton)
     sets += "set atom " + std::to_string(i) + " diameter " + num(2 * r) + "\n";
   }
   return deck + sets +
-      "pair_style membrane/contact\n"
+      "pair_style membrane/contact check/overlap no\n"
       "pair_coeff 1 1 hooke 100.0\n"
       "pair_coeff 2 2 hertz 50.0\n"
       "pair_coeff 1 2 hertz 80.0\n"

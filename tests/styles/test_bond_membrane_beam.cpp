@@ -608,3 +608,12 @@ TEST_F(BeamTest, RejectsRadiusVaryingSpheres)
            "set type 1 diameter 1.0\nset type 1 mass 1.0\n");
   EXPECT_LAMMPS_ERROR("run 0", "communicates quaternions");
 }
+
+TEST_F(BeamTest, CoincidentAtomsStopTheRun)
+{
+  commands(beam_box(-3, 3) + beam_chain(1, 1.0) + beam_style("euler") +
+           "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+           "run 0\n"
+           "set atom 2 x 0 y 0 z 0\n");
+  EXPECT_LAMMPS_ERROR("run 0", "non-finite energy for the bond of atoms 1 and 2");
+}

@@ -108,7 +108,7 @@ std::string random_packing(int n, double side, double rmin, double rmax, unsigne
   return deck + sets;
 }
 
-const std::string kMixedCoeffs = "pair_style membrane/contact\n"
+const std::string kMixedCoeffs = "pair_style membrane/contact check/overlap no\n"
                                  "pair_coeff 1 1 hooke " +
     num(kY) + "\npair_coeff 2 2 hertz " + num(kEstar) + "\npair_coeff 1 2 hertz " +
     num(0.5 * kEstar) + "\n";
@@ -485,7 +485,9 @@ TEST_F(LammpsTest, ContactExtractAndRestartAndDataFile)
 TEST_F(LammpsTest, ContactBadInput)
 {
   commands(two_spheres(0.5, 0.5, 0.01));
-  EXPECT_LAMMPS_ERROR("pair_style membrane/contact 2.5", "takes no arguments");
+  EXPECT_LAMMPS_ERROR("pair_style membrane/contact 2.5", "takes only the keyword check/overlap");
+  EXPECT_LAMMPS_ERROR("pair_style membrane/contact check/overlap", "check/overlap");
+  EXPECT_LAMMPS_ERROR("pair_style membrane/contact check/overlap maybe", "Expected boolean");
   command("pair_style membrane/contact");
   EXPECT_LAMMPS_ERROR("pair_coeff 1 1 hooke", "expects 4 arguments");
   EXPECT_LAMMPS_ERROR("pair_coeff 1 1 hooke 1.0 2.0", "expects 4 arguments");
@@ -512,4 +514,62 @@ TEST_F(LammpsTest, ContactRequiresRadius)
            "mass 1 1.0\ncreate_atoms 1 single 0 0 0\n"
            "pair_style membrane/contact\npair_coeff 1 1 hooke 1.0\n");
   EXPECT_LAMMPS_ERROR("run 0", "membrane/contact requires atoms with a radius");
+}
+
+// ---------------------------------------------------------------- instability guards
+
+namespace {
+
+// Two unit spheres approaching head-on at speed v each.
+std::string colliding_pair(double v, double dt, const std::string &style_args = "")
+{
+  return "units lj\natom_style sphere\natom_modify map array\nboundary f f f\n"
+         "region box block -5 5 -5 5 -5 5\ncreate_box 1 box\n"
+         "create_atoms 1 single -0.6 0 0\ncreate_atoms 1 single 0.6 0 0\n"
+         "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+         "pair_style membrane/contact " +
+      style_args +
+      "\npair_coeff 1 1 hooke 1.0e7\n"
+      "velocity all set 0 0 0\n"
+      "group left id 1\ngroup right id 2\n"
+      "velocity left set " +
+      std::to_string(v) +
+      " 0 0\n"
+      "velocity right set " +
+      std::to_string(-v) +
+      " 0 0\n"
+      "fix nve all nve/sphere\n"
+      "timestep " +
+      std::to_string(dt) + "\n";
+}
+
+}    // namespace
+
+TEST_F(LammpsTest, ContactOverlapBeyondRadiusStopsTheRun)
+{
+  // kinetic energy far above 1/2 Y r^2: the spheres pass into each other within a step
+  commands(colliding_pair(3000.0, 1e-4));
+  EXPECT_LAMMPS_ERROR("run 20", "more than the smaller radius");
+}
+
+TEST_F(LammpsTest, ContactOverlapGuardCanBeSwitchedOff)
+{
+  commands(colliding_pair(3000.0, 1e-4, "check/overlap no"));
+  EXPECT_EQ(error_of("run 20"), "");
+}
+
+TEST_F(LammpsTest, ContactGentleCollisionPassesTheGuard)
+{
+  // the same collision at a speed the contact resolves: it bounces back
+  commands(colliding_pair(1.0, 1e-4));
+  EXPECT_EQ(error_of("run 4000"), "");
+  const auto v = gather("v", 3);
+  EXPECT_LT(v[0], 0.0);    // atom 1 came in along +x and bounced back
+  EXPECT_GT(v[3], 0.0);
+}
+
+TEST_F(LammpsTest, ContactTimeStepTooLargeIsAnError)
+{
+  commands(colliding_pair(1.0, 1e-3));    // omega dt = sqrt(2e7) 1e-3 = 4.5
+  EXPECT_LAMMPS_ERROR("run 1", "too large for contact stiffness");
 }
