@@ -3,23 +3,42 @@
 A LAMMPS log prints one table per ``run``: a header line of column names (``Step Temp ...``)
 followed by one row of numbers per thermo output, closed by ``Loop time of ...``. This module
 returns each table as a dict of numpy arrays keyed by column name (units are those of the
-deck's ``units`` command; nothing is converted).
+deck's ``units`` command; nothing is converted), and joins the tables of several runs of one
+log into one time series (:func:`concat_runs`, :func:`read_series`).
+
+What is an error (:class:`LogFormatError`, naming the file and line):
+
+- a row inside a table that starts with a number but has a field that is not a number, or
+  fewer or more fields than the header (a row cut short, a missing column);
+- the file ending inside a table, i.e. without ``Loop time of ...`` after the last row
+  (a run that was killed or is still going) -- unless ``allow_incomplete=True``, which keeps
+  the complete rows and drops a last row that was cut short.
+
+A table also ends, without error, at a line that is not a row (``ERROR: ...``, a command
+echo); ``WARNING:`` lines inside a table are skipped and the table goes on.
 
 Command line::
 
     python3 -m membrane.thermo log.lammps              # list runs and columns
     python3 -m membrane.thermo log.lammps --run -1 --columns Step PotEng
+    python3 -m membrane.thermo log.lammps --concat --columns Step f_box[1]
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import re
 import sys
-from typing import Dict, List
+from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
 Table = Dict[str, np.ndarray]
+
+
+class LogFormatError(ValueError):
+    """A LAMMPS log (or dump) that is malformed or truncated; the message names file and line."""
 
 
 def _is_number(token: str) -> bool:
@@ -30,60 +49,189 @@ def _is_number(token: str) -> bool:
     return True
 
 
-def parse_thermo(text: str) -> List[Table]:
+def _where(source: Optional[str], lineno: int) -> str:
+    return f"{source or '<text>'}:{lineno}"
+
+
+def parse_thermo(text: str, source: Optional[str] = None, allow_incomplete: bool = False,
+                 info: Optional[List[dict]] = None) -> List[Table]:
     """Return the thermo tables of a LAMMPS log text, in order.
 
     A table starts at a line whose first word is ``Step`` (LAMMPS's one-line thermo style)
     and holds the following rows whose fields are all numbers and as many as the header's.
+    ``source`` names the file in error messages. If ``info`` is a list, one dict per table is
+    appended to it: ``first_line``, ``closed`` (a ``Loop time`` line followed), and from the
+    ``Loop time`` line ``procs``, ``steps``, ``atoms``, ``loop_time``.
     """
     tables: List[Table] = []
     header: List[str] | None = None
     rows: List[List[float]] = []
+    meta: dict = {}
+    loop = re.compile(r"Loop time of\s+(\S+)\s+on\s+(\d+)\s+procs\s+for\s+(\d+)\s+steps\s+with\s+(\d+)\s+atoms")
 
-    def close() -> None:
-        nonlocal header, rows
+    def close(closed: bool) -> None:
+        nonlocal header, rows, meta
         if header is not None:
             data = np.array(rows, dtype=float).reshape(len(rows), len(header))
             tables.append({name: data[:, k] for k, name in enumerate(header)})
-        header, rows = None, []
+            meta["closed"] = closed
+            meta["rows"] = len(rows)
+            if info is not None:
+                info.append(meta)
+        header, rows, meta = None, [], {}
 
-    for line in text.splitlines():
+    lines = text.splitlines()
+    for lineno, line in enumerate(lines, start=1):
         words = line.split()
         if words and words[0] == "Step" and not any(_is_number(w) for w in words):
-            close()
+            close(False)
             header = words
+            meta = {"first_line": lineno, "header": words}
             continue
         if header is None:
+            match = loop.search(line)
+            if match and info is not None and info:
+                info[-1].update(loop_time=float(match.group(1)), procs=int(match.group(2)),
+                                steps=int(match.group(3)), atoms=int(match.group(4)))
             continue
-        if len(words) == len(header) and all(_is_number(w) for w in words):
-            rows.append([float(w) for w in words])
-        else:
-            close()
-    close()
+        if words and _is_number(words[0]):
+            bad = [w for w in words if not _is_number(w)]
+            if len(words) == len(header) and not bad:
+                rows.append([float(w) for w in words])
+                continue
+            if allow_incomplete and lineno == len(lines):
+                break  # a last row cut short: keep the complete rows
+            what = (f"non-number field {bad[0]!r}" if bad
+                    else f"{len(words)} fields, header has {len(header)}")
+            raise LogFormatError(
+                f"{_where(source, lineno)}: malformed thermo row ({what}) in the table begun at "
+                f"line {meta['first_line']}: {line.strip()!r}")
+        if words and words[0].startswith("WARNING"):
+            continue
+        match = loop.search(line)
+        if match:
+            meta.update(loop_time=float(match.group(1)), procs=int(match.group(2)),
+                        steps=int(match.group(3)), atoms=int(match.group(4)))
+            close(True)
+            continue
+        close(True)  # ended by other text (ERROR, a command echo, a blank line)
+    if header is not None:
+        if not allow_incomplete:
+            raise LogFormatError(
+                f"{_where(source, len(lines))}: log ends inside the thermo table begun at line "
+                f"{meta['first_line']} (no 'Loop time of' line): the run was cut short or is "
+                f"still going; pass allow_incomplete=True (--allow-incomplete) to use the "
+                f"complete rows")
+        close(False)
     return tables
 
 
-def read_thermo(path: str) -> List[Table]:
-    """Return the thermo tables of the LAMMPS log file at ``path``."""
+def read_thermo(path: str, allow_incomplete: bool = False,
+                info: Optional[List[dict]] = None) -> List[Table]:
+    """Return the thermo tables of the LAMMPS log file at ``path`` (see :func:`parse_thermo`)."""
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"LAMMPS log not found: {path}")
     with open(path, encoding="utf-8", errors="replace") as handle:
-        return parse_thermo(handle.read())
+        return parse_thermo(handle.read(), source=path, allow_incomplete=allow_incomplete,
+                            info=info)
+
+
+def concat_runs(tables: Sequence[Table], columns: Optional[Sequence[str]] = None,
+                source: Optional[str] = None) -> Table:
+    """Join the tables of several runs of one log into one time series.
+
+    ``columns``: the columns to keep (each must be in every table; an error names the run that
+    lacks it); default: the columns common to all tables, in the first table's order. At a run
+    boundary LAMMPS prints the last step of one run again as the first row of the next; rows
+    whose ``Step`` is not larger than the last kept step are dropped (the later copy is dropped).
+    """
+    if not tables:
+        raise LogFormatError(f"{source or '<text>'}: no thermo table found")
+    if columns is None:
+        columns = [c for c in tables[0] if all(c in t for t in tables)]
+    else:
+        for k, table in enumerate(tables):
+            for c in columns:
+                if c not in table:
+                    raise KeyError(f"{source or '<log>'}: run {k} has no thermo column {c!r} "
+                                   f"(columns: {' '.join(table)})")
+    out: Dict[str, List[np.ndarray]] = {c: [] for c in columns}
+    last = -np.inf
+    for table in tables:
+        keep = slice(None)
+        if "Step" in table:
+            steps = table["Step"]
+            keep = steps > last
+            # steps are increasing within a run: keep only those after the previous run's last
+            if np.any(keep):
+                last = steps[keep].max()
+        for c in columns:
+            out[c].append(np.asarray(table[c])[keep])
+    return {c: np.concatenate(v) if v else np.zeros(0) for c, v in out.items()}
+
+
+def read_series(path: str, columns: Optional[Sequence[str]] = None,
+                allow_incomplete: bool = False) -> Table:
+    """Read a log and return its runs joined into one series (:func:`concat_runs`)."""
+    tables = read_thermo(path, allow_incomplete=allow_incomplete)
+    return concat_runs(tables, columns=columns, source=os.fspath(path))
+
+
+def column(table: Table, name: str, source: Optional[str] = None) -> np.ndarray:
+    """Return ``table[name]``; a missing column is a KeyError listing the ones present."""
+    if name not in table:
+        raise KeyError(f"{source or '<log>'}: no thermo column {name!r} "
+                       f"(columns: {' '.join(table)})")
+    return table[name]
+
+
+def run_info(path: str) -> List[dict]:
+    """Per-run facts of a log (first line, rows, and from ``Loop time``: steps, atoms, procs)."""
+    info: List[dict] = []
+    read_thermo(path, allow_incomplete=True, info=info)
+    return info
+
+
+def log_inputs(path: str) -> dict:
+    """Run size of a log for the report: atoms, total steps, procs (from ``Loop time`` lines)."""
+    info = run_info(path)
+    return {
+        "log": os.path.abspath(path),
+        "atoms": max((i.get("atoms", 0) for i in info), default=None),
+        "steps": int(sum(i.get("steps", 0) for i in info)),
+        "procs": max((i.get("procs", 0) for i in info), default=None),
+        "runs": len(info),
+    }
 
 
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("log", help="LAMMPS log file")
     parser.add_argument("--run", type=int, default=None, help="table index (default: list all)")
+    parser.add_argument("--concat", action="store_true", help="join all runs into one series")
     parser.add_argument("--columns", nargs="*", default=None, help="columns to print")
+    parser.add_argument("--allow-incomplete", action="store_true",
+                        help="accept a log that ends inside a table")
     args = parser.parse_args(argv)
 
-    tables = read_thermo(args.log)
-    if args.run is None:
-        for k, table in enumerate(tables):
-            nrows = len(next(iter(table.values()))) if table else 0
-            print(f"run {k}: {nrows} rows: {' '.join(table)}")
-        return 0
-    table = tables[args.run]
-    columns = args.columns or list(table)
+    try:
+        tables = read_thermo(args.log, allow_incomplete=args.allow_incomplete)
+        if args.concat:
+            table = concat_runs(tables, args.columns, source=args.log)
+        elif args.run is None:
+            for k, table in enumerate(tables):
+                nrows = len(next(iter(table.values()))) if table else 0
+                print(f"run {k}: {nrows} rows: {' '.join(table)}")
+            return 0
+        else:
+            table = tables[args.run]
+        columns = args.columns or list(table)
+        for c in columns:
+            column(table, c, args.log)
+    except (OSError, ValueError, KeyError, IndexError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
     print(" ".join(columns))
     for row in zip(*(table[c] for c in columns)):
         print(" ".join(f"{v:.16g}" for v in row))

@@ -1,0 +1,34 @@
+"""Tests of membrane.report: docs/REPRODUCTION.md from figure outputs."""
+
+import json
+
+from membrane import energy, report, wrinkles
+from synthetic import energy_log, wrinkle_log
+
+
+def test_report_references_figures_and_numbers(tmp_path):
+    root = tmp_path / "examples"
+    (root / "fig2").mkdir(parents=True)
+    (root / "fig5").mkdir(parents=True)
+    (root / "fig2" / "log.lammps").write_text(wrinkle_log())
+    (root / "fig5" / "log.lammps").write_text(energy_log(residual=0.01))
+    assert wrinkles.main([str(root / "fig2" / "log.lammps"), "--out",
+                          str(root / "fig2" / "results")]) == 0
+    assert energy.main([str(root / "fig5" / "log.lammps"), "--out",
+                        str(root / "fig5" / "results")]) == 0
+    (root / "fig6" / "results").mkdir(parents=True)
+    (root / "fig6" / "results" / "fig6.json").write_text("{broken")
+    out = tmp_path / "docs" / "REPRODUCTION.md"
+    assert report.main(["--root", str(root), "--output", str(out)]) == 0
+    text = out.read_text()
+    assert "![fig2](../examples/fig2/results/fig2.png)" in text
+    assert "![fig5](../examples/fig5/results/fig5.png)" in text
+    slope = json.loads((root / "fig2" / "results" / "fig2.json").read_text())[
+        "numbers"]["slope s of A/λ = s√Δ"]
+    assert f"| slope s of A/λ = s√Δ | {slope['value']:.4g} [" in text
+    assert "| max \\|residual\\|/W_ext | 0.01 | 0 |" in text
+    assert "600 atoms" in text and "1800 atoms" in text
+    assert "*Not yet produced*" in text  # fig1, fig3, fig4
+    assert "*Unreadable results*" in text  # fig6
+    assert text.count("**Remarks:**") == 2
+    assert "Figures produced: fig2, fig5." in text

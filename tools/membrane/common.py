@@ -1,0 +1,89 @@
+"""Shared helpers of the figure modules: output files (PNG + SVG + JSON) and command-line errors.
+
+Every figure command writes ``<out>/<name>.png``, ``<out>/<name>.svg`` and ``<out>/<name>.json``.
+The JSON has the keys ``figure``, ``inputs`` (file names, run size), ``numbers`` (each
+``{"value", "ci", "paper", "unit", "note"}``, read by :mod:`membrane.report`), ``fits`` and
+``notes``. Matplotlib is used with the Agg backend (no display needed).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+from typing import Any, Callable, Dict, List, Optional, Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
+import numpy as np  # noqa: E402
+
+__all__ = ["plt", "save_figure", "write_json", "number", "to_jsonable", "run_cli", "require_file"]
+
+
+def require_file(path: str, what: str) -> str:
+    """Return ``path`` if it is a file; otherwise a FileNotFoundError saying what was expected."""
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"{what} not found: {path}")
+    return path
+
+
+def to_jsonable(value: Any) -> Any:
+    """Numpy scalars and arrays, dataclasses with ``to_dict`` and non-finite floats to JSON."""
+    if hasattr(value, "to_dict"):
+        return to_jsonable(value.to_dict())
+    if isinstance(value, dict):
+        return {str(k): to_jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [to_jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return [to_jsonable(v) for v in value.tolist()]
+    if isinstance(value, (np.integer,)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        value = float(value)
+        return value if math.isfinite(value) else None
+    return value
+
+
+def number(value: Any, ci: Optional[Sequence[float]] = None, paper: Any = None,
+           unit: str = "", note: str = "") -> Dict[str, Any]:
+    """One entry of the ``numbers`` table: our value (with its 95% CI) next to the paper's."""
+    return {"value": value, "ci": list(ci) if ci is not None else None, "paper": paper,
+            "unit": unit, "note": note}
+
+
+def save_figure(fig, out: str, name: str) -> List[str]:
+    """Write ``fig`` as ``<out>/<name>.png`` and ``.svg``; return the two paths."""
+    os.makedirs(out, exist_ok=True)
+    paths = []
+    for ext in ("png", "svg"):
+        path = os.path.join(out, f"{name}.{ext}")
+        fig.savefig(path, dpi=120 if ext == "png" else None)
+        paths.append(path)
+    plt.close(fig)
+    return paths
+
+
+def write_json(data: Dict[str, Any], out: str, name: str) -> str:
+    """Write ``data`` (made JSON-safe) to ``<out>/<name>.json``; return the path."""
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, f"{name}.json")
+    with open(path, "w", encoding="utf-8") as handle:
+        json.dump(to_jsonable(data), handle, indent=2, sort_keys=False)
+        handle.write("\n")
+    return path
+
+
+def run_cli(body: Callable[[], Any]) -> int:
+    """Run a command's body; input errors become one ``error: ...`` line and exit status 2."""
+    try:
+        body()
+    except (OSError, ValueError, KeyError) as err:
+        text = err.args[0] if isinstance(err, KeyError) and err.args else err
+        print(f"error: {text}", file=sys.stderr)
+        return 2
+    return 0

@@ -1,0 +1,323 @@
+"""Read LAMMPS text dumps and data files; build an MDAnalysis Universe of a sheet.
+
+- Atom dumps (``dump custom``): ``ITEM: TIMESTEP`` / ``NUMBER OF ATOMS`` / ``BOX BOUNDS`` /
+  ``ATOMS id type x y z c_bend c_eb c_es ...``: :func:`read_atom_dump` returns one
+  :class:`Frame` per snapshot, columns as numpy arrays sorted by ``id`` (any per-atom column,
+  including those MDAnalysis does not carry).
+- Local dumps (``dump local`` of e.g. ``compute pair/local eng``): ``ITEM: NUMBER OF ENTRIES``
+  / ``ITEM: ENTRIES c_pl ...``: :func:`read_local_dump`, one :class:`Frame` per snapshot.
+- Data files written by ``write_data`` for ``atom_style bpm/sphere``: ``Atoms`` lines are
+  ``id molecule type diameter density x y z [ix iy iz]``, then ``Velocities``
+  (``id vx vy vz wx wy wz``) and ``Bonds`` (``id type atom1 atom2``). :func:`universe` gives an
+  MDAnalysis 2.4 Universe with the bonds, through its DATAParser with
+  ``atom_style="id resid type diameter density x y z"`` (molecule -> resid), after copying the
+  data file without the sections that parser does not know (``PairIJ Coeffs``,
+  ``Velocities`` with angular velocities ...). Coordinates come from a dump
+  (``format="LAMMPSDUMP"``) if one is given. Lengths in the deck's units (``units lj``: d).
+
+Command line::
+
+    python3 -m membrane.dumps dump.atoms            # list snapshots and columns
+    python3 -m membrane.dumps data.sheet --data     # atoms, bonds, box of a data file
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import warnings
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional
+
+import numpy as np
+
+from .thermo import LogFormatError
+
+BPM_SPHERE_STYLE = "id resid type diameter density x y z"
+_MDA_SECTIONS = {"Atoms", "Masses", "Bonds", "Angles", "Dihedrals", "Impropers"}
+_DATA_SECTIONS = {
+    "Atoms", "Velocities", "Masses", "Ellipsoids", "Lines", "Triangles", "Bodies", "Bonds",
+    "Angles", "Dihedrals", "Impropers", "Pair Coeffs", "PairIJ Coeffs", "Bond Coeffs",
+    "Angle Coeffs", "Dihedral Coeffs", "Improper Coeffs", "BondBond Coeffs",
+    "BondAngle Coeffs", "MiddleBondTorsion Coeffs", "EndBondTorsion Coeffs",
+    "AngleTorsion Coeffs", "AngleAngleTorsion Coeffs", "BondBond13 Coeffs",
+    "AngleAngle Coeffs"}
+
+
+@dataclass
+class Frame:
+    """One dump snapshot: ``step``, ``box`` (3x2 lo/hi), ``columns`` name -> array."""
+
+    step: int
+    box: np.ndarray
+    columns: Dict[str, np.ndarray] = field(default_factory=dict)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        if name not in self.columns:
+            raise KeyError(f"dump snapshot at step {self.step} has no column {name!r} "
+                           f"(columns: {' '.join(self.columns)})")
+        return self.columns[name]
+
+    def __len__(self) -> int:
+        return len(next(iter(self.columns.values()))) if self.columns else 0
+
+
+def _read_dump(path: str, count_item: str, rows_item: str) -> List[Frame]:
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"LAMMPS dump not found: {path}")
+    with open(path, encoding="utf-8", errors="replace") as handle:
+        lines = handle.read().splitlines()
+    frames: List[Frame] = []
+    i = 0
+    n = len(lines)
+
+    def need(k: int, what: str) -> str:
+        if k >= n:
+            raise LogFormatError(f"{path}:{n}: dump ends early (expected {what})")
+        return lines[k]
+
+    while i < n:
+        if not lines[i].strip():
+            i += 1
+            continue
+        if not lines[i].startswith("ITEM: TIMESTEP"):
+            raise LogFormatError(f"{path}:{i + 1}: expected 'ITEM: TIMESTEP', found "
+                                 f"{lines[i].strip()!r}")
+        text = need(i + 1, "the timestep")
+        try:
+            step = int(text.split()[0])
+        except (ValueError, IndexError):
+            raise LogFormatError(f"{path}:{i + 2}: timestep is not an integer") from None
+        i += 2
+        count = None
+        box = np.zeros((3, 2))
+        while True:
+            line = need(i, f"'ITEM: {rows_item}'")
+            if line.startswith(f"ITEM: {count_item}"):
+                text = need(i + 1, "a count")
+                try:
+                    count = int(text.split()[0])
+                except (ValueError, IndexError):
+                    raise LogFormatError(f"{path}:{i + 2}: count is not an integer") from None
+                i += 2
+            elif line.startswith("ITEM: BOX BOUNDS"):
+                for k in range(3):
+                    words = need(i + 1 + k, "box bounds").split()
+                    try:
+                        box[k] = [float(words[0]), float(words[1])]
+                    except (ValueError, IndexError):
+                        raise LogFormatError(f"{path}:{i + 2 + k}: bad box bounds") from None
+                i += 4
+            elif line.startswith(f"ITEM: {rows_item}"):
+                names = line.split()[2:]
+                i += 1
+                break
+            elif line.startswith("ITEM:"):
+                raise LogFormatError(f"{path}:{i + 1}: unexpected {line.strip()!r}")
+            else:
+                raise LogFormatError(f"{path}:{i + 1}: expected an ITEM line, found "
+                                     f"{line.strip()!r}")
+        if count is None:
+            raise LogFormatError(f"{path}:{i}: snapshot at step {step} has no "
+                                 f"'ITEM: {count_item}'")
+        if i + count > n:
+            raise LogFormatError(f"{path}:{n}: dump ends inside the snapshot at step {step} "
+                                 f"({n - i} of {count} rows)")
+        block = lines[i:i + count]
+        try:
+            data = np.array([[float(w) for w in row.split()] for row in block], dtype=float)
+        except ValueError:
+            for k, row in enumerate(block):
+                try:
+                    [float(w) for w in row.split()]
+                except ValueError:
+                    raise LogFormatError(f"{path}:{i + k + 1}: non-number in dump row "
+                                         f"{row.strip()!r}") from None
+            raise
+        if count == 0:
+            data = np.zeros((0, len(names)))
+        if data.ndim != 2 or data.shape[1] != len(names):
+            widths = {len(r.split()) for r in block}
+            raise LogFormatError(f"{path}:{i + 1}: rows of the snapshot at step {step} have "
+                                 f"{sorted(widths)} fields, the header {len(names)}")
+        columns = {name: data[:, k] for k, name in enumerate(names)}
+        if "id" in columns:
+            order = np.argsort(columns["id"], kind="stable")
+            columns = {k: v[order] for k, v in columns.items()}
+            columns["id"] = columns["id"].astype(int)
+        if "type" in columns:
+            columns["type"] = columns["type"].astype(int)
+        frames.append(Frame(step=step, box=box, columns=columns))
+        i += count
+    return frames
+
+
+def read_atom_dump(path: str) -> List[Frame]:
+    """Snapshots of a ``dump custom`` text file (columns sorted by atom id)."""
+    return _read_dump(path, "NUMBER OF ATOMS", "ATOMS")
+
+
+def read_local_dump(path: str) -> List[Frame]:
+    """Snapshots of a ``dump local`` text file (``ITEM: ENTRIES`` columns, in file order)."""
+    return _read_dump(path, "NUMBER OF ENTRIES", "ENTRIES")
+
+
+@dataclass
+class DataFile:
+    """The parts of a LAMMPS data file the analysis uses."""
+
+    atoms: Dict[str, np.ndarray]
+    bonds: np.ndarray  # (nbonds, 3): type, atom1 id, atom2 id
+    box: np.ndarray
+    header: Dict[str, str]
+
+
+def _data_sections(path: str):
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"LAMMPS data file not found: {path}")
+    with open(path, encoding="utf-8", errors="replace") as handle:
+        lines = handle.read().splitlines()
+    header: List[tuple] = []
+    sections: Dict[str, List[tuple]] = {}
+    current = None
+    for lineno, raw in enumerate(lines[1:], start=2):  # line 1 is the title
+        text = raw.partition("#")[0].strip()
+        if not text:
+            continue
+        if text in _DATA_SECTIONS:
+            current = text
+            sections[current] = []
+            continue
+        if current is None:
+            header.append((lineno, raw))
+        else:
+            sections[current].append((lineno, text))
+    return lines, header, sections
+
+
+def read_data(path: str, atom_style: str = "id molecule type diameter density x y z") -> DataFile:
+    """Parse a data file's header (counts, box), ``Atoms`` (named by ``atom_style``) and
+    ``Bonds``; counts that disagree with the header are an error naming the file."""
+    lines, header, sections = _data_sections(path)
+    head: Dict[str, str] = {}
+    box = np.zeros((3, 2))
+    for _, raw in header:
+        text = raw.partition("#")[0].split()
+        for k, axis in enumerate("xyz"):
+            if text[-2:] == [f"{axis}lo", f"{axis}hi"]:
+                box[k] = [float(text[0]), float(text[1])]
+        if len(text) >= 2 and text[0].lstrip("-").isdigit():
+            head[" ".join(text[1:])] = text[0]
+    if "Atoms" not in sections:
+        raise LogFormatError(f"{path}: data file has no Atoms section")
+    names = atom_style.split()
+    rows = []
+    for lineno, text in sections["Atoms"]:
+        words = text.split()
+        if len(words) < len(names):
+            raise LogFormatError(f"{path}:{lineno}: Atoms line has {len(words)} fields, "
+                                 f"atom_style '{atom_style}' needs {len(names)}")
+        try:
+            rows.append([float(w) for w in words[:len(names)]])
+        except ValueError:
+            raise LogFormatError(f"{path}:{lineno}: non-number in Atoms line") from None
+    data = np.array(rows, dtype=float).reshape(-1, len(names))
+    atoms = {n: data[:, k] for k, n in enumerate(names)}
+    order = np.argsort(atoms["id"])
+    atoms = {k: v[order] for k, v in atoms.items()}
+    for key in ("id", "type", "molecule"):
+        if key in atoms:
+            atoms[key] = atoms[key].astype(int)
+    bonds = np.zeros((0, 3), dtype=int)
+    if "Bonds" in sections:
+        try:
+            bonds = np.array([[int(w) for w in t.split()[1:4]] for _, t in sections["Bonds"]],
+                             dtype=int).reshape(-1, 3)
+        except ValueError:
+            raise LogFormatError(f"{path}: non-integer in the Bonds section") from None
+    for key, count in (("atoms", len(atoms["id"])), ("bonds", len(bonds))):
+        if key in head and int(head[key]) != count:
+            raise LogFormatError(f"{path}: header says {head[key]} {key}, file has {count} "
+                                 f"(truncated?)")
+    return DataFile(atoms=atoms, bonds=bonds, box=box, header=head)
+
+
+def _mda_copy(path: str) -> str:
+    """Copy of a data file with only the header and the sections MDAnalysis 2.4 parses."""
+    lines, header, sections = _data_sections(path)
+    out = [lines[0] if lines else "LAMMPS data file", ""]
+    out += [raw.partition("#")[0] for _, raw in header]
+    for name in ("Masses", "Atoms", "Bonds", "Angles", "Dihedrals", "Impropers"):
+        if name in sections:
+            out += ["", name, ""] + [t for _, t in sections[name]]
+    handle = tempfile.NamedTemporaryFile("w", suffix=".data", delete=False)
+    with handle:
+        handle.write("\n".join(out) + "\n")
+    return handle.name
+
+
+def universe(data: str, dump: Optional[str] = None, atom_style: str = BPM_SPHERE_STYLE):
+    """MDAnalysis Universe with the bonds of ``data`` and (if given) the frames of ``dump``.
+
+    ``atom_style`` is MDAnalysis's description of the Atoms columns (the default fits
+    ``write_data`` of ``atom_style bpm/sphere``; the molecule ID becomes ``resid``). Without a
+    dump the coordinates are the data file's (MDAnalysis's LAMMPSDUMP reader gives positions
+    relative to the box's lower corner). Masses are density * (pi/6) d^3. Checks that atom and bond counts match the file.
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # xdrlib, inside MDAnalysis 2.4
+        import MDAnalysis as mda  # slow import: only when needed
+
+    parsed = read_data(data)
+    if dump is not None and not os.path.isfile(dump):
+        raise FileNotFoundError(f"LAMMPS dump not found: {dump}")
+    copy = _mda_copy(data)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # mass guessing: masses are set below
+            if dump is None:
+                u = mda.Universe(copy, format="DATA", topology_format="DATA",
+                                 atom_style=atom_style)
+            else:
+                u = mda.Universe(copy, dump, topology_format="DATA", format="LAMMPSDUMP",
+                                 atom_style=atom_style)
+    finally:
+        os.unlink(copy)
+    atoms = parsed.atoms
+    if "diameter" in atoms and "density" in atoms and len(u.atoms) == len(atoms["id"]):
+        # bpm/sphere: mass = density * (pi/6) d^3 (a point particle, d = 0, has mass = density)
+        d = atoms["diameter"]
+        u.atoms.masses = np.where(d > 0, atoms["density"] * np.pi / 6 * d ** 3, atoms["density"])
+    if len(u.atoms) != len(parsed.atoms["id"]) or len(u.bonds) != len(parsed.bonds):
+        raise LogFormatError(f"{data}: MDAnalysis read {len(u.atoms)} atoms and {len(u.bonds)} "
+                             f"bonds, the file has {len(parsed.atoms['id'])} and "
+                             f"{len(parsed.bonds)}")
+    return u
+
+
+def main(argv: List[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("file")
+    parser.add_argument("--local", action="store_true", help="a dump local file")
+    parser.add_argument("--data", action="store_true", help="a data file")
+    args = parser.parse_args(argv)
+    try:
+        if args.data:
+            d = read_data(args.file)
+            print(f"{len(d.atoms['id'])} atoms, {len(d.bonds)} bonds, box {d.box.tolist()}")
+            return 0
+        frames = read_local_dump(args.file) if args.local else read_atom_dump(args.file)
+    except (OSError, ValueError, KeyError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    for f in frames:
+        print(f"step {f.step}: {len(f)} rows: {' '.join(f.columns)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

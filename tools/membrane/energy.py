@@ -1,0 +1,180 @@
+"""Energy balance of a crumpling run (Fig. 5 of the paper).
+
+    W_ext(t) = E_b + E_s + E_ext + E_d + E_m
+
+with W_ext the cumulative work of the walls on the atoms, E_b the beam (bond) energy, E_s the
+sphere-contact energy, E_ext the wall elastic energy, E_d the energy dissipated by the viscous
+fluid and E_m the kinetic energy (translational + rotational). Energy units of the deck
+(``units lj``: Y_s d^3 ... as set there); time in the deck's time units (Step * dt, or the
+``Time`` column if the log has it). The residual is R = W_ext - sum, reported also relative to
+W_ext (only where |W_ext| > 1e-3 max|W_ext|, to avoid dividing by ~0 at the start).
+
+Thermo columns (defaults; each term may be a sum of columns): E_b ``ebond``, E_s ``evdwl``,
+E_ext ``f_box[9]``, E_d ``f_damp``, E_m ``ke`` + ``c_rke`` (``compute erotate/sphere``),
+W_ext ``f_box[10]``. All must be extensive and on the same normalisation
+(``thermo_modify norm no`` recommended; LAMMPS's lj default ``norm yes`` divides them all by N,
+which leaves the balance intact).
+
+Command line::
+
+    python3 -m membrane.energy log.lammps --out DIR [--dt 1e-4] [--name fig5]
+        [--Eb ebond] [--Es evdwl] [--Eext f_box[9]] [--Ed f_damp] [--Em ke c_rke]
+        [--Wext f_box[10]]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from dataclasses import dataclass
+from typing import Dict, List, Optional, Sequence
+
+import numpy as np
+
+from . import thermo
+from .common import number, plt, run_cli, save_figure, write_json
+
+DEFAULT_TERMS: Dict[str, List[str]] = {
+    "E_b": ["ebond"],
+    "E_s": ["evdwl"],
+    "E_ext": ["f_box[9]"],
+    "E_d": ["f_damp"],
+    "E_m": ["ke", "c_rke"],
+}
+DEFAULT_WEXT = ["f_box[10]"]
+
+
+@dataclass
+class Balance:
+    """Time series of the balance: ``time``, ``W_ext``, ``terms`` (name -> series), ``total``,
+    ``residual`` = W_ext - total, ``relative`` = residual / |W_ext| (NaN where W_ext ~ 0)."""
+
+    time: np.ndarray
+    W_ext: np.ndarray
+    terms: Dict[str, np.ndarray]
+    total: np.ndarray
+    residual: np.ndarray
+    relative: np.ndarray
+    time_is_step: bool = False
+
+    def summary(self) -> dict:
+        rel = self.relative[np.isfinite(self.relative)]
+        return {
+            "max_abs_relative_residual": float(np.max(np.abs(rel))) if rel.size else None,
+            "final_relative_residual": float(self.relative[-1])
+            if self.relative.size and np.isfinite(self.relative[-1]) else None,
+            "final_residual": float(self.residual[-1]) if self.residual.size else None,
+            "final_W_ext": float(self.W_ext[-1]) if self.W_ext.size else None,
+            "final_terms": {k: float(v[-1]) for k, v in self.terms.items() if v.size},
+            "n": int(self.time.size),
+        }
+
+
+def _sum(table: thermo.Table, cols: Sequence[str], source: str) -> np.ndarray:
+    return np.sum([thermo.column(table, c, source) for c in cols], axis=0)
+
+
+def balance(table: thermo.Table, terms: Optional[Dict[str, List[str]]] = None,
+            wext: Optional[Sequence[str]] = None, dt: Optional[float] = None,
+            source: str = "<log>") -> Balance:
+    """The energy balance from a thermo series (see the module docstring for the columns)."""
+    terms = terms or DEFAULT_TERMS
+    wext = wext or DEFAULT_WEXT
+    if "Time" in table and dt is None:
+        time = np.asarray(table["Time"], float)
+    else:
+        time = np.asarray(thermo.column(table, "Step", source), float) * (dt or 1.0)
+    W = _sum(table, wext, source)
+    series = {name: _sum(table, cols, source) for name, cols in terms.items()}
+    total = np.sum(list(series.values()), axis=0)
+    residual = W - total
+    scale = np.max(np.abs(W)) if W.size else 0.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel = np.where(np.abs(W) > 1e-3 * scale, residual / np.abs(W), np.nan)
+    return Balance(time=time, W_ext=W, terms=series, total=total, residual=residual,
+                   relative=rel, time_is_step=not ("Time" in table and dt is None) and not dt)
+
+
+def figure(bal: Balance, out: str, name: str = "fig5", inputs: Optional[dict] = None,
+           time_unit: str = "LJ time τ", energy_unit: str = "LJ energy ε") -> dict:
+    """Write Fig. 5 (A: W_ext and the sum, B: E_s and E_ext, C: E_d, E_b, E_m, D: residual)."""
+    fig, ax = plt.subplots(2, 2, figsize=(10, 7.5))
+    xlabel = "step (no --dt given)" if bal.time_is_step else f"time t [{time_unit}]"
+    t = bal.time
+    a = ax[0, 0]
+    a.plot(t, bal.W_ext, label=r"$W_{ext}$ (external work)", lw=2)
+    a.plot(t, bal.total, "--", label=r"$E_b+E_s+E_{ext}+E_d+E_m$")
+    a.set_title("(A) external vs internal energy")
+    b = ax[0, 1]
+    for key, lab in (("E_s", r"$E_s$ (contacts)"), ("E_ext", r"$E_{ext}$ (walls)")):
+        if key in bal.terms:
+            b.plot(t, bal.terms[key], label=lab)
+    b.set_title(r"(B) $E_s$ and $E_{ext}$")
+    c = ax[1, 0]
+    for key, lab in (("E_d", r"$E_d$ (dissipated)"), ("E_b", r"$E_b$ (beams)"),
+                     ("E_m", r"$E_m$ (kinetic)")):
+        if key in bal.terms:
+            c.plot(t, bal.terms[key], label=lab)
+    for key in bal.terms:
+        if key not in ("E_s", "E_ext", "E_d", "E_b", "E_m"):
+            c.plot(t, bal.terms[key], label=key)
+    c.set_title(r"(C) $E_d$, $E_b$ and $E_m$")
+    for p in (a, b, c):
+        p.set_xlabel(xlabel)
+        p.set_ylabel(f"energy [{energy_unit}]")
+        p.legend(fontsize=8)
+    d = ax[1, 1]
+    d.plot(t, bal.relative, color="k")
+    d.axhline(0, color="0.6", lw=0.8)
+    d.set_xlabel(xlabel)
+    d.set_ylabel(r"$(W_{ext}-\Sigma E)/|W_{ext}|$ (dimensionless)")
+    d.set_title("(D) relative residual of the balance")
+    fig.tight_layout()
+    paths = save_figure(fig, out, name)
+    s = bal.summary()
+    data = {
+        "figure": name,
+        "inputs": inputs or {},
+        "numbers": {
+            "max |residual|/W_ext": number(s["max_abs_relative_residual"], paper=0.0,
+                                           note="paper: 'no difference' between W_ext and "
+                                                "the internal energy"),
+            "final residual/W_ext": number(s["final_relative_residual"], paper=0.0),
+            "final W_ext": number(s["final_W_ext"], unit=energy_unit),
+            **{f"final {k}": number(v, unit=energy_unit) for k, v in s["final_terms"].items()},
+        },
+        "fits": {},
+        "summary": s,
+        "files": paths,
+        "notes": ["the paper's diverging terms are E_s and E_ext"],
+    }
+    write_json(data, out, name)
+    return data
+
+
+def main(argv: List[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("log", help="LAMMPS log file (all runs are joined)")
+    parser.add_argument("--out", default=".", help="output folder")
+    parser.add_argument("--name", default="fig5")
+    parser.add_argument("--dt", type=float, default=None, help="timestep (time = Step*dt)")
+    for key, cols in DEFAULT_TERMS.items():
+        parser.add_argument(f"--{key.replace('_', '')}", nargs="+", default=cols,
+                            metavar="COLUMN", help=f"thermo column(s) summed into {key}")
+    parser.add_argument("--Wext", nargs="+", default=DEFAULT_WEXT, metavar="COLUMN")
+    parser.add_argument("--allow-incomplete", action="store_true")
+    args = parser.parse_args(argv)
+
+    def body():
+        table = thermo.read_series(args.log, allow_incomplete=args.allow_incomplete)
+        terms = {k: getattr(args, k.replace("_", "")) for k in DEFAULT_TERMS}
+        bal = balance(table, terms, args.Wext, args.dt, source=args.log)
+        data = figure(bal, args.out, args.name, inputs=thermo.log_inputs(args.log))
+        print(f"{args.name}: max |residual|/W_ext = "
+              f"{data['summary']['max_abs_relative_residual']}")
+
+    return run_cli(body)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,156 @@
+"""Write docs/REPRODUCTION.md: for each figure of the paper the picture, our numbers next to
+the paper's (with 95% CIs), the run size, and a place for honest remarks.
+
+Reads ``<results>/figN/figN.json`` and ``figN.png`` as written by the figure commands
+(:mod:`membrane.figures`; default layout ``examples/figN/results/``). Missing figures are
+listed as not yet produced; nothing else is required.
+
+Command line::
+
+    python3 -m membrane.report [--root examples] [--results DIR] [--output docs/REPRODUCTION.md]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+from typing import List, Optional
+
+FIGS = {
+    "fig1": ("Snapshots of a crumpling membrane",
+             "top and side views at t = 200, 500, 700 (wrinkles, ridges, start of the "
+             "stiffness scaling regime at (X−X_c)/X_c ≈ 1.6)"),
+    "fig2": ("Wrinkles: A/λ against the compression Δ",
+             "A/λ ∝ √Δ, compared with (1/π)√(Δ/W); holds up to Δ ≈ 6 for W ≈ 23.4"),
+    "fig3": ("Ridges: bending, beam energy and contact energy maps",
+             "lowest p (< 0.6), highest E_b, highest E_s at t = 400 mark the same ridges"),
+    "fig4": ("Stiffness F/(Y_s W)",
+             "(A) ∝ ((X−X_c)/X_c)^−1.85 until saturation at ≈ 0.03 (W = 40, 80); (B) membrane "
+             "regime (φ̂_c − φ)^−1.85, φ̂_c ≈ 0.76, granular (φ − φ_c)^1.62, φ_c ≈ 0.67"),
+    "fig5": ("Energy balance",
+             "W_ext = E_b + E_s + E_ext + E_d + E_m ('no difference'); E_s and E_ext diverge"),
+    "fig6": ("Contact-energy distributions",
+             "P(E_s/⟨E_s⟩) ≈ exp(−E_s/⟨E_s⟩) at φ = 0.04, 0.37, 0.57, 0.76; no change at the "
+             "crossover φ ≈ 0.72"),
+}
+
+
+def _fmt(v) -> str:
+    if v is None:
+        return "—"
+    if isinstance(v, bool):
+        return str(v)
+    if isinstance(v, (int, float)):
+        if isinstance(v, float) and not math.isfinite(v):
+            return "—"
+        if v == 0:
+            return "0"
+        a = abs(v)
+        return f"{v:.4g}" if 1e-3 <= a < 1e5 else f"{v:.3e}"
+    return str(v).replace("|", "\\|")
+
+
+def _size(inputs: dict) -> str:
+    parts = []
+    logs = inputs.get("logs") or ([inputs] if "atoms" in inputs or "steps" in inputs else [])
+    for log in logs:
+        bits = []
+        if log.get("W") is not None:
+            bits.append(f"W = {_fmt(log['W'])}")
+        if log.get("atoms"):
+            bits.append(f"{log['atoms']} atoms")
+        if log.get("steps"):
+            bits.append(f"{log['steps']} steps")
+        if log.get("procs"):
+            bits.append(f"{log['procs']} procs")
+        if log.get("runs"):
+            bits.append(f"{log['runs']} runs")
+        if bits:
+            parts.append(", ".join(bits))
+    for key in ("sites", "snapshots", "step", "Y_s"):
+        if key in inputs and not isinstance(inputs[key], list):
+            parts.append(f"{key} = {_fmt(inputs[key])}")
+    if isinstance(inputs.get("snapshots"), list):
+        parts.append(f"{len(inputs['snapshots'])} pictures")
+    return "; ".join(parts) if parts else "not recorded"
+
+
+def section(fig: str, folder: str, output_dir: str) -> List[str]:
+    title, paper = FIGS[fig]
+    lines = [f"## {fig[:3].capitalize()}. {fig[3:]}: {title}", "", f"Paper: {paper}.", ""]
+    path = os.path.join(folder, f"{fig}.json")
+    if not os.path.isfile(path):
+        return lines + [f"*Not yet produced* (no `{os.path.relpath(path, output_dir)}`).", ""]
+    try:
+        with open(path, encoding="utf-8") as handle:
+            data = json.load(handle)
+    except (OSError, json.JSONDecodeError) as err:
+        return lines + [f"*Unreadable results* (`{os.path.relpath(path, output_dir)}`: {err}).",
+                        ""]
+    png = os.path.join(folder, f"{fig}.png")
+    if os.path.isfile(png):
+        rel = os.path.relpath(png, output_dir).replace(os.sep, "/")
+        lines += [f"![{fig}]({rel})", ""]
+    lines += [f"Run size: {_size(data.get('inputs', {}))}.", ""]
+    numbers = data.get("numbers") or {}
+    if numbers:
+        lines += ["| quantity | ours (95% CI) | paper | unit / note |", "|---|---|---|---|"]
+        for name, n in numbers.items():
+            ci = n.get("ci")
+            ours = _fmt(n.get("value"))
+            if ci and len(ci) == 2 and ci[0] != ci[1]:
+                ours += f" [{_fmt(ci[0])}, {_fmt(ci[1])}]"
+            note = " ".join(x for x in (n.get("unit", ""), n.get("note", "")) if x)
+            lines.append(f"| {_fmt(name)} | {ours} | {_fmt(n.get('paper'))} | {_fmt(note)} |")
+        lines.append("")
+    for note in data.get("notes") or []:
+        lines.append(f"- {note}")
+    if data.get("notes"):
+        lines.append("")
+    lines += ["**Remarks:** _to be written: how far this agrees with the paper, what differs "
+              "(run size, parameters, fit windows), and why._", ""]
+    return lines
+
+
+def write_report(root: str = "examples", results: Optional[str] = None,
+                 output: str = "docs/REPRODUCTION.md") -> str:
+    """Write the report; ``results`` holds ``figN/figN.json`` (default ``root/figN/results``)."""
+    out_dir = os.path.dirname(os.path.abspath(output))
+    os.makedirs(out_dir, exist_ok=True)
+    lines = ["# Reproduction of the paper's figures", "",
+             "J. A. Åström, J. Timonen, M. Karttunen, \"Crumpling of a stiff tethered membrane\". "
+             "Generated by `python3 -m membrane.report` from the JSON and PNG files of the figure "
+             "commands (`python3 -m membrane.figures`); edit the remarks by hand.", ""]
+    made = []
+    for fig in FIGS:
+        folder = os.path.join(results, fig) if results else os.path.join(root, fig, "results")
+        sec = section(fig, os.path.abspath(folder), out_dir)
+        if not any(l.startswith(("*Not yet", "*Unreadable")) for l in sec):
+            made.append(fig)
+        lines += sec
+    lines.insert(4, f"Figures produced: {', '.join(made) if made else 'none yet'}.\n")
+    with open(output, "w", encoding="utf-8") as handle:
+        handle.write("\n".join(lines))
+    return output
+
+
+def main(argv: List[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--root", default="examples")
+    parser.add_argument("--results", default=None)
+    parser.add_argument("--output", default="docs/REPRODUCTION.md")
+    args = parser.parse_args(argv)
+    try:
+        path = write_report(args.root, args.results, args.output)
+    except OSError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

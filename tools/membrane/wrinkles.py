@@ -1,0 +1,158 @@
+"""Wrinkles of the compressed sheet (Fig. 2 of the paper).
+
+Inextensibility: a sinusoid of amplitude A and wavelength lambda over a width W shortened by
+Delta has (to leading order) Delta/W = (pi A/lambda)^2, i.e.
+
+    A/lambda = (1/pi) sqrt(Delta/W).
+
+The tool fits A/lambda = s sqrt(Delta) (s with a 95% CI and R^2) over the range where the
+square-root law holds, compares s with the prediction 1/(pi sqrt(W)), and reports where the
+law stops (the paper: up to Delta ~ 6 for W ~ 23.4). Lengths in d (``units lj``).
+
+Inputs: thermo columns of ``compute membrane/wrinkle`` (global vector [1] lambda, [2] A,
+[3] A/lambda, [4] extent x, [5] extent y), defaults ``c_wr[3]`` (A/lambda) and ``c_wr[4]``
+(extent along the compression); Delta = W - extent with W the first extent (or ``--width``),
+or a Delta column directly (``--delta v_delta``).
+
+Also a Python check of what the compute does: :func:`spectrum` gives lambda and A of a sampled
+height profile h(x) (rfft; A = 2|H_k|/N at the strongest k > 0, lambda = L/k).
+
+Command line::
+
+    python3 -m membrane.wrinkles log.lammps --out DIR [--ratio c_wr[3]] [--extent c_wr[4]]
+        [--width W] [--delta COLUMN] [--tol 0.1]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import List, Optional, Tuple
+
+import numpy as np
+
+from . import fits, thermo
+from .common import number, plt, run_cli, save_figure, write_json
+
+PAPER = {"delta_stop": 6.0, "W": 23.4}
+
+
+def spectrum(h: np.ndarray, length: float) -> Tuple[float, float]:
+    """Dominant wavelength and amplitude of a periodic height profile sampled at N points
+    over ``length``: returns (lambda, A)."""
+    h = np.asarray(h, float)
+    n = h.size
+    H = np.fft.rfft(h - h.mean())
+    k = int(np.argmax(np.abs(H[1:]))) + 1
+    return length / k, 2.0 * np.abs(H[k]) / n
+
+
+def height_profile(x: np.ndarray, z: np.ndarray, nbins: int,
+                   lo: Optional[float] = None, hi: Optional[float] = None) -> np.ndarray:
+    """Mean height z per bin of x (empty bins interpolated): a profile for :func:`spectrum`."""
+    x = np.asarray(x, float)
+    z = np.asarray(z, float)
+    lo = x.min() if lo is None else lo
+    hi = x.max() if hi is None else hi
+    idx = np.clip(((x - lo) / (hi - lo) * nbins).astype(int), 0, nbins - 1)
+    s = np.bincount(idx, z, nbins)
+    c = np.bincount(idx, None, nbins)
+    centres = lo + (np.arange(nbins) + 0.5) * (hi - lo) / nbins
+    ok = c > 0
+    return np.interp(centres, centres[ok], s[ok] / c[ok])
+
+
+def load(path: str, ratio: str = "c_wr[3]", extent: str = "c_wr[4]",
+         delta: Optional[str] = None, width: Optional[float] = None,
+         allow_incomplete: bool = False):
+    """(Delta, A/lambda, W) from a log; see the module docstring for the columns."""
+    table = thermo.read_series(path, allow_incomplete=allow_incomplete)
+    r = np.asarray(thermo.column(table, ratio, path), float)
+    if delta is not None:
+        d = np.asarray(thermo.column(table, delta, path), float)
+        W = width
+    else:
+        ext = np.asarray(thermo.column(table, extent, path), float)
+        W = float(ext[0]) if width is None else width
+        d = W - ext
+    return d, r, W
+
+
+def analyse(delta, ratio, W: Optional[float], tol: float = 0.1, min_points: int = 4,
+            delta_min: float = 1e-9):
+    """Fit of the sqrt law over its range; prediction slope 1/(pi sqrt(W))."""
+    ok = np.isfinite(delta) & np.isfinite(ratio) & (delta > delta_min)
+    stop, fit = fits.sqrt_law_extent(delta[ok], ratio[ok], tol=tol, min_points=min_points)
+    pred = 1.0 / (np.pi * np.sqrt(W)) if W else None
+    return {"fit": fit, "delta_stop": stop, "predicted_slope": pred,
+            "slope_over_prediction": fit.slope / pred if pred else None}
+
+
+def figure(delta, ratio, W, res, out, name="fig2", inputs=None):
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    fit = res["fit"]
+    d = np.linspace(0, max(np.nanmax(delta), 1e-9), 200)
+    for ax, xs, xd, xl in ((a, delta, d, r"compression $\Delta$ [d]"),
+                           (b, np.sqrt(np.clip(delta, 0, None)), np.sqrt(d),
+                            r"$\sqrt{\Delta}$ [$d^{1/2}$]")):
+        ax.plot(xs, ratio, ".", ms=4, label="simulation")
+        ax.plot(xd, fit.slope * np.sqrt(d), "-",
+                label=f"fit $A/\\lambda = s\\sqrt{{\\Delta}}$, s = {fit.slope:.4f}")
+        if res["predicted_slope"]:
+            ax.plot(xd, res["predicted_slope"] * np.sqrt(d), "--",
+                    label=r"$(1/\pi)\sqrt{\Delta/W}$" + f", W = {W:.1f}")
+        stop = res["delta_stop"] if ax is a else np.sqrt(res["delta_stop"])
+        ax.axvline(stop, color="0.5", ls=":", label="end of the √ law")
+        ax.set_xlabel(xl)
+        ax.set_ylabel(r"$A/\lambda$ (dimensionless)")
+        ax.legend(fontsize=7)
+    a.set_title("wrinkle amplitude/wavelength vs compression")
+    b.set_title(r"the same against $\sqrt{\Delta}$")
+    fig.tight_layout()
+    paths = save_figure(fig, out, name)
+    paper_stop = PAPER["delta_stop"] * (W / PAPER["W"]) if W else PAPER["delta_stop"]
+    data = {
+        "figure": name, "inputs": {**(inputs or {}), "W": W},
+        "numbers": {
+            "slope s of A/λ = s√Δ": number(fit.slope, fit.ci, res["predicted_slope"],
+                                           "d^-1/2", "paper column: 1/(π√W)"),
+            "s·π√W (1 = inextensible sinusoid)": number(res["slope_over_prediction"],
+                                                        paper=1.0),
+            "R² of the √ fit": number(fit.r2, paper=None),
+            "Δ where the √ law stops": number(res["delta_stop"], paper=PAPER["delta_stop"],
+                                              unit="d", note="paper: W ≈ 23.4; "
+                                              f"scaled to this W: {paper_stop:.2f}"),
+        },
+        "fits": {"sqrt": fit}, "files": paths, "notes": [],
+    }
+    write_json(data, out, name)
+    return data
+
+
+def main(argv: List[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("log")
+    parser.add_argument("--ratio", default="c_wr[3]", help="A/lambda column")
+    parser.add_argument("--extent", default="c_wr[4]", help="extent column (Delta = W - it)")
+    parser.add_argument("--delta", default=None, help="a Delta column instead of the extent")
+    parser.add_argument("--width", type=float, default=None, help="W (default: first extent)")
+    parser.add_argument("--tol", type=float, default=0.1,
+                        help="relative deviation that ends the sqrt law")
+    parser.add_argument("--out", default=".")
+    parser.add_argument("--name", default="fig2")
+    parser.add_argument("--allow-incomplete", action="store_true")
+    args = parser.parse_args(argv)
+
+    def body():
+        d, r, W = load(args.log, args.ratio, args.extent, args.delta, args.width,
+                       args.allow_incomplete)
+        res = analyse(d, r, W, args.tol)
+        data = figure(d, r, W, res, args.out, args.name, thermo.log_inputs(args.log))
+        for k, v in data["numbers"].items():
+            print(f"{k}: {v['value']}")
+
+    return run_cli(body)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
