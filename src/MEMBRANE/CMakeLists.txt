@@ -2,19 +2,29 @@
 # registered by membraneplugin.cpp. Sources are listed explicitly.
 set(MEMBRANE_STYLE_SOURCES
   bond_membrane_beam.cpp
+  compute_membrane_bending.cpp
+  compute_membrane_wrinkle.cpp
   fix_membrane_damping.cpp
   fix_membrane_box.cpp
+  membrane_sheet.cpp
   pair_membrane_contact.cpp
 )
 set(MEMBRANE_KERNEL_HEADERS
   membrane_beam_kernel.h
+  membrane_bending_kernel.h
   membrane_contact_kernel.h
   membrane_damping_kernel.h
+  membrane_lattice_kernel.h
   membrane_wall_kernel.h
+  membrane_wrinkle_kernel.h
 )
 
 add_library(membraneplugin MODULE membraneplugin.cpp ${MEMBRANE_STYLE_SOURCES})
 target_link_libraries(membraneplugin PRIVATE membrane_lammps_headers)
+# FFTW for compute membrane/wrinkle (Debian: libfftw3-dev)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+target_link_libraries(membraneplugin PRIVATE PkgConfig::FFTW3)
 target_include_directories(membraneplugin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(membraneplugin PRIVATE -Wall -Wextra)
 set_target_properties(membraneplugin PROPERTIES
@@ -26,6 +36,7 @@ membrane_sanitize(membraneplugin)
 # Header-only physics kernels (no LAMMPS includes), for the unit tests.
 add_library(membrane_kernels INTERFACE)
 target_include_directories(membrane_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(membrane_kernels INTERFACE PkgConfig::FFTW3)    # membrane_wrinkle_kernel.h
 
 # build/lmp: the pinned lmp with the plugin on LAMMPS_PLUGIN_PATH (auto-loaded).
 set(MEMBRANE_PLUGIN_DIR "${CMAKE_BINARY_DIR}")

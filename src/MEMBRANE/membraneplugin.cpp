@@ -3,8 +3,11 @@
 #include "version.h"
 
 #include "bond_membrane_beam.h"
+#include "compute_membrane_bending.h"
+#include "compute_membrane_wrinkle.h"
 #include "fix_membrane_box.h"
 #include "fix_membrane_damping.h"
+#include "membrane_sheet.h"
 #include "pair_membrane_contact.h"
 
 using namespace LAMMPS_NS;
@@ -59,6 +62,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   const Registrar reg{reinterpret_cast<lammpsplugin_regfunc>(regfunc), lmp, handle};
   reg.plain<BondMembraneBeam>("bond", "membrane/beam",
                               "MEMBRANE corotational Euler-Bernoulli/Timoshenko beam");
+  reg.with_args<ComputeMembraneBending>("compute", "membrane/bending",
+                                        "MEMBRANE local bending p of the triangular lattice");
+  reg.with_args<ComputeMembraneWrinkle>(
+      "compute", "membrane/wrinkle",
+      "MEMBRANE height-field FFT: wrinkle wavelength, amplitude, extents");
   reg.with_args<FixMembraneDamping>("fix", "membrane/damping",
                                     "MEMBRANE viscous damping with dissipated-energy tally");
   reg.with_args<FixMembraneBox>(
@@ -66,4 +74,6 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       "MEMBRANE shrinking cube: wall forces, energy, work, packing fraction");
   reg.plain<PairMembraneContact>("pair", "membrane/contact",
                                  "MEMBRANE frictionless Hooke/Hertz sphere contact");
+  reg.plain<MembraneSheet>("command", "membrane/sheet",
+                           "MEMBRANE triangular-lattice sheet builder");
 }

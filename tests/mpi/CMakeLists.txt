@@ -4,7 +4,9 @@ set(MEMBRANE_MPI_TESTS
   mpi_compare.cpp
   test_mpi_agreement.cpp
   test_mpi_box.cpp
+  test_mpi_computes.cpp
   test_mpi_contact.cpp
+  test_mpi_sheet.cpp
 )
 add_executable(membrane_mpi_tests ${MEMBRANE_MPI_TESTS})
 target_link_libraries(membrane_mpi_tests PRIVATE membrane_test_fixture)

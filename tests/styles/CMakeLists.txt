@@ -2,8 +2,11 @@
 set(MEMBRANE_STYLE_TESTS
   test_plugin.cpp
   test_bond_membrane_beam.cpp
+  test_compute_membrane_bending.cpp
+  test_compute_membrane_wrinkle.cpp
   test_fix_membrane_damping.cpp
   test_fix_membrane_box.cpp
+  test_membrane_sheet.cpp
   test_pair_membrane_contact.cpp
 )
 add_executable(membrane_style_tests ${MEMBRANE_STYLE_TESTS})

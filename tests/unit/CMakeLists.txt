@@ -1,9 +1,12 @@
 # Kernel tests: plain numbers in and out, no LAMMPS.
 set(MEMBRANE_UNIT_TESTS
   test_beam_kernel.cpp
+  test_bending_kernel.cpp
   test_contact_kernel.cpp
   test_damping_kernel.cpp
+  test_lattice_kernel.cpp
   test_wall_kernel.cpp
+  test_wrinkle_kernel.cpp
 )
 add_executable(membrane_unit_tests ${MEMBRANE_UNIT_TESTS})
 target_link_libraries(membrane_unit_tests PRIVATE membrane_kernels GTest::gtest GTest::gtest_main)

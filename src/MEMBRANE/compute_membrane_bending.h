@@ -1,0 +1,47 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MEMBRANE package: compute membrane/bending
+   Per-atom local bending p of the paper's Eq. (1) from the three pairs of
+   opposite bonds found in the reference lattice; global mean, minimum and
+   fraction below a threshold. Physics: membrane_bending_kernel.h;
+   documentation: doc/compute_membrane_bending.rst
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(membrane/bending,ComputeMembraneBending);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_MEMBRANE_BENDING_H
+#define LMP_COMPUTE_MEMBRANE_BENDING_H
+
+#include "compute.h"
+
+namespace LAMMPS_NS {
+
+class ComputeMembraneBending : public Compute {
+ public:
+  ComputeMembraneBending(class LAMMPS *, int, char **);
+  ~ComputeMembraneBending() override;
+  void init() override;
+  void setup() override;
+  void compute_vector() override;
+  void compute_peratom() override;
+  double memory_usage() override;
+
+ private:
+  double threshold;
+  char *id_fix;
+  class FixStoreAtom *fix;
+  int nmax;
+  double *bending;
+  double summary[3];
+
+  void find_pairs();
+  int partner(int i, tagint tag) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

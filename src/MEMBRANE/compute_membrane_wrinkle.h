@@ -1,0 +1,55 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MEMBRANE package: compute membrane/wrinkle
+   Height field of the sheet along the reference normal on a regular grid over
+   the reference plane, its FFT (FFTW r2c), the dominant wavelength and
+   amplitude, the projected extents and the power spectrum.
+   Physics: membrane_wrinkle_kernel.h; documentation: doc/compute_membrane_wrinkle.rst
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(membrane/wrinkle,ComputeMembraneWrinkle);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_MEMBRANE_WRINKLE_H
+#define LMP_COMPUTE_MEMBRANE_WRINKLE_H
+
+#include "compute.h"
+
+namespace membrane {
+class WrinkleSpectrum;
+}
+
+namespace LAMMPS_NS {
+
+class ComputeMembraneWrinkle : public Compute {
+ public:
+  ComputeMembraneWrinkle(class LAMMPS *, int, char **);
+  ~ComputeMembraneWrinkle() override;
+  void init() override;
+  void compute_vector() override;
+  void compute_array() override;
+  double memory_usage() override;
+
+ private:
+  enum class Axis { x, y, both };
+  Axis axis;
+  int ngrid[2];                   // cells along x and y (keyword grid)
+  int nfft[2];                    // the transformed grid: (Nx, 1), (Ny, 1) or (Nx, Ny)
+  double ref_lo[2], ref_hi[2];    // reference bounding box of the group in x, y
+  double period[2];               // periodic lengths L_x, L_y of the grid
+  char *id_fix;
+  class FixStoreAtom *fix;
+  membrane::WrinkleSpectrum *spectrum;
+  double result[7];
+  bigint analysed_step;
+
+  void reference_box();
+  void analyse();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

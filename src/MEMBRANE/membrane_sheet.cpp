@@ -1,0 +1,282 @@
+/* ----------------------------------------------------------------------
+   MEMBRANE package: membrane/sheet command
+
+   LAMMPS glue for membrane_lattice_kernel.h: every rank builds the same
+   lattice, creates the atoms whose centres lie in its sub-domain (as
+   create_atoms single does), numbers them from the lattice (IDs do not
+   depend on the processor count), bonds nearest neighbours (stored as
+   create_bonds does for newton_bond on/off) and rebuilds the special lists.
+------------------------------------------------------------------------- */
+
+#include "membrane_sheet.h"
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "modify.h"
+#include "special.h"
+
+#include "membrane_lattice_kernel.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr double kDefaultSpacing = 1.0;
+constexpr double kDefaultMass = 1.0;
+constexpr double kHalf = 0.5;
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+void MembraneSheet::command(int narg, char **arg)
+{
+  if (domain->box_exist == 0)
+    error->all(FLERR, "membrane/sheet command before simulation box is defined");
+  if (modify->nfix_restart_peratom)
+    error->all(FLERR, "Cannot use membrane/sheet after reading restart file with per-atom info");
+  if (domain->dimension != 3) error->all(FLERR, "membrane/sheet requires a 3d simulation");
+  if (domain->triclinic) error->all(FLERR, "membrane/sheet does not support triclinic boxes");
+  if (atom->molecular != Atom::MOLECULAR || !atom->radius_flag || !atom->rmass_flag ||
+      !atom->quat_flag || !atom->omega_flag)
+    error->all(FLERR,
+               "membrane/sheet requires atom_style bpm/sphere (bonds, radius, mass, quaternion, "
+               "omega), not atom_style {}",
+               atom->atom_style);
+  if (!atom->tag_enable) error->all(FLERR, "membrane/sheet requires atom IDs (atom_modify id yes)");
+
+  // parse arguments
+
+  if (narg < 2) utils::missing_cmd_args(FLERR, "membrane/sheet", error);
+  const int atype = utils::expand_type_int(FLERR, arg[0], Atom::ATOM, lmp);
+  const int btype = utils::expand_type_int(FLERR, arg[1], Atom::BOND, lmp);
+  if (atype <= 0 || atype > atom->ntypes)
+    error->all(FLERR, "membrane/sheet atom type {} is out of range (1-{})", atype, atom->ntypes);
+  if (btype <= 0 || btype > atom->nbondtypes)
+    error->all(FLERR, "membrane/sheet bond type {} is out of range (1-{})", btype,
+               atom->nbondtypes);
+
+  bool have_shape = false;
+  auto shape = membrane::SheetShape::square;
+  double size = 0.0;
+  double a = kDefaultSpacing;
+  double d = -1.0;    // default: a
+  double rho = -1.0, mass = -1.0;
+  double amplitude = 0.0;
+  int seed = 0;
+  double center[3];
+  for (int k = 0; k < 3; ++k) center[k] = kHalf * (domain->boxlo[k] + domain->boxhi[k]);
+
+  int iarg = 2;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "shape") {
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "membrane/sheet shape", error);
+      const std::string kind = arg[iarg + 1];
+      if (kind == "square")
+        shape = membrane::SheetShape::square;
+      else if (kind == "disc")
+        shape = membrane::SheetShape::disc;
+      else
+        error->all(FLERR, "membrane/sheet shape must be square or disc, not {}", kind);
+      size = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      have_shape = true;
+      iarg += 3;
+    } else if (key == "spacing") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "membrane/sheet spacing", error);
+      a = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (key == "diameter") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "membrane/sheet diameter", error);
+      d = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (d <= 0.0) error->all(FLERR, "membrane/sheet diameter must be > 0, got {}", d);
+      iarg += 2;
+    } else if (key == "density") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "membrane/sheet density", error);
+      rho = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (rho <= 0.0) error->all(FLERR, "membrane/sheet density must be > 0, got {}", rho);
+      iarg += 2;
+    } else if (key == "mass") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "membrane/sheet mass", error);
+      mass = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (mass <= 0.0) error->all(FLERR, "membrane/sheet mass must be > 0, got {}", mass);
+      iarg += 2;
+    } else if (key == "noise") {
+      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "membrane/sheet noise", error);
+      amplitude = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (strcmp(arg[iarg + 2], "seed") != 0)
+        error->all(FLERR, "membrane/sheet noise expects 'noise A seed S', got '{} {}'",
+                   arg[iarg + 1], arg[iarg + 2]);
+      seed = utils::inumeric(FLERR, arg[iarg + 3], false, lmp);
+      if (amplitude < 0.0)
+        error->all(FLERR, "membrane/sheet noise amplitude must be >= 0, got {}", amplitude);
+      if (seed <= 0) error->all(FLERR, "membrane/sheet noise seed must be > 0, got {}", seed);
+      iarg += 4;
+    } else if (key == "center") {
+      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "membrane/sheet center", error);
+      for (int k = 0; k < 3; ++k) center[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+      iarg += 4;
+    } else
+      error->all(FLERR, "Unknown membrane/sheet keyword: {}", key);
+  }
+
+  if (!have_shape)
+    error->all(FLERR, "membrane/sheet requires the keyword 'shape square W' or 'shape disc R'");
+  if (a <= 0.0) error->all(FLERR, "membrane/sheet spacing must be > 0, got {}", a);
+  if (size <= 0.0)
+    error->all(FLERR, "membrane/sheet {} {} must be > 0, got {}",
+               shape == membrane::SheetShape::square ? "square" : "disc",
+               shape == membrane::SheetShape::square ? "side W" : "radius R", size);
+  if (shape == membrane::SheetShape::square && membrane::square_sites_per_row(size, a) < 1)
+    error->all(FLERR, "membrane/sheet square side W = {} must be >= the spacing {}", size, a);
+  if (rho > 0.0 && mass > 0.0)
+    error->all(FLERR, "membrane/sheet takes either density or mass, not both");
+  if (d < 0.0) d = a;
+  const double m = rho > 0.0 ? membrane::sphere_mass(rho, d) : (mass > 0.0 ? mass : kDefaultMass);
+
+  // the lattice, identical on every rank
+
+  const membrane::SheetLattice sheet = shape == membrane::SheetShape::square
+      ? membrane::SheetLattice::square(size, a)
+      : membrane::SheetLattice::disc(size, a);
+  const long nsites = sheet.size();
+  std::vector<double> xyz(3 * static_cast<size_t>(nsites));
+  for (const auto &row : sheet.rows())
+    for (long i = row.imin; i <= row.imax; ++i) {
+      const long k = sheet.index(i, row.j);
+      double xy[2];
+      sheet.position(i, row.j, xy);
+      double *x = &xyz[3 * k];
+      x[0] = center[0] + xy[0];
+      x[1] = center[1] + xy[1];
+      x[2] = center[2] +
+          membrane::sheet_noise(amplitude, static_cast<std::uint64_t>(seed),
+                                static_cast<std::uint64_t>(k));
+      for (int dim = 0; dim < 3; ++dim)
+        if (!(x[dim] >= domain->boxlo[dim] && x[dim] < domain->boxhi[dim]))
+          error->all(FLERR,
+                     "membrane/sheet: the sheet extends outside the simulation box (site {} at "
+                     "({}, {}, {}), box {} to {} along {})",
+                     k + 1, x[0], x[1], x[2], domain->boxlo[dim], domain->boxhi[dim], "xyz"[dim]);
+    }
+
+  // room for the bonds: stored once (on the lower ID) with newton_bond on, twice off
+
+  const auto bonds = sheet.bonds();
+  std::vector<int> stored(static_cast<size_t>(nsites), 0);
+  for (const auto &b : bonds) {
+    ++stored[b.first];
+    if (!force->newton_bond) ++stored[b.second];
+  }
+  int need = 0;
+  for (int n : stored) need = std::max(need, n);
+  if (need > atom->bond_per_atom)
+    error->all(FLERR,
+               "membrane/sheet needs room for {} bonds per atom (newton_bond {}), the box has {}: "
+               "use create_box ... extra/bond/per/atom {} extra/special/per/atom N",
+               need, force->newton_bond ? "on" : "off", atom->bond_per_atom,
+               membrane::kLatticeCoordination);
+
+  // atom IDs follow the lattice, after the largest ID in use
+
+  tagint maxtag = 0;
+  for (int i = 0; i < atom->nlocal; ++i) maxtag = std::max(maxtag, atom->tag[i]);
+  tagint maxtag_all = 0;
+  MPI_Allreduce(&maxtag, &maxtag_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (static_cast<double>(maxtag_all) + static_cast<double>(nsites) >=
+      static_cast<double>(MAXTAGINT))
+    error->all(FLERR, "membrane/sheet: new atom IDs would exceed the largest atom ID");
+
+  // create the atoms of my sub-domain (same logic as create_atoms single)
+
+  if (atom->map_style != Atom::MAP_NONE) atom->map_clear();
+  atom->nghost = 0;
+  atom->avec->clear_bonus();
+
+  const bigint natoms_previous = atom->natoms;
+  const bigint nbonds_previous = atom->nbonds;
+  const int nlocal_previous = atom->nlocal;
+  const double *sublo = domain->sublo, *subhi = domain->subhi;
+  std::vector<int> local(static_cast<size_t>(nsites), -1);
+  for (long k = 0; k < nsites; ++k) {
+    double *x = &xyz[3 * k];
+    if (x[0] >= sublo[0] && x[0] < subhi[0] && x[1] >= sublo[1] && x[1] < subhi[1] &&
+        x[2] >= sublo[2] && x[2] < subhi[2]) {
+      atom->avec->create_atom(atype, x);
+      const int n = atom->nlocal - 1;
+      atom->tag[n] = maxtag_all + 1 + k;
+      atom->radius[n] = kHalf * d;
+      atom->rmass[n] = m;
+      atom->quat[n][0] = 1.0;
+      atom->quat[n][1] = atom->quat[n][2] = atom->quat[n][3] = 0.0;
+      atom->omega[n][0] = atom->omega[n][1] = atom->omega[n][2] = 0.0;
+      atom->v[n][0] = atom->v[n][1] = atom->v[n][2] = 0.0;
+      if (atom->molecule_flag) atom->molecule[n] = 0;
+      local[k] = n;
+    }
+  }
+
+  atom->data_fix_compute_variable(nlocal_previous, atom->nlocal);
+
+  const bigint nblocal = atom->nlocal;
+  MPI_Allreduce(&nblocal, &atom->natoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (atom->natoms - natoms_previous != nsites)
+    error->all(FLERR,
+               "membrane/sheet created {} atoms instead of {} (sites lost between "
+               "sub-domains)",
+               atom->natoms - natoms_previous, nsites);
+  atom->tag_check();
+  if (atom->map_style != Atom::MAP_NONE) {
+    atom->map_init();
+    atom->map_set();
+  }
+
+  // bonds, as create_bonds stores them
+
+  int *num_bond = atom->num_bond;
+  int **bond_type = atom->bond_type;
+  tagint **bond_atom = atom->bond_atom;
+  bigint nstored = 0;
+  auto add_bond = [&](int i, tagint partner) {
+    if (num_bond[i] == atom->bond_per_atom)
+      error->one(FLERR, "New bond exceeded bonds per atom limit of {} in membrane/sheet",
+                 atom->bond_per_atom);
+    bond_type[i][num_bond[i]] = btype;
+    bond_atom[i][num_bond[i]] = partner;
+    num_bond[i]++;
+    ++nstored;
+  };
+  for (const auto &[k1, k2] : bonds) {
+    if (local[k1] >= 0) add_bond(local[k1], maxtag_all + 1 + k2);
+    if (!force->newton_bond && local[k2] >= 0) add_bond(local[k2], maxtag_all + 1 + k1);
+  }
+  bigint nstored_all = 0;
+  MPI_Allreduce(&nstored, &nstored_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  atom->nbonds += force->newton_bond ? nstored_all : nstored_all / 2;
+
+  Special special(lmp);
+  special.build();
+
+  if (comm->me == 0) {
+    if (shape == membrane::SheetShape::square)
+      utils::logmesg(lmp,
+                     "Created {} atoms and {} bonds in a square membrane sheet ({} x {} sites, "
+                     "side {}, spacing {})\n",
+                     atom->natoms - natoms_previous, atom->nbonds - nbonds_previous,
+                     membrane::square_sites_per_row(size, a), membrane::square_rows(size, a), size,
+                     a);
+    else
+      utils::logmesg(lmp,
+                     "Created {} atoms and {} bonds in a disc membrane sheet (radius {}, "
+                     "spacing {})\n",
+                     atom->natoms - natoms_previous, atom->nbonds - nbonds_previous, size, a);
+  }
+}

@@ -1,0 +1,253 @@
+// compute membrane/bending through LAMMPS: flat sheet, a fold along a lattice line against
+// the closed form of Eq. (1), per-atom p, the threshold fraction, rigid motion, restart
+// keeping the reference pairs, and errors.
+#include "beam_decks.h"
+#include "lammps_fixture.h"
+
+#include "lammps.h"
+#include "library.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+using membrane_test::LammpsTest;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTol = 1e-9;    // positions are exact doubles of the create_atoms text
+constexpr int kNx = 12, kNy = 9, kFoldRow = 4;
+constexpr double kA = 1.0;
+const double kDy = std::sqrt(3.0) / 2.0 * kA;
+
+std::string sheet_deck()
+{
+  return membrane_test::beam_box(-5.0, 20.0) + membrane_test::beam_sheet(kNx, kNy, kA, 0.0) +
+      "bond_style zero\nbond_coeff *\n"
+      "set type 1 diameter 1.0\nset type 1 mass 1.0\n";
+}
+
+// lattice site (i, j) of beam_sheet: x = (i + (j % 2) / 2) a, y = j dy; ID = j nx + i + 1
+struct Site {
+  double x, y;
+};
+Site site(int i, int j)
+{
+  return {(i + 0.5 * (j % 2)) * kA, j * std::stod(std::to_string(kDy))};
+}
+
+// number of lattice directions (0..3) through (i, j) with a neighbour on both sides,
+// from the lattice itself (independent of the kernel's pairing)
+int pairs_of(int i, int j)
+{
+  std::set<std::pair<int, int>> sites;
+  for (int jj = 0; jj < kNy; jj++)
+    for (int ii = 0; ii < kNx; ii++) sites.insert({2 * ii + (jj % 2), jj});    // doubled x
+  const int X = 2 * i + (j % 2);
+  int n = 0;
+  for (const auto &d : {std::pair<int, int>{2, 0}, {1, 1}, {-1, 1}})
+    if (sites.count({X + d.first, j + d.second}) && sites.count({X - d.first, j - d.second})) n++;
+  return n;
+}
+
+// positions of the sheet folded about the row kFoldRow by angle theta (the half y > y0
+// turned about the line y = y0)
+std::vector<double> folded(double theta)
+{
+  std::vector<double> x;
+  const double y0 = site(0, kFoldRow).y;
+  for (int j = 0; j < kNy; j++)
+    for (int i = 0; i < kNx; i++) {
+      const Site s = site(i, j);
+      const double r = s.y - y0;
+      if (r > 0.0)
+        x.insert(x.end(), {s.x, y0 + r * std::cos(theta), r * std::sin(theta)});
+      else
+        x.insert(x.end(), {s.x, s.y, 0.0});
+    }
+  return x;
+}
+
+// closed form of p at (i, j) for the fold: on the fold row the pair along the fold gives 1
+// and each oblique pair 1/4 + 3/4 cos(theta); elsewhere all bonds of a pair lie in one
+// plane and p = 1; a site without a pair reports 1
+double fold_p(int i, int j, double theta)
+{
+  if (j != kFoldRow) return 1.0;
+  const int npairs = pairs_of(i, j);
+  if (npairs == 0) return 1.0;
+  const bool along = i > 0 && i < kNx - 1;    // neighbours on both sides along x
+  const int oblique = npairs - (along ? 1 : 0);
+  // oblique bond (b_x, b_y) = (a/2, dy): (b_x^2 + b_y^2 cos theta) / (b_x^2 + b_y^2), which is
+  // 1/4 + 3/4 cos theta for the exact lattice; dy is the value create_atoms was given
+  const double bx = 0.5 * kA, by = site(0, 1).y;
+  const double term = (bx * bx + by * by * std::cos(theta)) / (bx * bx + by * by);
+  return ((along ? 1.0 : 0.0) + oblique * term) / npairs;
+}
+
+class BendingTest : public LammpsTest {
+ protected:
+  void scatter_x(std::vector<double> x) { lammps_scatter_atoms(lmp, "x", 1, 3, x.data()); }
+  std::vector<double> per_atom(const std::string &name)
+  {
+    std::vector<double> p(natoms());
+    lammps_gather(lmp, name.c_str(), 1, 1, p.data());
+    return p;
+  }
+  void expect_fold(const std::string &compute, double theta)
+  {
+    const auto p = per_atom("c_" + compute);
+    double sum = 0.0, count = 0.0, min = 1.0;
+    for (int j = 0; j < kNy; j++)
+      for (int i = 0; i < kNx; i++) {
+        const double expected = fold_p(i, j, theta);
+        EXPECT_NEAR(p[j * kNx + i], expected, kTol) << "site " << i << "," << j;
+        if (pairs_of(i, j) > 0) {
+          sum += expected;
+          count += 1.0;
+          min = std::min(min, expected);
+        }
+      }
+    EXPECT_NEAR(equal("c_" + compute + "[1]"), sum / count, kTol);
+    EXPECT_NEAR(equal("c_" + compute + "[2]"), min, kTol);
+  }
+};
+
+}    // namespace
+
+TEST_F(BendingTest, FlatSheetIsOneEverywhere)
+{
+  commands(sheet_deck() +
+           "compute b all membrane/bending\n"
+           "thermo_style custom step c_b[1] c_b[2] c_b[3]\n");
+  run(0);
+  EXPECT_NEAR(equal("c_b[1]"), 1.0, kTol);
+  EXPECT_NEAR(equal("c_b[2]"), 1.0, kTol);
+  EXPECT_EQ(equal("c_b[3]"), 0.0);
+  for (double p : per_atom("c_b")) EXPECT_NEAR(p, 1.0, kTol);
+}
+
+TEST_F(BendingTest, FoldAlongALatticeLineMatchesClosedForm)
+{
+  commands(sheet_deck() +
+           "compute b all membrane/bending\n"
+           "thermo_style custom step c_b[1] c_b[2] c_b[3]\n");
+  run(0);    // pairs from the flat reference
+  for (double theta : {0.3, kPi / 2, 100.0 * kPi / 180.0}) {
+    scatter_x(folded(theta));
+    run(0);
+    expect_fold("b", theta);
+  }
+  // the fold is not trivially 1: interior fold sites at 100 degrees give (1 + cos)/2 of the
+  // ideal lattice, up to the 1e-6 rounding of dy in the create_atoms text
+  EXPECT_NEAR(per_atom("c_b")[kFoldRow * kNx + 5], 0.5 * (1.0 + std::cos(100.0 * kPi / 180)), 1e-6);
+}
+
+TEST_F(BendingTest, ThresholdFraction)
+{
+  // at 100 degrees the interior fold sites have p = 0.413, the row's last site 0.120
+  commands(sheet_deck() +
+           "compute b all membrane/bending\n"
+           "compute b3 all membrane/bending threshold 0.3\n"
+           "compute b0 all membrane/bending threshold 0.0\n"
+           "thermo_style custom step c_b[3] c_b3[3] c_b0[3]\n");
+  run(0);
+  scatter_x(folded(100.0 * kPi / 180.0));
+  run(0);
+  double count = 0.0;
+  for (int j = 0; j < kNy; j++)
+    for (int i = 0; i < kNx; i++) count += pairs_of(i, j) > 0 ? 1.0 : 0.0;
+  EXPECT_NEAR(equal("c_b[3]"), (kNx - 1) / count, kTol);    // default threshold 0.6
+  EXPECT_NEAR(equal("c_b3[3]"), 1.0 / count, kTol);
+  EXPECT_EQ(equal("c_b0[3]"), 0.0);
+}
+
+TEST_F(BendingTest, RigidMotionKeepsP)
+{
+  commands(sheet_deck() +
+           "compute b all membrane/bending\n"
+           "thermo_style custom step c_b[1] c_b[2]\n");
+  run(0);
+  scatter_x(folded(0.8));
+  commands("displace_atoms all rotate 7 7 0 1 1 1 37\n"
+           "displace_atoms all move 0.3 -0.2 1.1\n");
+  run(0);
+  expect_fold("b", 0.8);
+}
+
+TEST_F(BendingTest, GroupAtomsOnlyAndOthersZero)
+{
+  commands(sheet_deck() + "group fold id " + std::to_string(kFoldRow * kNx + 1) + ":" +
+           std::to_string((kFoldRow + 1) * kNx) +
+           "\n"
+           "compute b fold membrane/bending\n"
+           "thermo_style custom step c_b[1] c_b[2]\n");
+  run(0);
+  scatter_x(folded(kPi / 2));
+  run(0);
+  const auto p = per_atom("c_b");
+  double sum = 0.0, count = 0.0;
+  for (int j = 0; j < kNy; j++)
+    for (int i = 0; i < kNx; i++) {
+      if (j != kFoldRow) {
+        EXPECT_EQ(p[j * kNx + i], 0.0);    // outside the group
+        continue;
+      }
+      EXPECT_NEAR(p[j * kNx + i], fold_p(i, j, kPi / 2), kTol);
+      if (pairs_of(i, j) > 0) {
+        sum += fold_p(i, j, kPi / 2);
+        count += 1.0;
+      }
+    }
+  EXPECT_NEAR(equal("c_b[1]"), sum / count, kTol);
+}
+
+TEST_F(BendingTest, RestartKeepsTheReferencePairs)
+{
+  const std::string file = ::testing::TempDir() + "membrane_bending.restart";
+  const double theta = 100.0 * kPi / 180.0;
+  commands(sheet_deck() +
+           "compute b all membrane/bending\n"
+           "thermo_style custom step c_b[1]\n");
+  run(0);
+  scatter_x(folded(theta));
+  command("write_restart " + file);
+  reopen();
+  // a compute defined on the folded sheet would not pair the oblique bonds across the
+  // fold (they are 100 degrees off antiparallel) and would report p = 1 there
+  commands("read_restart " + file +
+           "\n"
+           "compute b all membrane/bending\n"
+           "thermo_style custom step c_b[1] c_b[2]\n");
+  run(0);
+  expect_fold("b", theta);
+  commands("compute fresh all membrane/bending\nthermo_style custom step c_fresh[2]\n");
+  run(0);
+  EXPECT_NEAR(equal("c_fresh[2]"), 1.0, kTol);
+  std::remove(file.c_str());
+}
+
+TEST_F(BendingTest, Errors)
+{
+  commands(sheet_deck() +
+           "create_atoms 1 single 15 15 0\n"
+           "group lone id " +
+           std::to_string(kNx * kNy + 1) + "\n" + "group corner id 1\n");
+  EXPECT_LAMMPS_ERROR("compute b all membrane/bending thresh 0.5",
+                      "Unknown compute membrane/bending keyword: thresh");
+  EXPECT_LAMMPS_ERROR("compute b all membrane/bending threshold", "threshold needs a value");
+  EXPECT_LAMMPS_ERROR("compute b lone membrane/bending\nrun 0", "group lone has no bonded atoms");
+  command("uncompute b");
+  EXPECT_LAMMPS_ERROR("compute c corner membrane/bending\nrun 0",
+                      "found no pair of opposite bonds in group corner");
+  command("uncompute c");
+  reopen();
+  EXPECT_LAMMPS_ERROR("units lj\natom_style atomic\nregion box block 0 1 0 1 0 1\n"
+                      "create_box 1 box\ncompute b all membrane/bending",
+                      "requires bonded atoms");
+}
