@@ -8,3 +8,8 @@ add_test(NAME examples.potentials
          COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_potentials.py)
 set_tests_properties(examples.potentials PROPERTIES LABELS "examples" ENVIRONMENT "${_env}")
+add_test(NAME examples.quickstart
+         COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_quickstart.py)
+set_tests_properties(examples.quickstart PROPERTIES LABELS "examples" ENVIRONMENT "${_env}"
+                     TIMEOUT 1200)

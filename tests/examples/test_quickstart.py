@@ -1,0 +1,97 @@
+"""The quick quickstart crumple shows the paper's sequence and closes its energy balance.
+
+Runs examples/quickstart/in.quickstart with -var quick 1 (a W = 10 sheet, 3e5 steps) and
+checks, from its thermo table: wrinkles before ridges, ridges later, the force on the box
+rising by more than 100x, phi from the fix equal to sum (pi/6) d^3 / X^3, the balance
+W_ext = E_b + E_s + E_ext + E_d + E_m within 2% of W_ext, no atom or bond lost; then that
+the plot script writes its figures.
+"""
+
+import math
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import SOURCE, run_lmp
+from membrane.thermo import read_thermo
+
+QUICKSTART = SOURCE / "examples" / "quickstart"
+W, SPACING = 10, 1.0
+NX = int(W / SPACING)                                    # membrane/sheet: sites per row
+NY = int((W - SPACING) / (SPACING * math.sqrt(3) / 2)) + 1    # rows
+NATOMS = NX * NY
+NBONDS = 3 * NX * NY - 2 * NX - 2 * NY + 1
+
+
+@pytest.fixture(scope="module")
+def run(lmp, tmp_path_factory):
+    out = tmp_path_factory.mktemp("quickstart")
+    run_lmp([lmp, "-in", str(QUICKSTART / "in.quickstart"), "-var", "quick", "1",
+             "-var", "membrane_dir", str(SOURCE / "potentials"), "-log", "log.lammps"],
+            cwd=out, timeout=900)
+    table = read_thermo(str(out / "log.lammps"))[-1]
+    return out, table
+
+
+def test_no_atom_or_bond_lost(run):
+    _, t = run
+    np.testing.assert_array_equal(t["Bonds"], NBONDS)
+
+
+def test_wrinkles_before_ridges(run):
+    _, t = run
+    pmin, a_over_lambda, step = t["c_bend[2]"], t["c_wrinkle[3]"], t["Step"]
+    wrinkled = (a_over_lambda > 0.05) & (pmin > 0.9)
+    assert wrinkled.any(), "no wrinkle (A/lambda > 0.05) while the sheet is still smooth"
+    ridged = pmin < 0.6
+    assert ridged.any(), "no ridge (min p < 0.6)"
+    assert step[wrinkled][0] < step[ridged][0]
+
+
+def test_ridges_on_a_small_fraction(run):
+    _, t = run
+    first_ridge = np.nonzero(t["c_bend[2]"] < 0.6)[0][0]
+    # when the first ridges appear they hold a small fraction of the sheet
+    assert 0.0 < t["c_bend[3]"][first_ridge] < 0.2
+    assert t["c_bend[2]"][-1] < 0.6
+
+
+def test_force_diverges(run):
+    _, t = run
+    force = t["f_favg"]
+    touching = np.nonzero(force > 0)[0]
+    assert len(touching) > 20
+    early = np.median(force[touching[: len(touching) // 10]])
+    late = np.median(force[-len(force) // 20:])
+    assert late > 100 * early, f"F rose only {late / early:.3g}x"
+
+
+def test_packing_fraction_from_the_fix(run):
+    _, t = run
+    x_end, phi_end = t["f_box[1]"][-1], t["f_box[11]"][-1]
+    assert phi_end == pytest.approx(NATOMS * math.pi / 6 / x_end**3, rel=1e-6)
+    assert phi_end == pytest.approx(0.70, rel=1e-3)    # the deck's phi_end
+
+
+def test_energy_balance_closes(run):
+    _, t = run
+    wext = t["f_box[10]"]
+    terms = t["v_Eb"] + t["v_Es"] + t["f_box[9]"] + t["f_damp"] + t["v_Em"]
+    np.testing.assert_allclose(wext - terms, t["v_balance"], rtol=1e-6, atol=1e-6 * wext.max())
+    assert wext[-1] > 0
+    assert np.abs(t["v_balance"]).max() < 0.02 * wext[-1]
+
+
+def test_outputs_and_plots(run):
+    out, _ = run
+    for name in ["top.png", "side.png"]:
+        assert (out / name).stat().st_size > 1000, name
+    assert list(out.glob("dump.quickstart.*")), "no dump written"
+    env = dict(os.environ)
+    subprocess.run([str(QUICKSTART / "plot.sh"), str(out)], check=True, env=env,
+                   capture_output=True, timeout=300)
+    for name in ["stiffness.png", "stiffness.svg", "stiffness.json", "energy.png", "energy.json"]:
+        assert (out / name).exists(), name
