@@ -1,7 +1,11 @@
-# Benchmarks: MEMBRANE styles side by side with the stock LAMMPS styles they replace,
-# run by bench/run.sh (./membrane bench). They print ratios; none is a timed test.
-#   bench_beam.sh     bond_style membrane/beam vs bpm/rotational, W = 80 sheet
-#   bench_contact.sh  pair_style membrane/contact vs granular hertz/material, 2e4 spheres
+# Benchmarks: MEMBRANE styles side by side with the stock LAMMPS styles they replace, run by
+# bench/run.sh (./membrane bench, or the "bench" target), which writes bench/results.md and
+# bench/results.json. None is a timed test; tests/bench runs the harness with --tiny.
+#   bench.py             the harness: cases beam, contact, crumple, scaling, parallel
+#   in.beam*             membrane/beam vs bpm/rotational, deformed W = 80 sheet
+#   in.contact.*         membrane/contact vs granular hertz/material and gran/hooke, 2e4 spheres
+#   in.crumple.*         the quickstart step mix vs the closest stock set-up, same crumpled state
+#   profile.sh           callgrind instruction profiles of small cases
 add_custom_target(bench
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh ${CMAKE_BINARY_DIR}
   DEPENDS membraneplugin

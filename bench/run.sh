@@ -1,9 +1,13 @@
 #!/bin/sh
-# Run every benchmark under bench/ against the build in $1 (default: build).
+# Run every MEMBRANE benchmark against the build in $1 (default: build) and write
+# bench/results.md and bench/results.json (see bench/bench.py for the cases).
+#   bench/run.sh [build-dir] [bench.py options: --repeat N, --only CASES, --out DIR, --tiny]
+# REPEAT (default 3) sets the repeats per set-up. Uses /usr/bin/python3 (standard library only).
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
-build=${1:-$here/../build}
-for bench in "$here"/bench_*.sh; do
-  echo "== $(basename "$bench")"
-  sh "$bench" "$build"
-done
+build=$here/../build
+case "${1:-}" in
+  ""|-*) ;;
+  *) build=$1; shift ;;
+esac
+exec /usr/bin/python3 "$here/bench.py" --build "$build" "$@"

@@ -3,6 +3,10 @@
 #   styles/  styles through the LAMMPS C++ library API with the plugin loaded
 #   mpi/     the same physics on 1, 2 and 4 MPI ranks compared with a serial run
 #   python/  pytest for tools/
+#   docs/    doc pages: one per registered style, LAMMPS sections, Examples run (pytest)
+#   sanitizers/  sanitize.styles: unit and style tests in a sanitized build (label sanitize)
+#   static/  cppcheck and clang-tidy over src/MEMBRANE (label static)
+#   bench/   the benchmark harness (bench/run.sh --tiny), no timing asserted
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -27,3 +31,7 @@ add_subdirectory(styles)
 add_subdirectory(mpi)
 add_subdirectory(python)
 add_subdirectory(examples)
+add_subdirectory(docs)
+add_subdirectory(sanitizers)
+add_subdirectory(static)
+add_subdirectory(bench)

@@ -249,6 +249,7 @@ void BondMembraneBeam::store_bond(int n, int i1, int i2)
 
   tagint *tag = atom->tag;
   const int ends[2][2] = {{i1, i2}, {i2, i1}};
+  // cppcheck-suppress constVariable ; false positive of cppcheck 2.10: end is const int (&)[2]
   for (const auto &end : ends) {
     const int i = end[0], j = end[1];
     if (i >= atom->nlocal) continue;
@@ -337,6 +338,7 @@ bool BondMembraneBeam::reference_of(int i, int j, double *history) const
 {
   tagint *tag = atom->tag;
   const int ends[2][2] = {{i, j}, {j, i}};
+  // cppcheck-suppress constVariable ; false positive of cppcheck 2.10: end is const int (&)[2]
   for (const auto &end : ends) {
     const int a = end[0], b = end[1];
     if (a < 0 || a >= atom->nlocal) continue;

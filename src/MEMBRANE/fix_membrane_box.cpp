@@ -173,6 +173,7 @@ FixMembraneBox::FixMembraneBox(LAMMPS *lmp, int narg, char **arg) :
 FixMembraneBox::~FixMembraneBox()
 {
   delete[] vname;
+  delete[] extlist;    // allocated in the constructor; Fix::~Fix does not free it
 }
 
 int FixMembraneBox::setmask()

@@ -1,0 +1,8 @@
+# The benchmark harness (bench/run.sh -> bench/bench.py --tiny) on tiny systems, so that it
+# does not rot; no timing is asserted. Writes only to a pytest temporary directory.
+set(_env "MEMBRANE_LMP=${CMAKE_BINARY_DIR}/lmp;MEMBRANE_SOURCE_DIR=${PROJECT_SOURCE_DIR};MEMBRANE_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+add_test(NAME bench.harness
+         COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_harness.py)
+set_tests_properties(bench.harness PROPERTIES LABELS "bench;mpi" ENVIRONMENT "${_env}"
+                     TIMEOUT 900)

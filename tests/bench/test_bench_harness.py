@@ -1,0 +1,66 @@
+"""The benchmark harness (bench/run.sh -> bench/bench.py) runs end to end on tiny systems.
+
+No timing is asserted: this only keeps the harness, its decks and its parsing from rotting.
+"""
+
+import json
+import math
+import os
+import pathlib
+import subprocess
+
+SOURCE = pathlib.Path(os.environ.get("MEMBRANE_SOURCE_DIR", pathlib.Path(__file__).parents[2]))
+CASES = ["beam", "contact", "crumple", "scaling", "parallel"]
+
+
+def numbers(tree):
+    """Every number in a JSON tree (dicts and lists), for a finiteness check."""
+    if isinstance(tree, bool) or tree is None or isinstance(tree, str):
+        return []
+    if isinstance(tree, (int, float)):
+        return [tree]
+    items = tree.values() if isinstance(tree, dict) else tree
+    return [x for item in items for x in numbers(item)]
+
+
+def test_tiny_harness_writes_every_case(tmp_path):
+    committed = [SOURCE / "bench" / name for name in ("results.md", "results.json")]
+    before = {p: p.stat().st_mtime_ns for p in committed if p.exists()}
+    env = dict(os.environ, REPEAT="1")
+    proc = subprocess.run([str(SOURCE / "bench" / "run.sh"), "--tiny", "--out", str(tmp_path)],
+                          cwd=tmp_path, env=env, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
+
+    res = json.loads((tmp_path / "results.json").read_text())
+    assert res["tiny"] is True and res["repeat"] == 1
+    for key in ("machine", "lammps_version", "date", "git_commit", "load_before", "load_after"):
+        assert res[key], key
+    assert res["machine"]["nproc"] >= 1
+    assert list(res["cases"]) == CASES
+    for name, case in res["cases"].items():
+        assert isinstance(case["ratio"]["min"], float) and case["ratio"]["min"] > 0, name
+        assert isinstance(case["holds"], bool), name
+        values = numbers(case["runs"])
+        assert values and all(math.isfinite(v) for v in values), name
+    beam = res["cases"]["beam"]
+    assert set(beam["runs"]) == {"bpm/rotational", "membrane/beam"}
+    assert beam["bonds"] > beam["atoms"] > 0
+    contact = res["cases"]["contact"]
+    assert set(contact["runs"]) == {"granular hertz/material", "membrane/contact hertz",
+                                    "gran/hooke", "membrane/contact hooke"}
+    assert contact["atoms"] == 200 and contact["steps"] == 20
+    crumple = res["cases"]["crumple"]
+    assert set(crumple["runs"]) == {"stock", "MEMBRANE"}
+    assert crumple["prep"]["X2"] < crumple["prep"]["X1"] < crumple["prep"]["X0"]
+    for row in res["cases"]["scaling"]["runs"].values():
+        assert row["maxrss_kb"] > 0 and row["rss_bytes_per_atom"] > 0
+    for row in res["cases"]["parallel"]["runs"].values():
+        assert row["efficiency"]["min"] > 0
+
+    md = (tmp_path / "results.md").read_text()
+    for heading in ("## Summary", "## Beam", "## Contact", "## Crumple", "## Scaling",
+                    "## Parallel"):
+        assert heading in md, heading
+    assert res["lammps_version"] in md
+    # the tiny run never overwrites the committed full results
+    assert before == {p: p.stat().st_mtime_ns for p in committed if p.exists()}
