@@ -13,3 +13,17 @@ add_test(NAME examples.quickstart
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_quickstart.py)
 set_tests_properties(examples.quickstart PROPERTIES LABELS "examples" ENVIRONMENT "${_env}"
                      TIMEOUT 1200)
+foreach(_fig fig4 fig5 fig6)
+  add_test(NAME examples.${_fig}
+           COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test_${_fig}.py)
+  set_tests_properties(examples.${_fig} PROPERTIES LABELS "examples" ENVIRONMENT "${_env}"
+                       TIMEOUT 900)
+endforeach()
+foreach(_fig fig1 fig2 fig3)
+  add_test(NAME examples.${_fig}
+           COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test_${_fig}.py)
+  set_tests_properties(examples.${_fig} PROPERTIES LABELS "examples" ENVIRONMENT "${_env}"
+                       TIMEOUT 600)
+endforeach()

@@ -17,7 +17,13 @@ dimensionless. Thermo columns (defaults): X ``f_box[1]``, F ``f_box[2]``, phi ``
 F is extensive: use ``thermo_modify norm no`` in the deck (or pass ``--norm-atoms``).
 
 Fit windows (arguments, in phi): (A) phi in [0.04, 0.70] (the paper's range (X-X_c)/X_c from
-~1.6 to ~0.03); (B) membrane phi in [0.30, 0.72], granular phi >= 0.72 (the crossover).
+~1.6 to ~0.03); (B) membrane phi in [0.30, 0.72], granular phi >= 0.72 (the crossover). The
+crossover is where the law of (A) saturates: when (A) finds a saturation onset below phi = 0.72,
+the membrane window ends and the granular window starts there instead (saturated points are
+not in the membrane regime; unless the windows are given explicitly, ``split=False``).
+phi at X_c, phi(X_c) = phi X^3 / X_c^3, is reported as the critical fraction of (A), next to the
+paper's phi_hat_c. A fitted critical fraction outside (0, 1) is no physical fraction: it is left
+out of the numbers (with a note), not reported next to the paper's value.
 
 Command line::
 
@@ -58,8 +64,11 @@ def _window(phi, y, lo, hi):
 def analyse(run: Dict, fit_phi: Tuple[float, float] = (0.04, 0.70),
             membrane_phi: Tuple[float, float] = (0.30, 0.72),
             granular_phi: Tuple[float, float] = (0.72, 1.0), sat_tol: float = 0.3,
-            bootstrap: int = 0) -> Dict:
-    """Fits of one log: (A) X_c and p; saturation onset; (B) the two regimes in phi."""
+            bootstrap: int = 0, split: bool = True) -> Dict:
+    """Fits of one log: (A) X_c and p; saturation onset; (B) the two regimes in phi.
+
+    With ``split``, a saturation onset of (A) below the membrane window's upper end moves the
+    boundary between the membrane and granular windows down to the phi of that onset."""
     X, y, phi = run["X"], run["y"], run["phi"]
     res: Dict = {"W": run["W"], "log": run["path"], "notes": []}
     sel = _window(phi, y, *fit_phi)
@@ -77,8 +86,21 @@ def analyse(run: Dict, fit_phi: Tuple[float, float] = (0.04, 0.70),
         res["A_eps"] = law
         res["eps_sat"] = fits.saturation_onset(eps, y, law, tol=sat_tol,
                                                fit_min=res["eps_fit"][0])
+        # N pi/6 d^3 = phi X^3 is constant: the solid fraction at X = X_c
+        res["phi_Xc"] = float(np.median(phi * X ** 3) / Xc ** 3)
+        if split and res["eps_sat"] is not None:
+            X_sat = Xc * (1.0 + res["eps_sat"])
+            phi_sat = float(np.median(phi * X ** 3) / X_sat ** 3)
+            res["phi_sat"] = phi_sat
+            if membrane_phi[0] < phi_sat < membrane_phi[1]:
+                membrane_phi = (membrane_phi[0], phi_sat)
+                granular_phi = (phi_sat, granular_phi[1])
+                res["notes"].append(f"W={run['W']:g}: saturation of (A) at phi = {phi_sat:.3f}: "
+                                    f"membrane regime fitted on phi {membrane_phi[0]:g}.."
+                                    f"{phi_sat:.3f}, granular on phi >= {phi_sat:.3f}")
     except ValueError as err:
         res["notes"].append(f"fit A skipped: {err}")
+    res["windows"] = {"membrane": list(membrane_phi), "granular": list(granular_phi)}
     for key, side, win, paper_p in (("membrane", "below", membrane_phi, PAPER["exponent"]),
                                     ("granular", "above", granular_phi, PAPER["beta"])):
         sel = _window(phi, y, *win)
@@ -86,11 +108,13 @@ def analyse(run: Dict, fit_phi: Tuple[float, float] = (0.04, 0.70),
             try:
                 f = fits.fit_power_law(phi[sel], y[sel], side=side, exponent=p,
                                        bootstrap=bootstrap)
-                res[f"{key}_{variant}"] = f
                 if not 0.0 < f.x_c < 1.0:
-                    res["notes"].append(f"{key} regime ({variant}): fitted critical fraction "
-                                        f"{f.x_c:.3g} is outside (0, 1): no such regime in "
-                                        f"phi {win[0]}..{win[1]}?")
+                    res["notes"].append(f"W={run['W']:g}: {key} regime ({variant}): fitted "
+                                        f"critical fraction {f.x_c:.3g} (exponent "
+                                        f"{f.exponent:.3g}) is outside (0, 1): no such regime "
+                                        f"in phi {win[0]:.3g}..{win[1]:.3g}; not reported")
+                    continue
+                res[f"{key}_{variant}"] = f
             except ValueError as err:
                 res["notes"].append(f"{key} regime ({variant}) skipped: {err}")
     return res
@@ -120,6 +144,9 @@ def figure(runs: List[Dict], results: List[Dict], out: str, name: str = "fig4",
             numbers[f"{tag}: exponent p of (X-X_c)"] = number(
                 fA.exponent, fA.ci.get("exponent"), PAPER["exponent"])
             numbers[f"{tag}: X_c"] = number(fA.x_c, fA.ci.get("x_c"), unit="d")
+            numbers[f"{tag}: φ at X_c (fit A)"] = number(
+                res.get("phi_Xc"), paper=PAPER["phi_hat_c"],
+                note="Σ(π/6)d³/X_c³; the paper's φ̂_c of the divergence")
             numbers[f"{tag}: saturation onset (X-X_c)/X_c"] = number(
                 res.get("eps_sat"), paper=PAPER["eps_sat"],
                 note="None: no departure from the law below the fit window")
@@ -167,7 +194,9 @@ def figure(runs: List[Dict], results: List[Dict], out: str, name: str = "fig4",
     data = {"figure": name, "inputs": inputs or {}, "numbers": numbers, "fits": fits_out,
             "notes": [n for r in results for n in r["notes"]], "files": paths,
             "per_log": [{k: v for k, v in r.items() if k in ("W", "log", "X_c", "eps_sat",
-                                                               "eps_fit")} for r in results]}
+                                                               "eps_fit", "phi_Xc",
+                                                               "phi_sat", "windows")}
+                        for r in results]}
     write_json(data, out, name)
     return data
 
@@ -183,8 +212,10 @@ def main(argv: List[str] | None = None) -> int:
     parser.add_argument("--norm-atoms", type=float, default=None,
                         help="multiply F by this (logs written with thermo_modify norm yes)")
     parser.add_argument("--fit-phi", nargs=2, type=float, default=(0.04, 0.70))
-    parser.add_argument("--membrane-phi", nargs=2, type=float, default=(0.30, 0.72))
-    parser.add_argument("--granular-phi", nargs=2, type=float, default=(0.72, 1.0))
+    parser.add_argument("--membrane-phi", nargs=2, type=float, default=None,
+                        help="default 0.30 0.72, ending at the saturation of (A) if earlier")
+    parser.add_argument("--granular-phi", nargs=2, type=float, default=None,
+                        help="default 0.72 1.0, starting at the saturation of (A) if earlier")
     parser.add_argument("--sat-tol", type=float, default=0.3)
     parser.add_argument("--bootstrap", type=int, default=0)
     parser.add_argument("--out", default=".")
@@ -198,8 +229,11 @@ def main(argv: List[str] | None = None) -> int:
             run = load(path, float(W), args.Ys, (args.X, args.F, args.phi), args.norm_atoms,
                        args.allow_incomplete)
             runs.append(run)
-            results.append(analyse(run, tuple(args.fit_phi), tuple(args.membrane_phi),
-                                   tuple(args.granular_phi), args.sat_tol, args.bootstrap))
+            split = args.membrane_phi is None and args.granular_phi is None
+            results.append(analyse(run, tuple(args.fit_phi),
+                                   tuple(args.membrane_phi or (0.30, 0.72)),
+                                   tuple(args.granular_phi or (0.72, 1.0)), args.sat_tol,
+                                   args.bootstrap, split))
             inputs["logs"].append({**thermo.log_inputs(path), "W": float(W)})
         inputs["Y_s"] = args.Ys
         data = figure(runs, results, args.out, args.name, inputs)

@@ -20,7 +20,10 @@ height profile h(x) (rfft; A = 2|H_k|/N at the strongest k > 0, lambda = L/k).
 Command line::
 
     python3 -m membrane.wrinkles log.lammps --out DIR [--ratio c_wr[3]] [--extent c_wr[4]]
-        [--width W] [--delta COLUMN] [--tol 0.1]
+        [--width W] [--delta COLUMN] [--tol 0.1] [--delta-min 0]
+
+``--delta-min`` starts the fit window above the buckling threshold: a sheet compressed between
+walls first shortens elastically (flat, A/lambda ~ 0) and only then wrinkles.
 """
 
 from __future__ import annotations
@@ -138,6 +141,8 @@ def main(argv: List[str] | None = None) -> int:
     parser.add_argument("--width", type=float, default=None, help="W (default: first extent)")
     parser.add_argument("--tol", type=float, default=0.1,
                         help="relative deviation that ends the sqrt law")
+    parser.add_argument("--delta-min", type=float, default=1e-9,
+                        help="fit only Delta above this (skip the flat, elastic start)")
     parser.add_argument("--out", default=".")
     parser.add_argument("--name", default="fig2")
     parser.add_argument("--allow-incomplete", action="store_true")
@@ -146,8 +151,9 @@ def main(argv: List[str] | None = None) -> int:
     def body():
         d, r, W = load(args.log, args.ratio, args.extent, args.delta, args.width,
                        args.allow_incomplete)
-        res = analyse(d, r, W, args.tol)
-        data = figure(d, r, W, res, args.out, args.name, thermo.log_inputs(args.log))
+        res = analyse(d, r, W, args.tol, delta_min=args.delta_min)
+        inputs = {**thermo.log_inputs(args.log), "delta_min": args.delta_min}
+        data = figure(d, r, W, res, args.out, args.name, inputs)
         for k, v in data["numbers"].items():
             print(f"{k}: {v['value']}")
 

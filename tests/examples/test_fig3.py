@@ -1,0 +1,61 @@
+"""Fig. 3 quick deck: lowest p, highest beam energy and highest contact energy mark the same sites.
+
+Runs examples/fig3/in.fig3 (quick variant: the W = 16 crumple of examples/fig1 stopped at the
+first ridge, min p < 0.6) and analyses dump.ridges with membrane.figures and
+examples/fig3/analysis.quick.json (membrane.ridges, top-sets of 5% of the sites). Checks that
+the run stopped at a ridge, that the overlaps of the lowest-p set with the top-E_b and top-E_s
+sets and the sites in all three are well above what unrelated sets of that size would give
+(f and f^2 for a set fraction f), and that the figure files are written.
+"""
+
+import json
+import re
+import shutil
+
+import pytest
+
+from conftest import SOURCE, run_lmp
+from membrane import figures
+
+FIG = SOURCE / "examples" / "fig3"
+
+
+@pytest.fixture(scope="module")
+def run(lmp, tmp_path_factory):
+    root = tmp_path_factory.mktemp("fig3root")
+    out = root / "fig3" / "results"
+    out.mkdir(parents=True)
+    for cfg in FIG.glob("analysis*.json"):
+        shutil.copy(cfg, root / "fig3")
+    proc = run_lmp([lmp, "-in", str(FIG / "in.fig3"), "-var", "membrane_dir",
+                    str(SOURCE / "potentials"), "-log", "log.lammps"], cwd=out, timeout=600)
+    stage = re.search(r"^FIG3 STAGE step (\d+) .* minp (\S+) frac (\S+) reached (\S+)",
+                      proc.stdout, re.M)
+    status = figures.make_all(str(root), only=["fig3"], variant="quick")
+    assert status == {"fig3": "made"}, status
+    data = json.loads((out / "fig3.json").read_text())
+    return out, stage, data
+
+
+def test_stopped_at_a_ridge(run):
+    _, stage, data = run
+    assert stage is not None
+    assert float(stage.group(4)) == 1 and float(stage.group(2)) < 0.6
+    assert data["inputs"]["step"] == int(stage.group(1)) > 0
+
+
+def test_figure_written(run):
+    out, _, _ = run
+    for ext in ("png", "svg", "json"):
+        assert (out / f"fig3.{ext}").stat().st_size > 0
+
+
+def test_same_ridges(run):
+    _, _, data = run
+    ov = data["overlap"]
+    f = ov["p&E_b"]["chance"]
+    assert 0.03 < f < 0.07               # the 5% top-sets of analysis.quick.json
+    assert ov["p&E_b"]["of_first"] > 5 * f, ov
+    assert ov["p&E_s"]["of_first"] > 3 * f, ov
+    assert ov["E_b&E_s"]["of_first"] > 3 * f, ov
+    assert ov["all"]["of_first"] > 10 * f * f, ov
