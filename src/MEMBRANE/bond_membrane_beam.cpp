@@ -198,6 +198,26 @@ void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
 }
 
 /* ----------------------------------------------------------------------
+   reference state of the bond i1-i2 (ordered by tag) from the kernel, or an
+   error that says which input is unusable
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::take_reference(int i1, int i2, const double *dx, BeamReference &ref) const
+{
+  if (membrane::beam_reference(dx, atom->quat[i1], atom->quat[i2], ref)) return;
+  const double lensq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+  if (!(lensq > 0.0) || !std::isfinite(lensq))
+    error->one(FLERR,
+               "Bond style membrane/beam: atoms {} and {} of a bond are at the same place (or at "
+               "non-finite positions) when its reference state is taken",
+               atom->tag[i1], atom->tag[i2]);
+  error->one(FLERR,
+             "Bond style membrane/beam: atom {} or {} of a bond has a zero or non-finite "
+             "quaternion when the bond's reference state is taken",
+             atom->tag[i1], atom->tag[i2]);
+}
+
+/* ----------------------------------------------------------------------
    reference state of every bond of the local atoms, taken once
 ------------------------------------------------------------------------- */
 
@@ -219,10 +239,7 @@ void BondMembraneBeam::store_data()
       order_by_tag(i1, i2);
       double dx[3] = {x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i2][2] - x[i1][2]};
       BeamReference ref;
-      if (!membrane::beam_reference(dx, quat[i1], quat[i2], ref))
-        error->one(FLERR,
-                   "Bond style membrane/beam: atoms {} and {} of a bond are at the same place",
-                   atom->tag[i1], atom->tag[i2]);
+      take_reference(i1, i2, dx, ref);
       reference_to_history(ref, history);
       for (int k = 0; k < kHistorySize; k++)
         fix_bond_history->update_atom_value(i, m, k, history[k]);
@@ -241,9 +258,7 @@ void BondMembraneBeam::store_bond(int n, int i1, int i2)
   double **x = atom->x;
   const double dx[3] = {x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i2][2] - x[i1][2]};
   BeamReference ref;
-  if (!membrane::beam_reference(dx, atom->quat[i1], atom->quat[i2], ref))
-    error->one(FLERR, "Bond style membrane/beam: atoms {} and {} of a bond are at the same place",
-               atom->tag[i1], atom->tag[i2]);
+  take_reference(i1, i2, dx, ref);
   double *history = fix_bond_history->bondstore[n];
   reference_to_history(ref, history);
 

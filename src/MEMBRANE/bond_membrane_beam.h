@@ -43,6 +43,7 @@ class BondMembraneBeam : public BondBPM {
   void allocate();
   void store_data();
   void store_bond(int n, int i1, int i2);
+  void take_reference(int i1, int i2, const double *dx, membrane::BeamReference &ref) const;
   void evaluate(int i1, int i2, int type, const double *history, membrane::BeamResult &) const;
   bool reference_of(int i, int j, double *history) const;
   void order_by_tag(int &i1, int &i2) const;

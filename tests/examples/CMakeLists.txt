@@ -27,3 +27,23 @@ foreach(_fig fig1 fig2 fig3)
   set_tests_properties(examples.${_fig} PROPERTIES LABELS "examples" ENVIRONMENT "${_env}"
                        TIMEOUT 600)
 endforeach()
+add_test(NAME examples.restart
+         COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py)
+set_tests_properties(examples.restart PROPERTIES LABELS "examples;mpi" ENVIRONMENT "${_env}"
+                     TIMEOUT 600)
+add_test(NAME examples.mpi_quickstart
+         COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_quickstart.py)
+set_tests_properties(examples.mpi_quickstart PROPERTIES LABELS "examples;mpi" ENVIRONMENT "${_env}"
+                     TIMEOUT 600)
+add_test(NAME examples.bad_input
+         COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py)
+set_tests_properties(examples.bad_input PROPERTIES LABELS "examples" ENVIRONMENT "${_env}"
+                     TIMEOUT 600)
+add_test(NAME examples.invariants
+         COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_invariants.py)
+set_tests_properties(examples.invariants PROPERTIES LABELS "examples" ENVIRONMENT "${_env}"
+                     TIMEOUT 600)

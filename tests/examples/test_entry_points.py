@@ -9,7 +9,8 @@ from conftest import SOURCE, mpirun, run_lmp
 from membrane.thermo import parse_thermo
 
 DECK = SOURCE / "examples" / "quickstart" / "in.quickstart"
-QUICK = ["-var", "quick", "1"]
+QUICK = ["-var", "quick", "1", "-var", "nrun", "3000",    # flat stage: no contact yet
+         "-var", "membrane_dir", str(SOURCE / "potentials")]
 
 
 @pytest.fixture()
@@ -18,6 +19,9 @@ def workdir(tmp_path):
         if item.is_file():
             shutil.copy(item, tmp_path)
     return tmp_path
+
+
+WALL_CLOCK = {"CPULeft", "CPU", "Elapsed_Time"}    # differ between runs by nature
 
 
 def last_table(stdout):
@@ -43,6 +47,8 @@ def test_in_stdin_and_mpi_agree(lmp, workdir):
     assert list(by_in) == list(by_stdin) == list(by_mpi)
     assert len(by_in["Step"]) > 1
     for column in by_in:
+        if column in WALL_CLOCK:
+            continue
         np.testing.assert_array_equal(by_in[column], by_stdin[column], err_msg=column)
         np.testing.assert_allclose(by_mpi[column], by_in[column], rtol=1e-8, atol=1e-12,
                                    err_msg=column)
