@@ -224,7 +224,6 @@ void BondMembraneBeam::take_reference(int i1, int i2, const double *dx, BeamRefe
 void BondMembraneBeam::store_data()
 {
   double **x = atom->x;
-  double **quat = atom->quat;
   double history[kHistorySize];
 
   for (int i = 0; i < atom->nlocal; i++) {
