@@ -35,3 +35,14 @@ def run_lmp(cmd, cwd, stdin=None, timeout=600):
 def mpirun(nprocs):
     """The mpirun prefix for nprocs ranks (root and oversubscription allowed)."""
     return [os.environ.get("MEMBRANE_MPIEXEC", "mpirun"), "-np", str(nprocs), *MPI_FLAGS]
+
+
+def assert_energy_balance(t, tol=0.02):
+    """W_ext = E_b + E_s + E_ext + E_d + E_m in a thermo table of the quickstart/figure decks:
+    the printed residual v_balance is that difference, and it stays below tol * final W_ext."""
+    import numpy as np
+    wext = t["f_box[10]"]
+    terms = t["v_Eb"] + t["v_Es"] + t["f_box[9]"] + t["f_damp"] + t["v_Em"]
+    np.testing.assert_allclose(wext - terms, t["v_balance"], rtol=1e-6, atol=1e-6 * wext.max())
+    assert wext[-1] > 0
+    assert np.abs(t["v_balance"]).max() < tol * wext[-1]

@@ -12,7 +12,7 @@ import json
 import numpy as np
 import pytest
 
-from conftest import SOURCE, run_lmp
+from conftest import SOURCE, run_lmp, assert_energy_balance
 from membrane import energy
 from membrane.thermo import read_thermo
 
@@ -30,11 +30,8 @@ def run(lmp, tmp_path_factory):
 
 def test_balance_closes(run):
     _, t = run
+    assert_energy_balance(t)
     wext = t["f_box[10]"]
-    terms = t["v_Eb"] + t["v_Es"] + t["f_box[9]"] + t["f_damp"] + t["v_Em"]
-    np.testing.assert_allclose(wext - terms, t["v_balance"], rtol=1e-6, atol=1e-6 * wext.max())
-    assert wext[-1] > 0
-    assert np.abs(t["v_balance"]).max() < 0.02 * wext[-1]
     late = wext > 0.05 * wext[-1]
     assert np.all(np.abs(t["v_balance"][late]) < 0.02 * wext[late])
 

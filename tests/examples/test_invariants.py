@@ -16,6 +16,7 @@ import subprocess
 import numpy as np
 
 from conftest import SOURCE
+from membrane.thermo import parse_thermo
 
 DECK = SOURCE / "tests" / "examples" / "decks" / "in.quickstart_restart"
 W, SPACING = 10, 1.0
@@ -34,16 +35,7 @@ def test_invariants_over_the_whole_crumple(lmp, tmp_path):
     log = (tmp_path / "log.lammps").read_text()
     assert proc.returncode == 0, log[-3000:]
     assert "ERROR" not in log and "went through the wall" not in log
-    lines = log.splitlines()
-    start = next(i for i, l in enumerate(lines) if l.split()[:1] == ["Step"])
-    header = lines[start].split()
-    rows = []
-    for l in lines[start + 1:]:
-        tok = l.split()
-        if len(tok) != len(header) or not tok[0].isdigit():
-            break
-        rows.append([float(t) for t in tok])
-    t = dict(zip(header, np.array(rows).T))
+    t = parse_thermo(log)[0]
     assert t["Step"][-1] == 300000 and len(t["Step"]) == 301
     np.testing.assert_array_equal(t["Atoms"], NATOMS)
     np.testing.assert_array_equal(t["Bonds"], NBONDS)

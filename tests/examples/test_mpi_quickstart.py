@@ -24,6 +24,7 @@ import numpy as np
 import pytest
 
 from conftest import SOURCE, mpirun
+from membrane.thermo import parse_thermo
 
 DECK = SOURCE / "tests" / "examples" / "decks" / "in.quickstart_restart"
 NSTEPS = 14000
@@ -59,16 +60,9 @@ def runs(lmp, tmp_path_factory):
 
 
 def table(log):
-    lines = log.splitlines()
-    start = next(i for i, l in enumerate(lines) if l.split()[:1] == ["Step"])
-    header = lines[start].split()
-    rows = []
-    for l in lines[start + 1:]:
-        tok = l.split()
-        if len(tok) != len(header) or not tok[0].isdigit():
-            break
-        rows.append([float(t) for t in tok])
-    return header, np.array(rows)
+    """(header, rows) of the first thermo table of a log."""
+    first = parse_thermo(log)[0]
+    return list(first), np.column_stack(list(first.values()))
 
 
 def rel_diff(a, b):

@@ -15,7 +15,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import SOURCE, run_lmp
+from conftest import SOURCE, run_lmp, assert_energy_balance
 from membrane.thermo import read_thermo
 
 QUICKSTART = SOURCE / "examples" / "quickstart"
@@ -78,11 +78,7 @@ def test_packing_fraction_from_the_fix(run):
 
 def test_energy_balance_closes(run):
     _, t = run
-    wext = t["f_box[10]"]
-    terms = t["v_Eb"] + t["v_Es"] + t["f_box[9]"] + t["f_damp"] + t["v_Em"]
-    np.testing.assert_allclose(wext - terms, t["v_balance"], rtol=1e-6, atol=1e-6 * wext.max())
-    assert wext[-1] > 0
-    assert np.abs(t["v_balance"]).max() < 0.02 * wext[-1]
+    assert_energy_balance(t)
 
 
 def test_outputs_and_plots(run):
