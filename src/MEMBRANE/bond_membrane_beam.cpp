@@ -27,7 +27,9 @@
 using namespace LAMMPS_NS;
 using membrane::BeamReference;
 using membrane::BeamResult;
+using membrane::BeamStiffness;
 using membrane::BeamTheory;
+using membrane::Rotation;
 
 namespace {
 
@@ -172,6 +174,7 @@ void BondMembraneBeam::coeff(int narg, char **arg)
 void BondMembraneBeam::init_style()
 {
   BondBPM::init_style();
+  stiffness_cache.clear();    // bond_coeff or theory may have changed since the last run
 
   if (!atom->quat_flag || !atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR,
@@ -276,15 +279,45 @@ void BondMembraneBeam::store_bond(int n, int i1, int i2)
 
 /* ---------------------------------------------------------------------- */
 
-void BondMembraneBeam::evaluate(int i1, int i2, int type, const double *history,
+void BondMembraneBeam::evaluate(int i1, int i2, const double *history, const Rotation &R1,
+                                const Rotation &R2, const BeamStiffness &stiffness,
                                 BeamResult &result) const
 {
   double **x = atom->x;
   const double dx[3] = {x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i2][2] - x[i1][2]};
   BeamReference ref;
   history_to_reference(history, ref);
-  const auto stiffness = membrane::beam_stiffness(section[type], ref.L0, theory);
-  membrane::beam_compute(dx, atom->quat[i1], atom->quat[i2], ref, stiffness, result);
+  membrane::beam_compute(dx, R1, R2, ref, stiffness, result);
+}
+
+/* ----------------------------------------------------------------------
+   stiffness of bond-list entry n (B5, B6), kept while its type and L0 stay:
+   six divisions per bond and step saved; init_style() empties the cache, so
+   a new bond_coeff takes effect at the next run
+------------------------------------------------------------------------- */
+
+const BeamStiffness &BondMembraneBeam::stiffness_of(int n, int type, double L0)
+{
+  CachedStiffness &c = stiffness_cache[n];
+  if (c.type != type || c.L0 != L0) {
+    c.type = type;
+    c.L0 = L0;
+    c.k = membrane::beam_stiffness(section[type], L0, theory);
+  }
+  return c.k;
+}
+
+/* ----------------------------------------------------------------------
+   R(q) of every owned and ghost atom, once per step: an atom is an end of
+   about six beams, each of which would otherwise rebuild it (B2)
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::update_rotations()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  if (static_cast<int>(rotations.size()) < nall) rotations.resize(nall);
+  double **quat = atom->quat;
+  for (int i = 0; i < nall; i++) rotations[i] = membrane::beam_rotation(quat[i]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -298,6 +331,9 @@ void BondMembraneBeam::compute(int eflag, int vflag)
   if (hybrid_flag) fix_bond_history->compress_history();
 
   ev_init(eflag, vflag);
+  update_rotations();
+  if (static_cast<int>(stiffness_cache.size()) < neighbor->nbondlist)
+    stiffness_cache.resize(neighbor->nbondlist);
 
   double **x = atom->x;
   double **f = atom->f;
@@ -316,7 +352,8 @@ void BondMembraneBeam::compute(int eflag, int vflag)
     order_by_tag(i1, i2);
     if (bondstore[n][kHistoryL0] <= 0.0) store_bond(n, i1, i2);
 
-    evaluate(i1, i2, type, bondstore[n], result);
+    evaluate(i1, i2, bondstore[n], rotations[i1], rotations[i2],
+             stiffness_of(n, type, bondstore[n][kHistoryL0]), result);
     if (!std::isfinite(result.energy))
       error->one(FLERR,
                  "Bond style membrane/beam: non-finite energy for the bond of atoms {} and {} at "
@@ -383,7 +420,9 @@ double BondMembraneBeam::single(int type, double rsq, int i, int j, double &ffor
   int i1 = i, i2 = j;
   order_by_tag(i1, i2);
   BeamResult result;
-  evaluate(i1, i2, type, history, result);
+  evaluate(i1, i2, history, membrane::beam_rotation(atom->quat[i1]),
+           membrane::beam_rotation(atom->quat[i2]),
+           membrane::beam_stiffness(section[type], history[kHistoryL0], theory), result);
 
   double **x = atom->x;
   const double *fi = (i == i1) ? result.f1 : result.f2;
@@ -458,5 +497,7 @@ void *BondMembraneBeam::extract(const char *str, int &dim)
 double BondMembraneBeam::memory_usage()
 {
   const double n = atom->nbondtypes + 1;
-  return n * (4 * sizeof(double) + sizeof(int) + sizeof(membrane::BeamSection));
+  return n * (4 * sizeof(double) + sizeof(int) + sizeof(membrane::BeamSection)) +
+      static_cast<double>(rotations.capacity()) * sizeof(Rotation) +
+      static_cast<double>(stiffness_cache.capacity()) * sizeof(CachedStiffness);
 }

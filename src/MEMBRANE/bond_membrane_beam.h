@@ -11,6 +11,8 @@
 
 #include "membrane_beam_kernel.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class BondMembraneBeam : public BondBPM {
@@ -39,12 +41,23 @@ class BondMembraneBeam : public BondBPM {
   membrane::BeamTheory theory;
   double *youngs, *poisson, *width, *thickness;    // per bond type
   membrane::BeamSection *section;                  // per bond type, from the four above
+  std::vector<membrane::Rotation> rotations;       // R(q) per owned + ghost atom, per step
+  struct CachedStiffness {                         // per bond-list entry
+    int type = 0;                                  // 0: not yet computed
+    double L0 = 0.0;
+    membrane::BeamStiffness k{};
+  };
+  std::vector<CachedStiffness> stiffness_cache;
 
   void allocate();
   void store_data();
   void store_bond(int n, int i1, int i2);
   void take_reference(int i1, int i2, const double *dx, membrane::BeamReference &ref) const;
-  void evaluate(int i1, int i2, int type, const double *history, membrane::BeamResult &) const;
+  void evaluate(int i1, int i2, const double *history, const membrane::Rotation &R1,
+                const membrane::Rotation &R2, const membrane::BeamStiffness &,
+                membrane::BeamResult &) const;
+  const membrane::BeamStiffness &stiffness_of(int n, int type, double L0);
+  void update_rotations();
   bool reference_of(int i, int j, double *history) const;
   void order_by_tag(int &i1, int &i2) const;
 };

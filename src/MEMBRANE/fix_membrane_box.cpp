@@ -54,6 +54,16 @@ constexpr int kNumSums = 10;
 // radius of the group in one timestep
 constexpr double kMaxWallStepFraction = 0.01;
 
+// Domain::boundary codes: 0 periodic, 1 fixed, 2 shrink-wrapped, 3 shrink-wrapped
+// with a minimum
+constexpr int kBoundaryShrink = 2;
+constexpr int kBoundaryShrinkMin = 3;
+
+bool is_shrink_wrapped(int code)
+{
+  return code == kBoundaryShrink || code == kBoundaryShrinkMin;
+}
+
 // restart record: doubles in this order
 enum RestartField {
   kRsMode,
@@ -151,8 +161,16 @@ FixMembraneBox::FixMembraneBox(LAMMPS *lmp, int narg, char **arg) :
   if (domain->triclinic) error->all(FLERR, "Fix membrane/box requires an orthogonal box");
   if (!atom->radius_flag)
     error->all(FLERR, "Fix membrane/box requires atoms with a radius (e.g. atom_style bpm/sphere)");
-  if (!center_given)
+  if (!center_given) {
+    // a shrink-wrapped box follows the atoms from the first run on: its centre is then the
+    // sheet's, not that of the cube the user set up
+    for (const auto &side : domain->boundary)
+      if (update->first_update && (is_shrink_wrapped(side[0]) || is_shrink_wrapped(side[1])))
+        error->all(FLERR,
+                   "Fix membrane/box needs the center keyword when defined after a run with a "
+                   "shrink-wrapped boundary (the box then follows the atoms, not the cube)");
     for (int k = 0; k < 3; k++) center[k] = 0.5 * (domain->boxlo[k] + domain->boxhi[k]);
+  }
 
   scalar_flag = 1;
   vector_flag = 1;
@@ -296,7 +314,9 @@ double FixMembraneBox::next_side()
 }
 
 /* ----------------------------------------------------------------------
-   X > 0 and the cube inside the simulation box
+   X > 0 and the cube inside the simulation box on every side whose boundary
+   is fixed or periodic; a shrink-wrapped side (boundary s or m) follows the
+   atoms, which the walls keep inside the cube, so it needs no check
 ------------------------------------------------------------------------- */
 
 void FixMembraneBox::check_cube()
@@ -308,10 +328,13 @@ void FixMembraneBox::check_cube()
   for (int k = 0; k < 3; k++) {
     const double lo = center[k] - membrane::kCubeHalfSide * X;
     const double hi = center[k] + membrane::kCubeHalfSide * X;
-    if (lo < domain->boxlo[k] || hi > domain->boxhi[k])
+    const bool lo_out = !is_shrink_wrapped(domain->boundary[k][0]) && lo < domain->boxlo[k];
+    const bool hi_out = !is_shrink_wrapped(domain->boundary[k][1]) && hi > domain->boxhi[k];
+    if (lo_out || hi_out)
       error->all(FLERR,
                  "Fix membrane/box cube [{}, {}] along {} at step {} extends outside the "
-                 "simulation box [{}, {}]: the cube must lie inside the box",
+                 "simulation box [{}, {}]: the cube must lie inside the box (or use a "
+                 "shrink-wrapped boundary s or m)",
                  lo, hi, axes[k], update->ntimestep, domain->boxlo[k], domain->boxhi[k]);
   }
 }

@@ -126,6 +126,12 @@ inline BeamStiffness beam_stiffness(const BeamSection &sec, double L0, BeamTheor
   return k;
 }
 
+// R(q), body to space, as a value: callers that meet one atom in several bonds
+// build it once per atom and pass it to the Rotation overloads below.
+struct Rotation {
+  double m[3][3];
+};
+
 namespace detail {
   inline double dot3(const double a[3], const double b[3])
   {
@@ -177,17 +183,14 @@ namespace detail {
     double s, phi, th[2], tw[2];
   };
 
-  MEMBRANE_BEAM_INLINE void beam_kinematics(const double dx[3], const double q1[4],
-                                            const double q2[4], const BeamReference &ref,
+  MEMBRANE_BEAM_INLINE void beam_kinematics(const double dx[3], const Rotation &R1,
+                                            const Rotation &R2, const BeamReference &ref,
                                             BeamKinematics &k)
   {
-    double R1[3][3], R2[3][3];
-    quat_to_mat(q1, R1);
-    quat_to_mat(q2, R2);
-    mat_vec(R1, ref.b1[0], k.a12);
-    mat_vec(R1, ref.b1[1], k.a13);
-    mat_vec(R2, ref.b2[0], k.a22);
-    mat_vec(R2, ref.b2[1], k.a23);
+    mat_vec(R1.m, ref.b1[0], k.a12);
+    mat_vec(R1.m, ref.b1[1], k.a13);
+    mat_vec(R2.m, ref.b2[0], k.a22);
+    mat_vec(R2.m, ref.b2[1], k.a23);
     k.L = std::sqrt(dot3(dx, dx));
     k.inv_L = 1.0 / k.L;
     k.e[0] = dx[0] * k.inv_L;
@@ -201,6 +204,14 @@ namespace detail {
     k.phi = 0.5 * (dot3(k.a22, k.a13) - dot3(k.a23, k.a12));
   }
 }    // namespace detail
+
+// R(q) of an end (B2); q must be non-zero.
+MEMBRANE_BEAM_INLINE Rotation beam_rotation(const double q[4])
+{
+  Rotation R;
+  detail::quat_to_mat(q, R.m);
+  return R;
+}
 
 // (B1). Returns false if degenerate: zero (or non-finite) length, or a zero or
 // non-finite quaternion. If zm has no part perpendicular to e1 (z_1 = -z_2, or
@@ -245,11 +256,11 @@ inline bool beam_reference(const double dx[3], const double q1[4], const double 
 }
 
 // Energy only (B4); same inputs as beam_compute. Requires |dx| > 0.
-MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const double q1[4], const double q2[4],
+MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const Rotation &R1, const Rotation &R2,
                                         const BeamReference &ref, const BeamStiffness &k)
 {
   detail::BeamKinematics kin;
-  detail::beam_kinematics(dx, q1, q2, ref, kin);
+  detail::beam_kinematics(dx, R1, R2, ref, kin);
   const double th0 = kin.th[0], th1 = kin.th[1], tw0 = kin.tw[0], tw1 = kin.tw[1];
   return 0.5 *
       (k.k_axial * kin.s * kin.s + k.k_twist * kin.phi * kin.phi +
@@ -257,15 +268,22 @@ MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const double q1[4], 
        k.kw_diag * (tw0 * tw0 + tw1 * tw1) + 2.0 * k.kw_off * tw0 * tw1);
 }
 
+MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const double q1[4], const double q2[4],
+                                        const BeamReference &ref, const BeamStiffness &k)
+{
+  return beam_energy(dx, beam_rotation(q1), beam_rotation(q2), ref, k);
+}
+
 // Energy, forces and torques: exact derivatives of (B4) via (B7), (B8).
-// Requires |dx| > 0 (the result is NaN otherwise; the caller checks).
-MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const double q1[4], const double q2[4],
+// Requires |dx| > 0 (the result is NaN otherwise; the caller checks). R1, R2 are
+// beam_rotation() of the ends' quaternions; the overload after this one takes those.
+MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const Rotation &R1, const Rotation &R2,
                                        const BeamReference &ref, const BeamStiffness &k,
                                        BeamResult &r)
 {
   using namespace detail;
   BeamKinematics kin;
-  beam_kinematics(dx, q1, q2, ref, kin);
+  beam_kinematics(dx, R1, R2, ref, kin);
   const double *e = kin.e;
 
   // Generalised forces dU/d(measure).
@@ -314,6 +332,13 @@ MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const double q1[4], c
     r.t1[i] = -Mtau - g1e[i];
     r.t2[i] = Mtau - g2e[i];
   }
+}
+
+MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const double q1[4], const double q2[4],
+                                       const BeamReference &ref, const BeamStiffness &k,
+                                       BeamResult &r)
+{
+  beam_compute(dx, beam_rotation(q1), beam_rotation(q2), ref, k, r);
 }
 
 }    // namespace membrane

@@ -441,6 +441,24 @@ TEST_F(BeamTest, NveConservesEnergy)
   EXPECT_LT(max_drift / e0, 1e-4);
 }
 
+TEST_F(BeamTest, NewBondCoeffTakesEffectAtTheNextRun)
+{
+  // the style keeps each bond's stiffness between steps: a new bond_coeff (E doubled,
+  // every stiffness doubles) must reach the next run's energy and forces
+  commands(vibrating_sheet("on off"));
+  run(200);
+  const double e1 = equal("ebond");
+  const auto f1 = gather("f", 3);
+  ASSERT_GT(e1, 0.0);
+  commands("bond_coeff 1 " + std::to_string(2.0 * kE) + " " + std::to_string(kNu) + " " +
+           std::to_string(kW) + " " + std::to_string(kH) + "\n");
+  run(0);
+  EXPECT_LT(rel_diff(equal("ebond"), 2.0 * e1), 1e-12);
+  const auto f2 = gather("f", 3);
+  for (size_t i = 0; i < f1.size(); i++)
+    EXPECT_NEAR(f2[i], 2.0 * f1[i], 1e-10 * std::max(1.0, std::fabs(f1[i])));
+}
+
 TEST_F(BeamTest, NewtonBondOnAndOffAgree)
 {
   commands(vibrating_sheet("on on"));

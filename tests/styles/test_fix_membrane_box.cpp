@@ -5,11 +5,13 @@
 
 #include "lammps.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 using membrane_test::LammpsTest;
 using membrane_test::rel_diff;
@@ -41,16 +43,21 @@ std::string fbox(int n)
   return "f_box[" + std::to_string(n) + "]";
 }
 
-// An empty box [-2, 2]^3 of bpm/sphere atoms, velocity Verlet with rotation.
-std::string box_deck(double dt = 1e-4)
+// An empty box [-h, h]^3 (h = 2 by default) of bpm/sphere atoms, velocity Verlet with
+// rotation.
+std::string box_deck(double dt = 1e-4, const std::string &boundary = "f f f", double h = 2.0)
 {
   return "units lj\n"
          "atom_style bpm/sphere\n"
-         "boundary f f f\n"
-         "comm_modify vel yes\n"
-         "region box block -2 2 -2 2 -2 2\n"
-         "create_box 1 box\n"
-         "timestep " +
+         "boundary " +
+      boundary +
+      "\n"
+      "comm_modify vel yes\n"
+      "region box block " +
+      num(-h) + " " + num(h) + " " + num(-h) + " " + num(h) + " " + num(-h) + " " + num(h) +
+      "\n"
+      "create_box 1 box\n"
+      "timestep " +
       num(dt) +
       "\n"
       "fix nve all nve/bpm/sphere\n"
@@ -325,6 +332,51 @@ TEST_F(LammpsTest, BoxCubeMustLieInsideTheBox)
            "region box block -2 2 -2 2 -2 2\ncreate_box 1 box\n" +
            sphere(1, 0, 0, 0, 1.0) + "fix nve all nve/bpm/sphere\n");
   EXPECT_EQ(error_of("fix box all membrane/box 1e4 rate 3.9 0.0\nrun 0"), "");
+}
+
+TEST_F(LammpsTest, BoxShrinkWrappedBoundaryNeedsNoContainingBox)
+{
+  // boundary s (or m) follows the atoms, which the walls keep inside the cube: a cube larger
+  // than the box is fine there, but still an error along a fixed dimension
+  commands(box_deck(1e-4, "s s s", 1.0) + sphere(1, 0, 0, 0, 1.0));
+  EXPECT_EQ(error_of("fix box all membrane/box 1e4 size 4.5 1.0\nrun 10"), "");
+  reopen();
+  commands(box_deck(1e-4, "s m f", 1.0) + sphere(1, 0, 0, 0, 1.0));
+  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1e4 size 4.5 1.0\nrun 0",
+                      "cube [-2.25, 2.25] along z at step 0 extends outside the simulation box");
+  // after a run the shrink-wrapped box is the atoms' bounding box, not the cube's: the
+  // default centre would silently be the atoms' centre, so the keyword is required
+  reopen();
+  commands(box_deck(1e-4, "s s s", 1.0) + sphere(1, 0.3, 0, 0, 1.0) + sphere(2, -0.1, 0, 0, 0.2));
+  run(0);
+  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1e4 size 4.5 1.0",
+                      "needs the center keyword when defined after a run with a shrink-wrapped");
+  EXPECT_EQ(error_of("fix box all membrane/box 1e4 size 4.5 1.0 center 0 0 0\nrun 0"), "");
+}
+
+TEST_F(LammpsTest, BoxShrinkWrappedBoundaryGivesTheSameRun)
+{
+  // the squeeze of the work-energy test in a fixed box that holds the cube and in a
+  // shrink-wrapped one smaller than the cube: the walls see the same atoms, so the runs agree
+  auto squeeze = [this](const std::string &boundary, double h) {
+    reopen();
+    commands(box_deck(1e-4, boundary, h) + rattling_spheres());
+    commands("variable side equal \"1.1 - 0.13*sin(PI*step/" + std::to_string(kSqueezeSteps) +
+             ")^2\"\n"
+             "fix box all membrane/box " +
+             num(kYw) + " size v_side wall hertz center 0 0 0\n");
+    run(kSqueezeSteps / 2);
+    return std::make_pair(
+        gather("x", 3),
+        std::array<double, 3>{equal(fbox(kWext)), equal(fbox(kEext)), equal(fbox(kNcontact))});
+  };
+  const auto fixed = squeeze("f f f", 2.0);
+  const auto shrunk = squeeze("s s s", 0.6);
+  EXPECT_LT(equal("lx"), 1.0);        // the shrink-wrapped box is smaller than the cube
+  EXPECT_GT(fixed.second[0], 0.0);    // the walls did work
+  for (int n = 0; n < 3; n++) EXPECT_LT(rel_diff(shrunk.second[n], fixed.second[n]), 1e-12) << n;
+  for (size_t i = 0; i < fixed.first.size(); i++)
+    EXPECT_NEAR(shrunk.first[i], fixed.first[i], 1e-12) << i;
 }
 
 TEST_F(LammpsTest, BoxSideMustStayPositive)
