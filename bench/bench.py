@@ -49,15 +49,15 @@ FULL = {
     "beam": {"W": 80, "steps": 1000},
     "contact": {"natoms": 20000, "steps": 500},
     "crumple": {"W": 80, "nprep": 4000, "steps": 1000, "ratio_X1": 0.6},
-    "scaling": {"sizes": [20, 40, 80, 160], "atom_steps": 4.0e6, "min_steps": 200,
-                "max_steps": 5000},
+    # every size runs the same steps: the same stage of the same ramp (see the table text)
+    "scaling": {"sizes": [20, 40, 80, 160], "steps": 500},
     "parallel": {"sizes": [80, 160], "ranks": 2},
 }
 TINY = {
     "beam": {"W": 6, "steps": 20},
     "contact": {"natoms": 200, "steps": 20},
     "crumple": {"W": 6, "nprep": 100, "steps": 20, "ratio_X1": 0.6},
-    "scaling": {"sizes": [6, 8], "atom_steps": 0.0, "min_steps": 20, "max_steps": 20},
+    "scaling": {"sizes": [6, 8], "steps": 20},
     "parallel": {"sizes": [6, 8], "ranks": 2},
 }
 TARGETS = {"beam": 0.5, "contact": 0.8, "crumple": 0.6, "scaling": 0.2, "parallel": 0.85}
@@ -262,11 +262,6 @@ def case_crumple(run, p, repeat):
             "target": "<= %g" % TARGETS["crumple"]}
 
 
-def mix_steps(p, natoms_estimate):
-    steps = int(round(p["atom_steps"] / max(natoms_estimate, 1)))
-    return max(p["min_steps"], min(p["max_steps"], steps))
-
-
 def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
     sizes = sorted(set((ps["sizes"] if do_scaling else []) + (pp["sizes"] if do_parallel else [])))
     ranks = pp["ranks"]
@@ -277,7 +272,7 @@ def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
     info = {}
     for _ in range(repeat):
         for W in sizes:
-            steps = mix_steps(ps, W * W * 1.15)
+            steps = ps["steps"]
             var = {"mode": "flat", "W": W, "steps": steps}
             r = run.run("in.crumple.membrane", var, "mix_W%d_np1" % W)
             t1[W].append(r["loop"] * 1e9 / (r["atoms"] * r["steps"]))
@@ -498,7 +493,11 @@ def write_markdown(path, res):
         x = c["scaling"]
         L += ["## Scaling with size (1 rank)", "",
               "MEMBRANE step mix on the deformed flat sheet in the cube (ramping from W + 2 to "
-              "0.99 (W + 2)).", "",
+              "0.99 (W + 2)). Every size runs the same steps, so each is timed at the same stage "
+              "of the same ramp: the first steps after the random deformation move the spheres "
+              "fastest and rebuild the neighbor lists most often (measured: every 12 steps in "
+              "the first 200 at W = 160, every 38 over 5000 at W = 20), which equal atom-steps "
+              "per size would mix into the comparison.", "",
               "| W | spheres | bonds | steps | ns per atom-step (min / median / max) | peak RSS "
               "[MB] | LAMMPS alloc. [MB] | neighbor bins [MB] | peak RSS per atom [kB] | "
               "(RSS - bins) per atom [kB] | (LAMMPS alloc. - bins) per atom [kB] |",
@@ -514,7 +513,8 @@ def write_markdown(path, res):
               "%.0f bytes per atom without the neighbor bins; LAMMPS's allocation without the "
               "bins: %.0f bytes per atom. Peak RSS includes the fixed cost "
               "of LAMMPS, MPI and the plugin, and the neighbor bins (one int per bin of the "
-              "whole box, which must hold the cube: they grow as W^3, the atoms as W^2) and, "
+              "simulation box, at the start of the run; boundary s s m: the box is the sheet's "
+              "bounding box, so they grow as the atoms do, W^2, not as the cube, W^3) and, "
               "as a peak, the set-up (create_bonds builds its own binned list). LAMMPS alloc. is "
               "LAMMPS's own estimate for the run (\"Per MPI rank memory allocation\")."
               % (100 * x["spread"], x["marginal_rss_bytes_per_atom"],

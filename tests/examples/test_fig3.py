@@ -1,11 +1,17 @@
-"""Fig. 3 quick deck: lowest p, highest beam energy and highest contact energy mark the same sites.
+"""Fig. 3 quick deck: the lowest-p sites are the highest-beam-energy sites.
 
 Runs examples/fig3/in.fig3 (quick variant: the W = 16 crumple of examples/fig1 stopped at the
 first ridge, min p < 0.6) and analyses dump.ridges with membrane.figures and
 examples/fig3/analysis.quick.json (membrane.ridges, top-sets of 5% of the sites). Checks that
-the run stopped at a ridge, that the overlaps of the lowest-p set with the top-E_b and top-E_s
-sets and the sites in all three are well above what unrelated sets of that size would give
-(f and f^2 for a set fraction f), and that the figure files are written.
+the run stopped at a ridge, that the overlap of the lowest-p set with the top-E_b set is well
+above what unrelated sets of that size would give (f for a set fraction f), and that the figure
+files are written.
+
+The contact-energy map (E_s) is not asserted: at the first ridge of this small sheet it does
+not mark the ridge. Measured over 8 seeds (4928459, 11, ..., 77): the lowest-p set overlaps
+the top-E_b set by 0.57..0.93 (chance 0.049) but the top-E_s set by 0.00..0.07, i.e. at
+chance; an earlier version of this test asserted > 3x chance from the one seed it was tuned
+on, and failed once round-off changed the trajectory. See examples/fig3/remarks.md.
 """
 
 import json
@@ -50,12 +56,9 @@ def test_figure_written(run):
         assert (out / f"fig3.{ext}").stat().st_size > 0
 
 
-def test_same_ridges(run):
+def test_lowest_p_is_highest_beam_energy(run):
     _, _, data = run
     ov = data["overlap"]
     f = ov["p&E_b"]["chance"]
     assert 0.03 < f < 0.07               # the 5% top-sets of analysis.quick.json
-    assert ov["p&E_b"]["of_first"] > 5 * f, ov
-    assert ov["p&E_s"]["of_first"] > 3 * f, ov
-    assert ov["E_b&E_s"]["of_first"] > 3 * f, ov
-    assert ov["all"]["of_first"] > 10 * f * f, ov
+    assert ov["p&E_b"]["of_first"] > 5 * f, ov    # measured 0.57..0.93 over 8 seeds
