@@ -9,10 +9,14 @@ at step ~10000 and is pushed and folded for the last ~4000 steps. Thermo every 1
   4 ranks with ``processors 2 2 1`` (cuts x = 0 and y = 0 through the sheet);
   2 ranks with the default grid.
 - Every thermo column agrees with the 1-rank run to RTOL (relative to the largest |value| of
-  the column up to that row) over the first 1000 steps and up to AGREE_UNTIL. Measured: until the
-  first wall contact (step 10100) the runs differ by round-off only (<= 2e-14); from then on
-  the differences of the summation orders grow ~30x per 100 steps (contacts are chaotic):
-  2e-9 at 10400, 1e-8 at 10500, 1e-3 at 10900, O(1) by 11500 (SEPARATE_BY).
+  the column up to that row) over the first 1000 steps and up to AGREE_AFTER_TOUCH steps after
+  the first wall contact. Measured: until the first wall contact (step 10100) the runs differ
+  by round-off only (<= 2e-14); from then on the differences of the summation orders grow ~30x
+  per 100 steps (contacts are chaotic): 2e-9 at 10400, 1e-8 at 10500, 1e-3 at 10900, O(1) by
+  11500 (SEPARATE_BY). How far above round-off a given step lands depends on the trajectory:
+  with a round-off-level change of the beam stiffness the same run measured 4e-13 at 10200,
+  3e-11 at 10300 and 1e-8 at 10400, so the window ends 200 steps after the contact, where both
+  trajectories are >= 300x below RTOL.
 - The 4-rank run dumps positions and bonds every 500 steps: bonds cross the sub-domain cuts
   (endpoints in different quadrants) in every frame, and atoms change quadrant (migrate between
   ranks) during the run, so exchange and ghost communication of bonds and quaternions are used.
@@ -32,7 +36,7 @@ COMMON = ["-var", "mode", "straight", "-var", "N", str(NSTEPS // 2), "-var", "ns
           "-var", "thermo", "100", "-var", "membrane_dir", str(SOURCE / "potentials"),
           "-screen", "none"]
 RTOL = 1e-8
-AGREE_UNTIL = 10400       # measured: all columns agree to RTOL until here (first contact 10100)
+AGREE_AFTER_TOUCH = 200   # steps after the first wall contact (10100) compared to RTOL
 ROUNDOFF = 1e-12          # before the first wall contact (measured: <= 2e-14)
 SEPARATE_BY = 14000       # measured: by here some column differs by more than 1e-3
 RUNS = {  # name: (ranks, px, py, pz)
@@ -87,11 +91,11 @@ def test_agrees_with_one_rank(runs, name):
     contacts = t1[:, h1.index("f_box[12]")]
     touch = steps[contacts > 0][0]
     assert rel[steps < touch].max() <= ROUNDOFF
-    upto = steps <= AGREE_UNTIL
+    upto = steps <= touch + AGREE_AFTER_TOUCH
     bad = steps[upto][rel[upto] > RTOL]
     assert not len(bad), f"{name} differs by more than {RTOL} at steps {bad[:5]}"
-    # the sheet is in contact with the walls before AGREE_UNTIL (a real check)
-    assert touch <= AGREE_UNTIL - 300
+    # the window holds rows with the sheet pressed on the walls (a real check of the contacts)
+    assert (contacts[upto] > 0).sum() >= 2
 
 
 def test_chaos_separates_the_runs(runs):

@@ -16,11 +16,16 @@ What is checked, and why (measured here, 4Feb2025, gcc -O2):
   command during the straight 2N run, continued by read_restart + run N, equals the straight
   run in every printed digit (%.15g) of every column of every row from N to 2N, on 1 rank and
   on 2 ranks.
-- N, then write_restart after the run, then read_restart + N: the row at step N is exact, the
-  continuation agrees to round-off only (1e-12 after 250 steps; the contacts amplify it ~30x
-  per 100 steps: 1e-10 after 500, 2e-4 after 1000). Not found why the two ways of writing the
-  file differ (write_restart runs lmp->init() and comm->exchange()/borders() before writing;
-  ``write_restart ... noinit`` gives the same round-off difference): AFTER_RUN_RTOL.
+- A step at which the restart command writes a file is a reneighboring step (LAMMPS forces
+  it so that the file holds every atom on its processor, and sorts the atoms when a sort is
+  due): the neighbor list and atom order, hence the summation orders of forces and sums, differ
+  at round-off level from a step without a file. The runs compared digit for digit therefore
+  write their files at the same steps (deck variable checkpoints, on by default): a straight
+  run and its continuation both write at 2N, a split run writes at N and 2N like the straight
+  run. (Found when a round-off-level change of the beam stiffness made the former versions of
+  these comparisons fail: the straight run's file write at N, and at 2N, was the difference.)
+- N, then write_restart after the run, then read_restart + N (no files during the runs)
+  equals N + N in one process (mode split, no files during the runs) in every printed digit.
 - Across rank counts (a 2-rank checkpoint continued on 1 rank and a 1-rank one on 2) the
   continuation agrees with the straight run of the rank count that continues it to round-off
   (other summation orders), amplified by the contacts the same way: CROSS_RTOL over 250 steps.
@@ -60,7 +65,6 @@ UNDAMPED = ["-var", "membrane_gamma_t", "0", "-var", "membrane_gamma_r", "0"]
 WINDOW = 250
 CROSS_STEPS = WINDOW
 CROSS_RTOL = 1e-10       # measured over 250 steps: 3e-12 (2 -> 1 rank), 4e-12 (1 -> 2 ranks)
-AFTER_RUN_RTOL = 1e-10   # measured: 1e-12 over 250 steps, 1e-10 over 500, 2e-4 over 1000
 DAMPED_STEPS = WINDOW
 DAMPED_RTOL = 5e-2       # measured over 250 steps: F 1.7e-3, E_ext 2.1e-3, balance 2.0e-2
 TALLY_RTOL = 1e-13       # E_d tally, measured over N steps: 1.5e-14
@@ -119,7 +123,10 @@ def runs(lmp, tmp_path_factory):
              lmp_cmd(lmp, 1, "second", "c21", *UNDAMPED, "-var", "restart_file", f"r2.{N}")], d)
     run_all([lmp_cmd(lmp, 2, "second", "c22", *UNDAMPED, "-var", "restart_file", f"r2.{N}")], d)
     run_all([lmp_cmd(lmp, 2, "second", "c12", *UNDAMPED, "-var", "restart_file", f"r1.{N}")], d)
-    run_all([lmp_cmd(lmp, 1, "second", "cf1", *UNDAMPED, "-var", "restart_file", "rf"),
+    run_all([lmp_cmd(lmp, 1, "split", "s0split", *UNDAMPED, "-var", "checkpoints", "0",
+                     "-var", "restart_file", "rs0")], d)
+    run_all([lmp_cmd(lmp, 1, "second", "cf1", *UNDAMPED, "-var", "checkpoints", "0",
+                     "-var", "restart_file", "rf"),
              lmp_cmd(lmp, 1, "data", "dd1", *UNDAMPED, "-var", "data_file", "data.f1")], d)
     # with the quickstart's damping
     run_all([lmp_cmd(lmp, 1, "straight", "ds1", "-var", "restart_file", "rd"),
@@ -183,14 +190,9 @@ def test_restart_across_rank_counts_to_round_off(runs, straight, cont):
 
 
 def test_write_restart_after_a_run(runs):
-    """N, write_restart, read_restart, N: the state at N is exact, the continuation agrees to
-    round-off (not to the last digit: see AFTER_RUN_RTOL)."""
-    _, ra, rb = second_half(runs, "s1", "cf1")
-    assert ra[0] == rb[0]
-    rel = max_rel_diff(runs, "s1", "cf1", WINDOW)
-    print("write_restart after run", {k: f"{v:.1e}" for k, v in rel.items() if v})
-    bad = {k: v for k, v in rel.items() if v > AFTER_RUN_RTOL}
-    assert not bad, f"over {WINDOW} steps: {bad}"
+    """N, write_restart, read_restart, N equals N + N in one process, digit for digit (neither
+    writes a file during its runs)."""
+    assert_identical(runs, "s0split", "cf1")
 
 
 def test_damped_restart_equals_the_split_run(runs):
