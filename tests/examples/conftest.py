@@ -32,6 +32,37 @@ def run_lmp(cmd, cwd, stdin=None, timeout=600):
     return proc
 
 
+def run_example(lmp, fig, cwd, timeout=900):
+    """Run the quick variant of examples/<fig>/in.<fig> in cwd (log.lammps) with the
+    repository's potentials; returns the finished process (fails the test if LAMMPS fails)."""
+    deck = SOURCE / "examples" / fig / f"in.{fig}"
+    return run_lmp([lmp, "-in", str(deck), "-var", "membrane_dir", str(SOURCE / "potentials"),
+                    "-log", "log.lammps"], cwd=cwd, timeout=timeout)
+
+
+def figure_root(tmp_path_factory, fig):
+    """A root laid out like examples/ for membrane.figures: <root>/<fig>/results (returned as
+    the second value) and the figure's analysis*.json next to it."""
+    import shutil
+    root = tmp_path_factory.mktemp(f"{fig}root")
+    out = root / fig / "results"
+    out.mkdir(parents=True)
+    for cfg in (SOURCE / "examples" / fig).glob("analysis*.json"):
+        shutil.copy(cfg, root / fig)
+    return root, out
+
+
+def assert_force_rises(force, min_touching, factor=100.0, what=""):
+    """The wall force of a crumple rises: the median of its last 5% of rows is more than
+    factor times the median of the first 10% of the rows with the sheet on the walls."""
+    import numpy as np
+    touching = np.nonzero(force > 0)[0]
+    assert len(touching) > min_touching, f"{what}: only {len(touching)} rows with contact"
+    early = np.median(force[touching[: len(touching) // 10]])
+    late = np.median(force[-len(force) // 20:])
+    assert late > factor * early, f"{what}: F rose only {late / early:.3g}x"
+
+
 def mpirun(nprocs):
     """The mpirun prefix for nprocs ranks (root and oversubscription allowed)."""
     return [os.environ.get("MEMBRANE_MPIEXEC", "mpirun"), "-np", str(nprocs), *MPI_FLAGS]

@@ -9,14 +9,12 @@ X = 0.70 W), in that order; top and side views exist for all three stages; membr
 
 import json
 import re
-import shutil
 
 import pytest
 
-from conftest import SOURCE, run_lmp
+from conftest import figure_root, run_example
 from membrane import figures
 
-FIG = SOURCE / "examples" / "fig1"
 STAGES = ["wrinkle", "ridge", "divergence"]
 LINE = re.compile(r"^FIG1 STAGE (\w+) step (\d+) X (\S+) A/lambda (\S+) minp (\S+) frac (\S+) "
                   r"F/\(YsW\) (\S+) eps (\S+) reached (\S+)", re.M)
@@ -24,13 +22,8 @@ LINE = re.compile(r"^FIG1 STAGE (\w+) step (\d+) X (\S+) A/lambda (\S+) minp (\S
 
 @pytest.fixture(scope="module")
 def run(lmp, tmp_path_factory):
-    root = tmp_path_factory.mktemp("fig1root")
-    out = root / "fig1" / "results"
-    out.mkdir(parents=True)
-    for cfg in FIG.glob("analysis*.json"):
-        shutil.copy(cfg, root / "fig1")
-    proc = run_lmp([lmp, "-in", str(FIG / "in.fig1"), "-var", "membrane_dir",
-                    str(SOURCE / "potentials"), "-log", "log.lammps"], cwd=out, timeout=600)
+    root, out = figure_root(tmp_path_factory, "fig1")
+    proc = run_example(lmp, "fig1", out, timeout=600)
     stages = {m.group(1): {"step": int(m.group(2)), "X": float(m.group(3)),
                            "ratio": float(m.group(4)), "minp": float(m.group(5)),
                            "reached": float(m.group(9))}

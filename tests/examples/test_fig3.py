@@ -16,25 +16,18 @@ on, and failed once round-off changed the trajectory. See examples/fig3/remarks.
 
 import json
 import re
-import shutil
 
 import pytest
 
-from conftest import SOURCE, run_lmp
+from conftest import figure_root, run_example
 from membrane import figures
 
-FIG = SOURCE / "examples" / "fig3"
 
 
 @pytest.fixture(scope="module")
 def run(lmp, tmp_path_factory):
-    root = tmp_path_factory.mktemp("fig3root")
-    out = root / "fig3" / "results"
-    out.mkdir(parents=True)
-    for cfg in FIG.glob("analysis*.json"):
-        shutil.copy(cfg, root / "fig3")
-    proc = run_lmp([lmp, "-in", str(FIG / "in.fig3"), "-var", "membrane_dir",
-                    str(SOURCE / "potentials"), "-log", "log.lammps"], cwd=out, timeout=600)
+    root, out = figure_root(tmp_path_factory, "fig3")
+    proc = run_example(lmp, "fig3", out, timeout=600)
     stage = re.search(r"^FIG3 STAGE step (\d+) .* minp (\S+) frac (\S+) reached (\S+)",
                       proc.stdout, re.M)
     status = figures.make_all(str(root), only=["fig3"], variant="quick")

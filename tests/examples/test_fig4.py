@@ -15,7 +15,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import SOURCE, run_lmp
+from conftest import SOURCE, assert_force_rises, run_lmp
 from membrane import stiffness
 from membrane.thermo import read_thermo
 
@@ -42,12 +42,7 @@ def test_force_rises_and_nothing_lost(run, W):
     nx, ny = W, natoms(W) // W
     np.testing.assert_array_equal(t["Bonds"], 3 * nx * ny - 2 * nx - 2 * ny + 1)
     assert t["f_box[11]"][-1] == pytest.approx(0.80, rel=1e-3)
-    force = t["f_favg"]
-    touching = np.nonzero(force > 0)[0]
-    assert len(touching) > 40
-    early = np.median(force[touching[: len(touching) // 10]])
-    late = np.median(force[-len(force) // 20:])
-    assert late > 100 * early, f"W={W}: F rose only {late / early:.3g}x"
+    assert_force_rises(t["f_favg"], 40, what=f"W={W}")
 
 
 def test_stiffness_figure_and_fits(run):

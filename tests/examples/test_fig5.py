@@ -12,19 +12,17 @@ import json
 import numpy as np
 import pytest
 
-from conftest import SOURCE, run_lmp, assert_energy_balance
+from conftest import assert_energy_balance, run_example
 from membrane import energy
 from membrane.thermo import read_thermo
 
-DECK = SOURCE / "examples" / "fig5" / "in.fig5"
 ARGS = ["--dt", "1e-4", "--Eb", "v_Eb", "--Es", "v_Es", "--Em", "v_Em"]
 
 
 @pytest.fixture(scope="module")
 def run(lmp, tmp_path_factory):
     out = tmp_path_factory.mktemp("fig5")
-    run_lmp([lmp, "-in", str(DECK), "-var", "membrane_dir", str(SOURCE / "potentials"),
-             "-log", "log.lammps"], cwd=out, timeout=900)
+    run_example(lmp, "fig5", out)
     return out, read_thermo(str(out / "log.lammps"))[-1]
 
 

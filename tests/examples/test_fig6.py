@@ -13,20 +13,18 @@ import json
 import numpy as np
 import pytest
 
-from conftest import SOURCE, run_lmp
+from conftest import run_example
 from membrane import contacts
 from membrane.dumps import read_local_dump
 from membrane.thermo import read_thermo
 
-DECK = SOURCE / "examples" / "fig6" / "in.fig6"
 TARGETS = [0.04, 0.37, 0.57, 0.76]
 
 
 @pytest.fixture(scope="module")
 def run(lmp, tmp_path_factory):
     out = tmp_path_factory.mktemp("fig6")
-    run_lmp([lmp, "-in", str(DECK), "-var", "membrane_dir", str(SOURCE / "potentials"),
-             "-log", "log.lammps"], cwd=out, timeout=900)
+    run_example(lmp, "fig6", out)
     return out, read_thermo(str(out / "log.lammps"))[-1]
 
 

@@ -9,13 +9,12 @@ the plot script writes its figures.
 
 import math
 import os
-import shutil
 import subprocess
 
 import numpy as np
 import pytest
 
-from conftest import SOURCE, run_lmp, assert_energy_balance
+from conftest import SOURCE, assert_energy_balance, assert_force_rises, run_lmp
 from membrane.thermo import read_thermo
 
 QUICKSTART = SOURCE / "examples" / "quickstart"
@@ -61,12 +60,7 @@ def test_ridges_on_a_small_fraction(run):
 
 def test_force_diverges(run):
     _, t = run
-    force = t["f_favg"]
-    touching = np.nonzero(force > 0)[0]
-    assert len(touching) > 20
-    early = np.median(force[touching[: len(touching) // 10]])
-    late = np.median(force[-len(force) // 20:])
-    assert late > 100 * early, f"F rose only {late / early:.3g}x"
+    assert_force_rises(t["f_favg"], 20, what="quickstart")
 
 
 def test_packing_fraction_from_the_fix(run):

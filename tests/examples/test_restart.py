@@ -44,7 +44,6 @@ What is checked, and why (measured here, 4Feb2025, gcc -O2):
   quaternions are reset, the fix tallies (W_ext, E_d) and the wrinkle reference restart at 0.
 """
 
-import math
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
 

@@ -7,10 +7,11 @@
 
 namespace membrane_test {
 
-// Header of a deck with room for beams: bpm/sphere, comm_modify vel yes, 1 bond type.
-inline std::string beam_box(double lo, double hi, const std::string &boundary = "f f f")
+// Header of a bpm/sphere deck: units lj, the boundary, comm_modify vel yes and the cubic box
+// [lo, hi]^3 made by `create_box 1 box <create_box_extra>`.
+inline std::string bpm_box(const std::string &lo, const std::string &hi,
+                           const std::string &boundary, const std::string &create_box_extra)
 {
-  const std::string l = std::to_string(lo), h = std::to_string(hi);
   return "units lj\n"
          "atom_style bpm/sphere\n"
          "boundary " +
@@ -18,9 +19,15 @@ inline std::string beam_box(double lo, double hi, const std::string &boundary = 
       "\n"
       "comm_modify vel yes\n"
       "region box block " +
-      l + " " + h + " " + l + " " + h + " " + l + " " + h +
-      "\n"
-      "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 24\n";
+      lo + " " + hi + " " + lo + " " + hi + " " + lo + " " + hi + "\ncreate_box 1 box " +
+      create_box_extra + "\n";
+}
+
+// Header of a deck with room for beams: bpm/sphere, comm_modify vel yes, 1 bond type.
+inline std::string beam_box(double lo, double hi, const std::string &boundary = "f f f")
+{
+  return bpm_box(std::to_string(lo), std::to_string(hi), boundary,
+                 "bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 24");
 }
 
 // n+1 atoms along x at spacing L0 starting at the origin, bonded in a chain.

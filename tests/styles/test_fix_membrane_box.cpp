@@ -1,6 +1,7 @@
 // fix membrane/box: wall forces of a squeezed sphere, virial, work-energy balance
 // (with and without damping), packing fraction, pressure control, restart mid-ramp,
 // and the guards (cube outside the box, X <= 0, escaped atom, wall speed).
+#include "beam_decks.h"
 #include "lammps_fixture.h"
 
 #include "lammps.h"
@@ -47,18 +48,7 @@ std::string fbox(int n)
 // rotation.
 std::string box_deck(double dt = 1e-4, const std::string &boundary = "f f f", double h = 2.0)
 {
-  return "units lj\n"
-         "atom_style bpm/sphere\n"
-         "boundary " +
-      boundary +
-      "\n"
-      "comm_modify vel yes\n"
-      "region box block " +
-      num(-h) + " " + num(h) + " " + num(-h) + " " + num(h) + " " + num(-h) + " " + num(h) +
-      "\n"
-      "create_box 1 box\n"
-      "timestep " +
-      num(dt) +
+  return membrane_test::bpm_box(num(-h), num(h), boundary, "") + "timestep " + num(dt) +
       "\n"
       "fix nve all nve/bpm/sphere\n"
       "compute ke all ke\n"
