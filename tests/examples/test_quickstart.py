@@ -25,6 +25,18 @@ NATOMS = NX * NY
 NBONDS = 3 * NX * NY - 2 * NX - 2 * NY + 1
 
 
+SKIN = 0.3    # neighbor 0.3 bin in potentials/paper.membrane
+
+
+def comm_cutoff(path):
+    """The ghost cutoff of the comm_modify line of a parameter file."""
+    for line in path.read_text().splitlines():
+        tok = line.split("#")[0].split()
+        if tok[:1] == ["comm_modify"] and "cutoff" in tok:
+            return float(tok[tok.index("cutoff") + 1])
+    raise AssertionError(f"no comm_modify cutoff in {path}")
+
+
 @pytest.fixture(scope="module")
 def run(lmp, tmp_path_factory):
     out = tmp_path_factory.mktemp("quickstart")
@@ -68,6 +80,19 @@ def test_packing_fraction_from_the_fix(run):
     x_end, phi_end = t["f_box[1]"][-1], t["f_box[11]"][-1]
     assert phi_end == pytest.approx(NATOMS * math.pi / 6 / x_end**3, rel=1e-6)
     assert phi_end == pytest.approx(0.70, rel=1e-3)    # the deck's phi_end
+
+
+def test_longest_beam_within_the_ghost_cutoff(run):
+    """c_maxstretch (max L - L0 of compute bond/local b1) starts at 0 on the unstressed sheet,
+    and every beam stays shorter than the ghost cutoff of potentials/paper.membrane minus the
+    neighbor skin, which the 2-rank runs need (measured: the quick run reaches 1.14, the full
+    quickstart 1.6-2.0; the full run stopped with the former cutoff 2.0)."""
+    _, t = run
+    cutoff = comm_cutoff(SOURCE / "potentials" / "paper.membrane")
+    stretch = t["c_maxstretch"]
+    assert stretch[0] == 0.0
+    assert stretch.max() > 0.0
+    assert SPACING + stretch.max() + SKIN < cutoff
 
 
 def test_energy_balance_closes(run):
