@@ -64,12 +64,17 @@ class Frame:
         return len(next(iter(self.columns.values()))) if self.columns else 0
 
 
-def _read_dump(path: str, count_item: str, rows_item: str) -> List[Frame]:
+def _read_lines(path: str, what: str) -> List[str]:
+    """The lines of a text file; a FileNotFoundError naming ``what`` if there is none."""
     path = os.fspath(path)
     if not os.path.isfile(path):
-        raise FileNotFoundError(f"LAMMPS dump not found: {path}")
+        raise FileNotFoundError(f"{what} not found: {path}")
     with open(path, encoding="utf-8", errors="replace") as handle:
-        lines = handle.read().splitlines()
+        return handle.read().splitlines()
+
+
+def _read_dump(path: str, count_item: str, rows_item: str) -> List[Frame]:
+    lines = _read_lines(path, "LAMMPS dump")
     frames: List[Frame] = []
     i = 0
     n = len(lines)
@@ -176,11 +181,7 @@ class DataFile:
 
 
 def _data_sections(path: str):
-    path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise FileNotFoundError(f"LAMMPS data file not found: {path}")
-    with open(path, encoding="utf-8", errors="replace") as handle:
-        lines = handle.read().splitlines()
+    lines = _read_lines(path, "LAMMPS data file")
     header: List[tuple] = []
     sections: Dict[str, List[tuple]] = {}
     current = None
