@@ -448,24 +448,26 @@ def write_markdown(path, res):
           "CPU-scaled ratio multiplies each time by its run's CPU use / 100 before taking the "
           "minima: a cross-check that is less sensitive to that load (the headline ratio and "
           "the verdict use the wall-clock times, as LAMMPS reports them).", ""]
+    def style_table(title, intro, column, unit, runs, key):
+        """A section with one row per compared style: its time per step (min/median/max)."""
+        rows = ["| %s | %s |" % (name, fmt(r[key])) for name, r in runs.items()]
+        return ["## " + title, "", intro, "",
+                "| %s | %s (min / median / max) |" % (column, unit), "|---|---|", *rows, ""]
+
     if "beam" in c:
         x = c["beam"]
-        L += ["## Beam: Bond time per bond-step", "",
-              "W = %d sheet after a small random deformation: %d spheres, %d bonds, %d steps, "
-              "1 rank." % (FULL_OR(res, "beam")["W"], x["atoms"], x["bonds"], x["steps"]), "",
-              "| bond style | ns per bond-step (min / median / max) |", "|---|---|"]
-        for name, r in x["runs"].items():
-            L.append("| %s | %s |" % (name, fmt(r["ns_per_bond_step"])))
-        L.append("")
+        L += style_table(
+            "Beam: Bond time per bond-step",
+            "W = %d sheet after a small random deformation: %d spheres, %d bonds, %d steps, "
+            "1 rank." % (FULL_OR(res, "beam")["W"], x["atoms"], x["bonds"], x["steps"]),
+            "bond style", "ns per bond-step", x["runs"], "ns_per_bond_step")
     if "contact" in c:
         x = c["contact"]
-        L += ["## Contact: Pair time per atom-step", "",
-              "Dense random packing of %d polydisperse spheres (d = 0.8 .. 1.2), %d steps, "
-              "1 rank, zero damping and friction." % (x["atoms"], x["steps"]), "",
-              "| pair style | ns per atom-step (min / median / max) |", "|---|---|"]
-        for name, r in x["runs"].items():
-            L.append("| %s | %s |" % (name, fmt(r["ns_per_atom_step"])))
-        L.append("")
+        L += style_table(
+            "Contact: Pair time per atom-step",
+            "Dense random packing of %d polydisperse spheres (d = 0.8 .. 1.2), %d steps, "
+            "1 rank, zero damping and friction." % (x["atoms"], x["steps"]),
+            "pair style", "ns per atom-step", x["runs"], "ns_per_atom_step")
     if "crumple" in c:
         x = c["crumple"]
         pr = x["prep"]

@@ -12,18 +12,15 @@ import json
 import numpy as np
 import pytest
 
-from conftest import assert_energy_balance, run_example
+from conftest import assert_energy_balance, example_thermo
 from membrane import energy
-from membrane.thermo import read_thermo
 
 ARGS = ["--dt", "1e-4", "--Eb", "v_Eb", "--Es", "v_Es", "--Em", "v_Em"]
 
 
 @pytest.fixture(scope="module")
 def run(lmp, tmp_path_factory):
-    out = tmp_path_factory.mktemp("fig5")
-    run_example(lmp, "fig5", out)
-    return out, read_thermo(str(out / "log.lammps"))[-1]
+    return example_thermo(lmp, tmp_path_factory, "fig5")
 
 
 def test_balance_closes(run):

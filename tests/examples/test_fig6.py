@@ -13,19 +13,16 @@ import json
 import numpy as np
 import pytest
 
-from conftest import run_example
+from conftest import example_thermo
 from membrane import contacts
 from membrane.dumps import read_local_dump
-from membrane.thermo import read_thermo
 
 TARGETS = [0.04, 0.37, 0.57, 0.76]
 
 
 @pytest.fixture(scope="module")
 def run(lmp, tmp_path_factory):
-    out = tmp_path_factory.mktemp("fig6")
-    run_example(lmp, "fig6", out)
-    return out, read_thermo(str(out / "log.lammps"))[-1]
+    return example_thermo(lmp, tmp_path_factory, "fig6")
 
 
 def test_dump_holds_every_contact(run):
