@@ -3,6 +3,7 @@
 set(MEMBRANE_STYLE_SOURCES
   bond_membrane_beam.cpp
   compute_membrane_bending.cpp
+  compute_membrane_strain.cpp
   compute_membrane_wrinkle.cpp
   fix_membrane_damping.cpp
   fix_membrane_box.cpp
@@ -15,6 +16,7 @@ set(MEMBRANE_KERNEL_HEADERS
   membrane_contact_kernel.h
   membrane_damping_kernel.h
   membrane_lattice_kernel.h
+  membrane_strain_kernel.h
   membrane_wall_kernel.h
   membrane_wrinkle_kernel.h
 )

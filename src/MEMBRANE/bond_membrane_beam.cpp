@@ -20,6 +20,8 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "membrane_strain_kernel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -33,9 +35,18 @@ using membrane::Rotation;
 
 namespace {
 
-constexpr int kNumSingleExtra = 6;    // stretch, twist, theta_h1, theta_h2, theta_w1, theta_w2
+// single() extras: stretch, twist, theta_h1, theta_h2, theta_w1, theta_w2, strain
+constexpr int kNumSingleExtra = 7;
 constexpr double kPoissonMin = -1.0;
 constexpr double kPoissonMax = 0.5;
+// Past a strain of sqrt(3) - 1 (S2 of membrane_strain_kernel.h) a sphere can slip through
+// the triangle of its bonded neighbours: warn once when an untethered beam gets there.
+constexpr double kSelfAvoidStrain = membrane::kSelfAvoidStrain;
+// Reference frame warning: an end's body z axis more than 30 degrees from e3 (B1).
+const double kFrameWarnCos = std::cos(30.0 * 3.14159265358979323846 / 180.0);
+constexpr int kFrameFallback = 1, kFrameTilted = 2;
+// Steps between the reductions that decide the one-time strain warning.
+constexpr bigint kStrainCheckEvery = 100;
 
 void history_to_reference(const double *h, BeamReference &ref)
 {
@@ -63,7 +74,8 @@ void reference_to_history(const BeamReference &ref, double *h)
 
 BondMembraneBeam::BondMembraneBeam(LAMMPS *_lmp) :
     BondBPM(_lmp), theory(BeamTheory::euler), youngs(nullptr), poisson(nullptr), width(nullptr),
-    thickness(nullptr), section(nullptr)
+    thickness(nullptr), tether(nullptr), section(nullptr), warned_frame(false),
+    warned_strain(false), local_frame_flags(0), local_max_strain(0.0)
 {
   nhistory = kHistorySize;
   update_flag = 0;
@@ -84,6 +96,7 @@ BondMembraneBeam::~BondMembraneBeam()
     memory->destroy(poisson);
     memory->destroy(width);
     memory->destroy(thickness);
+    memory->destroy(tether);
     delete[] section;
   }
 }
@@ -98,6 +111,7 @@ void BondMembraneBeam::allocate()
   memory->create(poisson, np1, "bond:poisson");
   memory->create(width, np1, "bond:width");
   memory->create(thickness, np1, "bond:thickness");
+  memory->create(tether, np1, "bond:tether");
   section = new membrane::BeamSection[np1];
   memory->create(setflag, np1, "bond:setflag");
   for (int i = 1; i < np1; i++) setflag[i] = 0;
@@ -129,14 +143,15 @@ void BondMembraneBeam::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   bond_coeff N E nu w h
+   bond_coeff N E nu w h [tether Lmax]
 ------------------------------------------------------------------------- */
 
 void BondMembraneBeam::coeff(int narg, char **arg)
 {
-  if (narg != 5)
+  if (narg != 5 && narg != 7)
     error->all(FLERR,
-               "Bond style membrane/beam expects 5 bond_coeff arguments (N E nu w h), got {}",
+               "Bond style membrane/beam expects bond_coeff N E nu w h [tether Lmax], got {} "
+               "arguments",
                narg);
   if (!allocated) allocate();
 
@@ -147,6 +162,15 @@ void BondMembraneBeam::coeff(int narg, char **arg)
   const double nu = utils::numeric(FLERR, arg[2], false, lmp);
   const double w = utils::numeric(FLERR, arg[3], false, lmp);
   const double h = utils::numeric(FLERR, arg[4], false, lmp);
+  double Lmax = 0.0;
+  if (narg == 7) {
+    if (strcmp(arg[5], "tether") != 0)
+      error->all(FLERR, "Unknown bond_coeff membrane/beam keyword {} (expected tether Lmax)",
+                 arg[5]);
+    Lmax = utils::numeric(FLERR, arg[6], false, lmp);
+    if (Lmax <= 0.0)
+      error->all(FLERR, "Bond style membrane/beam tether length Lmax must be > 0, got {}", Lmax);
+  }
   if (E <= 0.0)
     error->all(FLERR, "Bond style membrane/beam Young's modulus E must be > 0, got {}", E);
   if (nu <= kPoissonMin || nu >= kPoissonMax)
@@ -162,7 +186,7 @@ void BondMembraneBeam::coeff(int narg, char **arg)
     poisson[i] = nu;
     width[i] = w;
     thickness[i] = h;
-    section[i] = membrane::beam_section(E, nu, w, h);
+    tether[i] = Lmax;
     setflag[i] = 1;
     count++;
   }
@@ -174,7 +198,12 @@ void BondMembraneBeam::coeff(int narg, char **arg)
 void BondMembraneBeam::init_style()
 {
   BondBPM::init_style();
-  stiffness_cache.clear();    // bond_coeff or theory may have changed since the last run
+  // Sections come from the per-type coefficients here, so that bond_coeff, read_restart,
+  // read_data and fix adapt (which calls init through Bond::reinit) all take effect.
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i])
+      section[i] = membrane::beam_section(youngs[i], poisson[i], width[i], thickness[i]);
+  stiffness_cache.clear();    // coefficients or theory may have changed since the last run
 
   if (!atom->quat_flag || !atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR,
@@ -205,9 +234,14 @@ void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
    error that says which input is unusable
 ------------------------------------------------------------------------- */
 
-void BondMembraneBeam::take_reference(int i1, int i2, const double *dx, BeamReference &ref) const
+void BondMembraneBeam::take_reference(int i1, int i2, const double *dx, BeamReference &ref)
 {
-  if (membrane::beam_reference(dx, atom->quat[i1], atom->quat[i2], ref)) return;
+  membrane::BeamReferenceInfo info{};
+  if (membrane::beam_reference(dx, atom->quat[i1], atom->quat[i2], ref, &info)) {
+    if (info.fallback) local_frame_flags |= kFrameFallback;
+    if (info.min_cos_z < kFrameWarnCos) local_frame_flags |= kFrameTilted;
+    return;
+  }
   const double lensq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
   if (!(lensq > 0.0) || !std::isfinite(lensq))
     error->one(FLERR,
@@ -291,7 +325,7 @@ void BondMembraneBeam::evaluate(int i1, int i2, const double *history, const Rot
 }
 
 /* ----------------------------------------------------------------------
-   stiffness of bond-list entry n (B5, B6), kept while its type and L0 stay:
+   stiffness of bond-list entry n (B5)-(B7), kept while its type and L0 stay:
    six divisions per bond and step saved; init_style() empties the cache, so
    a new bond_coeff takes effect at the next run
 ------------------------------------------------------------------------- */
@@ -300,9 +334,14 @@ const BeamStiffness &BondMembraneBeam::stiffness_of(int n, int type, double L0)
 {
   CachedStiffness &c = stiffness_cache[n];
   if (c.type != type || c.L0 != L0) {
+    if (tether[type] > 0.0 && tether[type] <= L0)
+      error->one(FLERR,
+                 "Bond style membrane/beam: bond type {} has tether length {} but a bond of rest "
+                 "length {}: Lmax must exceed every rest length",
+                 type, tether[type], L0);
     c.type = type;
     c.L0 = L0;
-    c.k = membrane::beam_stiffness(section[type], L0, theory);
+    c.k = membrane::beam_stiffness(section[type], L0, theory, tether[type]);
   }
   return c.k;
 }
@@ -324,7 +363,8 @@ void BondMembraneBeam::update_rotations()
 
 void BondMembraneBeam::compute(int eflag, int vflag)
 {
-  if (!fix_bond_history->stored_flag) {
+  const bool first = !fix_bond_history->stored_flag;
+  if (first) {
     fix_bond_history->stored_flag = true;
     store_data();
   }
@@ -352,12 +392,15 @@ void BondMembraneBeam::compute(int eflag, int vflag)
     order_by_tag(i1, i2);
     if (bondstore[n][kHistoryL0] <= 0.0) store_bond(n, i1, i2);
 
-    evaluate(i1, i2, bondstore[n], rotations[i1], rotations[i2],
-             stiffness_of(n, type, bondstore[n][kHistoryL0]), result);
+    const double L0 = bondstore[n][kHistoryL0];
+    const BeamStiffness &k = stiffness_of(n, type, L0);
+    evaluate(i1, i2, bondstore[n], rotations[i1], rotations[i2], k, result);
+    check_tether(i1, i2, L0, k, result);
     if (!std::isfinite(result.energy))
       error->one(FLERR,
                  "Bond style membrane/beam: non-finite energy for the bond of atoms {} and {} at "
-                 "step {}: the run is unstable (reduce the time step) or the atoms coincide",
+                 "step {}: the run is unstable (reduce the time step), the atoms coincide, or an "
+                 "end turned by 180 degrees against the chord or the other end",
                  atom->tag[i1], atom->tag[i2], update->ntimestep);
 
     if (newton_bond || i1 < nlocal)
@@ -378,6 +421,67 @@ void BondMembraneBeam::compute(int eflag, int vflag)
   }
 
   if (hybrid_flag) fix_bond_history->uncompress_history();
+  warn_once(first);
+}
+
+/* ----------------------------------------------------------------------
+   a tethered bond at Lmax stops the run (B5); an untethered one is watched
+   for the self-avoidance strain
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::check_tether(int i1, int i2, double L0, const BeamStiffness &k,
+                                    const BeamResult &result)
+{
+  if (k.tether_range > 0.0) {
+    if (result.stretch >= k.tether_range)
+      error->one(FLERR,
+                 "Bond style membrane/beam: the bond of atoms {} and {} reached its tether length "
+                 "{:.6g} (length {:.6g}) at step {}: the load is more than the tether can hold at "
+                 "this time step (reduce the time step or the loading rate, or raise Lmax)",
+                 atom->tag[i1], atom->tag[i2], L0 + k.tether_range, L0 + result.stretch,
+                 update->ntimestep);
+    return;
+  }
+  local_max_strain = std::max(local_max_strain, result.stretch / L0);
+}
+
+/* ----------------------------------------------------------------------
+   one-time warnings, decided on rank 0 after one reduction, at the step that
+   took the references and every kStrainCheckEvery steps (new bonds, strain)
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::warn_once(bool now)
+{
+  if (warned_frame && warned_strain) return;
+  if (!now && update->ntimestep % kStrainCheckEvery != 0) return;
+  const double local[2] = {static_cast<double>(local_frame_flags), local_max_strain};
+  double global[2] = {0.0, 0.0};
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  const int flags = static_cast<int>(global[0]);
+  const bool warn_frame = !warned_frame && flags != 0;
+  const bool warn_strain = !warned_strain && global[1] > kSelfAvoidStrain;
+  warned_frame = warned_frame || warn_frame;
+  warned_strain = warned_strain || warn_strain;
+  if (comm->me != 0) return;
+  if (warn_frame && (flags & kFrameFallback))
+    error->warning(FLERR,
+                   "Bond style membrane/beam: for some beams the two ends' body z axes have no "
+                   "mean perpendicular to the bond, so the thickness direction e3 fell back to a "
+                   "Cartesian axis; set the quaternions so that body z is the sheet normal "
+                   "(membrane/sheet does)");
+  if (warn_frame && (flags & kFrameTilted))
+    error->warning(FLERR,
+                   "Bond style membrane/beam: for some beams an end's body z axis is more than 30 "
+                   "degrees from the beam's thickness direction e3 (their mean); h is measured "
+                   "along e3, so set the quaternions so that body z is the sheet normal "
+                   "(membrane/sheet does)");
+  if (warn_strain)
+    error->warning(FLERR,
+                   "Bond style membrane/beam: a beam without tether is stretched by more than "
+                   "sqrt(3) - 1 of its rest length (strain {:.3g}): spheres can slip through the "
+                   "triangles of their bonded neighbours; consider bond_coeff ... tether Lmax "
+                   "(potentials/paper-tethered.membrane)",
+                   global[1]);
 }
 
 /* ----------------------------------------------------------------------
@@ -406,7 +510,7 @@ bool BondMembraneBeam::reference_of(int i, int j, double *history) const
 /* ----------------------------------------------------------------------
    energy; fforce is the central part of the force on i (f_i . del / r^2 with
    del = x_i - x_j); svector: stretch, twist, theta_h1, theta_h2, theta_w1,
-   theta_w2 (end 1 = smaller atom ID)
+   theta_w2 (angles in radians, end 1 = smaller atom ID), strain (L - L0)/L0
 ------------------------------------------------------------------------- */
 
 double BondMembraneBeam::single(int type, double rsq, int i, int j, double &fforce)
@@ -422,7 +526,8 @@ double BondMembraneBeam::single(int type, double rsq, int i, int j, double &ffor
   BeamResult result;
   evaluate(i1, i2, history, membrane::beam_rotation(atom->quat[i1]),
            membrane::beam_rotation(atom->quat[i2]),
-           membrane::beam_stiffness(section[type], history[kHistoryL0], theory), result);
+           membrane::beam_stiffness(section[type], history[kHistoryL0], theory, tether[type]),
+           result);
 
   double **x = atom->x;
   const double *fi = (i == i1) ? result.f1 : result.f2;
@@ -436,6 +541,7 @@ double BondMembraneBeam::single(int type, double rsq, int i, int j, double &ffor
   svector[3] = result.theta_h[1];
   svector[4] = result.theta_w[0];
   svector[5] = result.theta_w[1];
+  svector[6] = result.stretch / history[kHistoryL0];
   return result.energy;
 }
 
@@ -450,6 +556,7 @@ void BondMembraneBeam::write_restart(FILE *fp)
   fwrite(&poisson[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&width[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&thickness[1], sizeof(double), atom->nbondtypes, fp);
+  fwrite(&tether[1], sizeof(double), atom->nbondtypes, fp);
 }
 
 void BondMembraneBeam::read_restart(FILE *fp)
@@ -463,23 +570,25 @@ void BondMembraneBeam::read_restart(FILE *fp)
     utils::sfread(FLERR, &poisson[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
     utils::sfread(FLERR, &width[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
     utils::sfread(FLERR, &thickness[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+    utils::sfread(FLERR, &tether[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
   }
   MPI_Bcast(&theory_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&youngs[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
   MPI_Bcast(&poisson[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
   MPI_Bcast(&width[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
   MPI_Bcast(&thickness[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&tether[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
   theory = static_cast<BeamTheory>(theory_flag);
-  for (int i = 1; i <= atom->nbondtypes; i++) {
-    section[i] = membrane::beam_section(youngs[i], poisson[i], width[i], thickness[i]);
-    setflag[i] = 1;
-  }
+  for (int i = 1; i <= atom->nbondtypes; i++) setflag[i] = 1;    // sections: init_style()
 }
 
 void BondMembraneBeam::write_data(FILE *fp)
 {
-  for (int i = 1; i <= atom->nbondtypes; i++)
-    fprintf(fp, "%d %.15g %.15g %.15g %.15g\n", i, youngs[i], poisson[i], width[i], thickness[i]);
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    fprintf(fp, "%d %.15g %.15g %.15g %.15g", i, youngs[i], poisson[i], width[i], thickness[i]);
+    if (tether[i] > 0.0) fprintf(fp, " tether %.15g", tether[i]);
+    fprintf(fp, "\n");
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -491,13 +600,22 @@ void *BondMembraneBeam::extract(const char *str, int &dim)
   if (strcmp(str, "nu") == 0) return (void *) poisson;
   if (strcmp(str, "w") == 0) return (void *) width;
   if (strcmp(str, "h") == 0) return (void *) thickness;
+  if (strcmp(str, "Lmax") == 0) return (void *) tether;
   return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double BondMembraneBeam::rest_length(int i, int m) const
+{
+  if (!fix_bond_history || !fix_bond_history->stored_flag) return 0.0;
+  return fix_bond_history->get_atom_value(i, m, kHistoryL0);
 }
 
 double BondMembraneBeam::memory_usage()
 {
   const double n = atom->nbondtypes + 1;
-  return n * (4 * sizeof(double) + sizeof(int) + sizeof(membrane::BeamSection)) +
+  return n * (5 * sizeof(double) + sizeof(int) + sizeof(membrane::BeamSection)) +
       static_cast<double>(rotations.capacity()) * sizeof(Rotation) +
       static_cast<double>(stiffness_cache.capacity()) * sizeof(CachedStiffness);
 }

@@ -30,6 +30,9 @@ class BondMembraneBeam : public BondBPM {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
+  // Rest length of the m-th bond of local atom i (0 while its reference is not taken).
+  double rest_length(int i, int m) const;
+
   // Values kept per bond by fix BOND_HISTORY: L0, then e2 and e3 of the reference bond
   // frame in the body frame of end 1 (smaller atom ID) and of end 2.
   static constexpr int kHistoryL0 = 0;
@@ -39,11 +42,17 @@ class BondMembraneBeam : public BondBPM {
 
  protected:
   membrane::BeamTheory theory;
-  double *youngs, *poisson, *width, *thickness;    // per bond type
-  membrane::BeamSection *section;                  // per bond type, from the four above
-  std::vector<membrane::Rotation> rotations;       // R(q) per owned + ghost atom, per step
-  struct CachedStiffness {                         // per bond-list entry
-    int type = 0;                                  // 0: not yet computed
+  // Per bond type: the coefficients (the one source: bond_coeff, restart, data file,
+  // extract() for fix adapt) and what init_style() derives from them.
+  double *youngs, *poisson, *width, *thickness;
+  double *tether;                      // Lmax of (B5), 0: no tether
+  membrane::BeamSection *section;      // from the four above, rebuilt in init_style()
+  bool warned_frame, warned_strain;    // one-time warnings (rank 0 decides after a reduction)
+  int local_frame_flags;               // bit 0: fallback e3, bit 1: body z far from e3
+  double local_max_strain;             // largest strain of an untethered beam since the last check
+  std::vector<membrane::Rotation> rotations;    // R(q) per owned + ghost atom, per step
+  struct CachedStiffness {                      // per bond-list entry
+    int type = 0;                               // 0: not yet computed
     double L0 = 0.0;
     membrane::BeamStiffness k{};
   };
@@ -52,7 +61,10 @@ class BondMembraneBeam : public BondBPM {
   void allocate();
   void store_data();
   void store_bond(int n, int i1, int i2);
-  void take_reference(int i1, int i2, const double *dx, membrane::BeamReference &ref) const;
+  void take_reference(int i1, int i2, const double *dx, membrane::BeamReference &ref);
+  void check_tether(int i1, int i2, double L0, const membrane::BeamStiffness &,
+                    const membrane::BeamResult &);
+  void warn_once(bool now);
   void evaluate(int i1, int i2, const double *history, const membrane::Rotation &R1,
                 const membrane::Rotation &R2, const membrane::BeamStiffness &,
                 membrane::BeamResult &) const;

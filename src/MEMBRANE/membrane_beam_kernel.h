@@ -18,18 +18,33 @@
         zm = z_1 + z_2, e3 = normalize(zm - (zm.e1) e1), e2 = e3 x e1,
         b_a = R(q_a)^T [e2, e3]. The mean z makes the reference stress-free
         even when the two body z-axes differ.
-   (B2) Current: L = |dx|, e = dx/L, a_a2 = R(q_a) b_a[0], a_a3 = R(q_a) b_a[1].
-   (B3) Measures (dot products of current vectors: exactly objective; they are
-        the sines of the end rotations relative to the chord):
-        s = L - L0;  theta_h,a = e.a_a3 (about e2);  theta_w,a = -e.a_a2 (about
-        e3);  phi = (a_22.a_13 - a_23.a_12)/2 (twist about the chord).
-   (B4) U = k_axial s^2/2 + k_twist phi^2/2 + theta_h^T K_h theta_h/2
-          + theta_w^T K_w theta_w/2.
-   (B5) Euler: K = EI/L0 [[4, 2], [2, 4]].
-   (B6) Timoshenko: Phi = 12 EI/(kappa G A L0^2),
+   (B2) Current: L = |dx|, e = dx/L; end frames u_a = R(q_a) b_a[0],
+        v_a = R(q_a) b_a[1], t_a = u_a x v_a (the end's copy of the chord).
+   (B3) Element frame (Battini-Pacoste): each end frame is carried onto the
+        chord by the smallest rotation taking t_a to e,
+        n_a = u_a - beta_a (t_a + e), beta_a = (u_a.e)/(1 + c_a), c_a = t_a.e;
+        twist phi = atan2(e.(n_1 x n_2), n_1.n_2) (exact angle, |phi| < pi);
+        common section axes m2 = (n_1 + n_2)/|n_1 + n_2|, m3 = e x m2.
+   (B4) Bending: the rotation vector of the smallest rotation from e to t_a is
+        psi_a = f_a (e x t_a), f_a = atan2(s_a, c_a)/s_a, s_a = |e x t_a|
+        (log map: |psi_a| is the exact angle between t_a and the chord); its
+        components in the element frame are, with p_a = t_a.m2, q_a = t_a.m3,
+        theta_h,a = psi_a.m2 = -f_a q_a (about m2), theta_w,a = psi_a.m3 = f_a p_a.
+        To first order these are the sines e.v_a, -e.u_a of earlier versions, so
+        the stiffness at rest is unchanged; they stay monotone and restoring up
+        to a reversal of the chord (c_a -> -1) or a twist of pi.
+   (B5) U = U_axial(s) + k_twist phi^2/2 + theta_h^T K_h theta_h/2
+          + theta_w^T K_w theta_w/2,  s = L - L0.
+        U_axial = k_axial s^2/2, or with a tether of length Lmax (R = Lmax - L0)
+        and s > 0: U_axial = -k_axial R^2 ln(1 - s^2/R^2)/2, axial force
+        N = k_axial s/(1 - s^2/R^2) (FENE; equal to k_axial s to O(s^2/R^2),
+        diverging at L = Lmax; the linear law for s <= 0).
+   (B6) Euler: K = EI/L0 [[4, 2], [2, 4]].
+   (B7) Timoshenko: Phi = 12 EI/(kappa G A L0^2),
         K = EI/(L0 (1+Phi)) [[4+Phi, 2-Phi], [2-Phi, 4+Phi]].
-   (B7) dL/dx2 = e = -dL/dx1;  d(e.v)/dx2 = (v - (e.v) e)/L = -d(e.v)/dx1.
-   (B8) Rotating end a: delta a = eps x a, so d(u.a)/deps_a = a x u.
+   (B8) Gradient: reverse-mode chain rule through (B2)-(B4) to dU/de, dU/du_a,
+        dU/dt_a; dU/dx2 = N e + (dU/de - (dU/de.e) e)/L = -dU/dx1; a body vector
+        turns as delta a = eps x a, so dU/deps_a = t_a x dU/dt_a + u_a x dU/du_a.
    (B9) Section: A = w h, I_h = w h^3/12, I_w = h w^3/12, G = E/(2(1+nu)),
         J = a b^3 [1/3 - 0.21 (b/a)(1 - b^4/(12 a^4))], a = max(w,h),
         b = min(w,h) (Roark).
@@ -53,13 +68,14 @@ namespace membrane {
 
 enum class BeamTheory { euler, timoshenko };
 
-constexpr double kTimoshenkoShearFactor = 5.0 / 6.0;    // kappa for a rectangle (B6)
+constexpr double kTimoshenkoShearFactor = 5.0 / 6.0;    // kappa for a rectangle (B7)
 constexpr double kRoarkTorsionCoeff = 0.21;             // (B9)
 constexpr double kRoarkTorsionQuarticDenom = 12.0;      // (B9): 1 - b^4/(12 a^4)
-constexpr double kBendingDiagEuler = 4.0;               // (B5)
-constexpr double kBendingOffEuler = 2.0;                // (B5)
-constexpr double kTimoshenkoPhiCoeff = 12.0;            // (B6): Phi = 12 EI/(kappa G A L0^2)
+constexpr double kBendingDiagEuler = 4.0;               // (B6)
+constexpr double kBendingOffEuler = 2.0;                // (B6)
+constexpr double kTimoshenkoPhiCoeff = 12.0;            // (B7): Phi = 12 EI/(kappa G A L0^2)
 constexpr double kFrameDegenerateTol = 1.0e-8;          // |zm_perp| below this: fallback e3 (B1)
+constexpr double kBendSeriesBelow = 1.0e-2;             // s/c below this: series for f_a (B4)
 
 struct BeamSection {    // from E, nu, w, h (B9)
   double EA, GJ;
@@ -68,12 +84,13 @@ struct BeamSection {    // from E, nu, w, h (B9)
   double kappaGA;    // kappa G A, kappa = kTimoshenkoShearFactor
 };
 
-struct BeamStiffness {    // per bond, from section, L0 and theory
+struct BeamStiffness {    // per bond, from section, L0, theory and tether
   double k_axial;         // EA/L0
   double k_twist;         // GJ/L0
   // Bending about e2 (h) and e3 (w): energy 0.5 [t1 t2] K [t1 t2]^T, K = [[diag, off], [off, diag]]
   double kh_diag, kh_off;
   double kw_diag, kw_off;
+  double tether_range;    // R = Lmax - L0 of (B5); 0: linear axial law
 };
 
 struct BeamReference {
@@ -82,14 +99,22 @@ struct BeamReference {
   double b2[2][3];    // reference e2, e3 in the end-2 body frame
 };
 
+// What beam_reference() saw: whether e3 fell back to a Cartesian axis, and the
+// smallest cosine between an end's body z axis and e3 (1 for a flat sheet made
+// with body z along its normal).
+struct BeamReferenceInfo {
+  bool fallback;
+  double min_cos_z;
+};
+
 struct BeamResult {
   double energy;
   double f1[3], f2[3];    // forces on end 1, end 2
   double t1[3], t2[3];    // torques on end 1, end 2 (space frame)
-  double stretch;         // L - L0
-  double twist;           // phi
-  double theta_h[2];      // out-of-plane bending measures at end 1, 2
-  double theta_w[2];      // in-plane bending measures at end 1, 2
+  double stretch;         // s = L - L0
+  double twist;           // phi (B3), radians
+  double theta_h[2];      // out-of-plane bending angles at end 1, 2 (B4)
+  double theta_w[2];      // in-plane bending angles at end 1, 2 (B4)
 };
 
 inline BeamSection beam_section(double E, double nu, double w, double h)
@@ -105,16 +130,18 @@ inline BeamSection beam_section(double E, double nu, double w, double h)
   return {E * A, G * J, E * I_h, E * I_w, kTimoshenkoShearFactor * G * A};
 }
 
-inline BeamStiffness beam_stiffness(const BeamSection &sec, double L0, BeamTheory theory)
+// Stiffness of one bond (B5)-(B7). Lmax > L0 sets a tether (B5); Lmax = 0: none.
+inline BeamStiffness beam_stiffness(const BeamSection &sec, double L0, BeamTheory theory,
+                                    double Lmax = 0.0)
 {
   BeamStiffness k;
   k.k_axial = sec.EA / L0;
   k.k_twist = sec.GJ / L0;
   auto block = [&](double EI, double &diag, double &off) {
-    if (theory == BeamTheory::euler) {    // (B5)
+    if (theory == BeamTheory::euler) {    // (B6)
       diag = kBendingDiagEuler * EI / L0;
       off = kBendingOffEuler * EI / L0;
-    } else {    // (B6)
+    } else {    // (B7)
       const double Phi = kTimoshenkoPhiCoeff * EI / (sec.kappaGA * L0 * L0);
       const double c = EI / (L0 * (1.0 + Phi));
       diag = c * (kBendingDiagEuler + Phi);
@@ -123,6 +150,7 @@ inline BeamStiffness beam_stiffness(const BeamSection &sec, double L0, BeamTheor
   };
   block(sec.EI_h, k.kh_diag, k.kh_off);
   block(sec.EI_w, k.kw_diag, k.kw_off);
+  k.tether_range = Lmax > 0.0 ? Lmax - L0 : 0.0;
   return k;
 }
 
@@ -176,32 +204,112 @@ namespace detail {
     out[2] = R[0][2] * v[0] + R[1][2] * v[1] + R[2][2] * v[2];
   }
 
-  // Current chord and end vectors (B2) and the deformation measures (B3).
+  inline void add_scaled(double out[3], double s, const double v[3])
+  {
+    out[0] += s * v[0];
+    out[1] += s * v[1];
+    out[2] += s * v[2];
+  }
+
+  // f = atan2(s, c)/s and g = (c/(s^2 + c^2) - f)/s^2 of (B4): df/dc = -1/(s^2 + c^2),
+  // df/ds = g s. Both are smooth at s = 0; below kBendSeriesBelow (s/c) they come
+  // from their series in x = s/c (truncation below 1e-16 relative).
+  MEMBRANE_BEAM_INLINE void bend_factor(double s, double c, double &f, double &g)
+  {
+    if (c > 0.0 && s < kBendSeriesBelow * c) {
+      const double x2 = (s / c) * (s / c), ic = 1.0 / c;
+      f = ic * (1.0 + x2 * (-1.0 / 3.0 + x2 * (1.0 / 5.0 + x2 * (-1.0 / 7.0 + x2 / 9.0))));
+      g = ic * ic * ic * (-2.0 / 3.0 + x2 * (4.0 / 5.0 + x2 * (-6.0 / 7.0 + x2 * 8.0 / 9.0)));
+      return;
+    }
+    f = std::atan2(s, c) / s;
+    g = (c / (s * s + c * c) - f) / (s * s);
+  }
+
+  // (B5): axial energy and N = dU/ds; requires s < tether_range when there is one.
+  MEMBRANE_BEAM_INLINE void axial_law(double s, const BeamStiffness &k, double &U, double &N)
+  {
+    const double R = k.tether_range;
+    if (R > 0.0 && s > 0.0) {
+      const double y2 = (s / R) * (s / R);
+      U = -0.5 * k.k_axial * R * R * std::log1p(-y2);
+      N = k.k_axial * s / (1.0 - y2);
+    } else {
+      U = 0.5 * k.k_axial * s * s;
+      N = k.k_axial * s;
+    }
+  }
+
+  // Chord, end frames, element frame and the exact measures (B2)-(B4), with the
+  // intermediates the gradient (B8) needs.
   struct BeamKinematics {
     double L, inv_L, e[3];
-    double a12[3], a13[3], a22[3], a23[3];
-    double s, phi, th[2], tw[2];
+    double u[2][3], t[2][3];    // end frames: u_a, t_a (B2)
+    double c[2], beta[2], n[2][3];
+    double S, C, phi;    // twist (B3)
+    double m2[3], m3[3], inv_m;
+    double p[2], q[2], r2[2], f[2], g[2];
+    double s, th[2], tw[2];
   };
 
   MEMBRANE_BEAM_INLINE void beam_kinematics(const double dx[3], const Rotation &R1,
                                             const Rotation &R2, const BeamReference &ref,
                                             BeamKinematics &k)
   {
-    mat_vec(R1.m, ref.b1[0], k.a12);
-    mat_vec(R1.m, ref.b1[1], k.a13);
-    mat_vec(R2.m, ref.b2[0], k.a22);
-    mat_vec(R2.m, ref.b2[1], k.a23);
+    double v[3];
+    mat_vec(R1.m, ref.b1[0], k.u[0]);
+    mat_vec(R1.m, ref.b1[1], v);
+    cross3(k.u[0], v, k.t[0]);
+    mat_vec(R2.m, ref.b2[0], k.u[1]);
+    mat_vec(R2.m, ref.b2[1], v);
+    cross3(k.u[1], v, k.t[1]);
     k.L = std::sqrt(dot3(dx, dx));
     k.inv_L = 1.0 / k.L;
-    k.e[0] = dx[0] * k.inv_L;
-    k.e[1] = dx[1] * k.inv_L;
-    k.e[2] = dx[2] * k.inv_L;
+    for (int i = 0; i < 3; ++i) k.e[i] = dx[i] * k.inv_L;
     k.s = k.L - ref.L0;
-    k.th[0] = dot3(k.e, k.a13);
-    k.th[1] = dot3(k.e, k.a23);
-    k.tw[0] = -dot3(k.e, k.a12);
-    k.tw[1] = -dot3(k.e, k.a22);
-    k.phi = 0.5 * (dot3(k.a22, k.a13) - dot3(k.a23, k.a12));
+
+    double m[3];
+    for (int a = 0; a < 2; ++a) {    // (B3) transport of u_a onto the chord
+      k.c[a] = dot3(k.t[a], k.e);
+      k.beta[a] = dot3(k.u[a], k.e) / (1.0 + k.c[a]);
+      for (int i = 0; i < 3; ++i) k.n[a][i] = k.u[a][i] - k.beta[a] * (k.t[a][i] + k.e[i]);
+    }
+    double nn[3];
+    cross3(k.n[0], k.n[1], nn);
+    k.S = dot3(k.e, nn);
+    k.C = dot3(k.n[0], k.n[1]);
+    k.phi = std::atan2(k.S, k.C);
+    for (int i = 0; i < 3; ++i) m[i] = k.n[0][i] + k.n[1][i];
+    k.inv_m = 1.0 / std::sqrt(dot3(m, m));
+    for (int i = 0; i < 3; ++i) k.m2[i] = m[i] * k.inv_m;
+    cross3(k.e, k.m2, k.m3);
+
+    for (int a = 0; a < 2; ++a) {    // (B4)
+      k.p[a] = dot3(k.t[a], k.m2);
+      k.q[a] = dot3(k.t[a], k.m3);
+      const double sa = std::sqrt(k.p[a] * k.p[a] + k.q[a] * k.q[a]);
+      k.r2[a] = sa * sa + k.c[a] * k.c[a];
+      bend_factor(sa, k.c[a], k.f[a], k.g[a]);
+      k.th[a] = -k.f[a] * k.q[a];
+      k.tw[a] = k.f[a] * k.p[a];
+    }
+  }
+
+  // Bending energy and generalised moments dU/dtheta (B5)-(B7).
+  struct BeamMoments {
+    double Mt, Mh[2], Mw[2];
+  };
+  MEMBRANE_BEAM_INLINE double elastic_moments(const BeamKinematics &kin, const BeamStiffness &k,
+                                              BeamMoments &M)
+  {
+    M.Mt = k.k_twist * kin.phi;
+    M.Mh[0] = k.kh_diag * kin.th[0] + k.kh_off * kin.th[1];
+    M.Mh[1] = k.kh_off * kin.th[0] + k.kh_diag * kin.th[1];
+    M.Mw[0] = k.kw_diag * kin.tw[0] + k.kw_off * kin.tw[1];
+    M.Mw[1] = k.kw_off * kin.tw[0] + k.kw_diag * kin.tw[1];
+    return 0.5 *
+        (M.Mt * kin.phi + M.Mh[0] * kin.th[0] + M.Mh[1] * kin.th[1] + M.Mw[0] * kin.tw[0] +
+         M.Mw[1] * kin.tw[1]);
   }
 }    // namespace detail
 
@@ -217,9 +325,10 @@ MEMBRANE_BEAM_INLINE Rotation beam_rotation(const double q[4])
 // non-finite quaternion. If zm has no part perpendicular to e1 (z_1 = -z_2, or
 // both along the bond), e3 falls back to the Cartesian axis least aligned with e1
 // (lowest index on ties) made perpendicular to e1: deterministic, and any e3
-// perpendicular to e1 gives a stress-free reference.
+// perpendicular to e1 gives a stress-free reference. `info`, if given, says
+// whether the fallback was used and how far the body z axes are from e3.
 inline bool beam_reference(const double dx[3], const double q1[4], const double q2[4],
-                           BeamReference &ref)
+                           BeamReference &ref, BeamReferenceInfo *info = nullptr)
 {
   using namespace detail;
   const double L = std::sqrt(dot3(dx, dx));
@@ -236,7 +345,8 @@ inline bool beam_reference(const double dx[3], const double q1[4], const double 
   double pe = dot3(p, e1);
   for (int i = 0; i < 3; ++i) p[i] -= pe * e1[i];
   double n = std::sqrt(dot3(p, p));
-  if (!(n > kFrameDegenerateTol)) {    // fallback: least aligned Cartesian axis
+  const bool fallback = !(n > kFrameDegenerateTol);
+  if (fallback) {    // least aligned Cartesian axis
     int k = 0;
     for (int i = 1; i < 3; ++i)
       if (std::fabs(e1[i]) < std::fabs(e1[k])) k = i;
@@ -252,20 +362,24 @@ inline bool beam_reference(const double dx[3], const double q1[4], const double 
   mat_T_vec(R1, e3, ref.b1[1]);
   mat_T_vec(R2, e2, ref.b2[0]);
   mat_T_vec(R2, e3, ref.b2[1]);
+  if (info) {
+    info->fallback = fallback;
+    info->min_cos_z = std::min(R1[0][2] * e3[0] + R1[1][2] * e3[1] + R1[2][2] * e3[2],
+                               R2[0][2] * e3[0] + R2[1][2] * e3[1] + R2[2][2] * e3[2]);
+  }
   return true;
 }
 
-// Energy only (B4); same inputs as beam_compute. Requires |dx| > 0.
+// Energy only (B5); same inputs and preconditions as beam_compute.
 MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const Rotation &R1, const Rotation &R2,
                                         const BeamReference &ref, const BeamStiffness &k)
 {
   detail::BeamKinematics kin;
   detail::beam_kinematics(dx, R1, R2, ref, kin);
-  const double th0 = kin.th[0], th1 = kin.th[1], tw0 = kin.tw[0], tw1 = kin.tw[1];
-  return 0.5 *
-      (k.k_axial * kin.s * kin.s + k.k_twist * kin.phi * kin.phi +
-       k.kh_diag * (th0 * th0 + th1 * th1) + 2.0 * k.kh_off * th0 * th1 +
-       k.kw_diag * (tw0 * tw0 + tw1 * tw1) + 2.0 * k.kw_off * tw0 * tw1);
+  detail::BeamMoments M;
+  double U_axial, N;
+  detail::axial_law(kin.s, k, U_axial, N);
+  return U_axial + detail::elastic_moments(kin, k, M);
 }
 
 MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const double q1[4], const double q2[4],
@@ -274,9 +388,10 @@ MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const double q1[4], 
   return beam_energy(dx, beam_rotation(q1), beam_rotation(q2), ref, k);
 }
 
-// Energy, forces and torques: exact derivatives of (B4) via (B7), (B8).
-// Requires |dx| > 0 (the result is NaN otherwise; the caller checks). R1, R2 are
-// beam_rotation() of the ends' quaternions; the overload after this one takes those.
+// Energy, forces and torques: the exact gradient of (B5) by (B8).
+// Preconditions (the result is not finite otherwise; the caller checks): |dx| > 0,
+// no end turned by pi against the chord (c_a > -1), |phi| < pi, and s < tether_range
+// when there is a tether. R1, R2 are beam_rotation() of the ends' quaternions.
 MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const Rotation &R1, const Rotation &R2,
                                        const BeamReference &ref, const BeamStiffness &k,
                                        BeamResult &r)
@@ -284,54 +399,81 @@ MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const Rotation &R1, c
   using namespace detail;
   BeamKinematics kin;
   beam_kinematics(dx, R1, R2, ref, kin);
-  const double *e = kin.e;
-
-  // Generalised forces dU/d(measure).
-  const double N = k.k_axial * kin.s;
-  const double Mt = k.k_twist * kin.phi;
-  const double Mh1 = k.kh_diag * kin.th[0] + k.kh_off * kin.th[1];
-  const double Mh2 = k.kh_off * kin.th[0] + k.kh_diag * kin.th[1];
-  const double Mw1 = k.kw_diag * kin.tw[0] + k.kw_off * kin.tw[1];
-  const double Mw2 = k.kw_off * kin.tw[0] + k.kw_diag * kin.tw[1];
-
-  r.energy = 0.5 *
-      (N * kin.s + Mt * kin.phi + Mh1 * kin.th[0] + Mh2 * kin.th[1] + Mw1 * kin.tw[0] +
-       Mw2 * kin.tw[1]);
+  BeamMoments M;
+  double U_axial, N;
+  axial_law(kin.s, k, U_axial, N);
+  r.energy = U_axial + elastic_moments(kin, k, M);
   r.stretch = kin.s;
   r.twist = kin.phi;
-  r.theta_h[0] = kin.th[0];
-  r.theta_h[1] = kin.th[1];
-  r.theta_w[0] = kin.tw[0];
-  r.theta_w[1] = kin.tw[1];
-
-  // Bending terms are M (e.g_a) with g_1 = Mh1 a13 - Mw1 a12, g_2 = Mh2 a23 - Mw2 a22.
-  double g1[3], g2[3], g[3];
-  for (int i = 0; i < 3; ++i) {
-    g1[i] = Mh1 * kin.a13[i] - Mw1 * kin.a12[i];
-    g2[i] = Mh2 * kin.a23[i] - Mw2 * kin.a22[i];
-    g[i] = g1[i] + g2[i];
+  for (int a = 0; a < 2; ++a) {
+    r.theta_h[a] = kin.th[a];
+    r.theta_w[a] = kin.tw[a];
   }
 
-  // dU/dx2 = N e + (g - (e.g) e)/L (B7); f2 = -dU/dx2, f1 = -f2.
-  const double eg = dot3(e, g);
+  // Adjoints (dU/d.) of e, m2, m3, t_a, u_a, n_a, back through (B4), (B3).
+  const double *e = kin.e;
+  double e_b[3] = {0, 0, 0}, m2_b[3] = {0, 0, 0}, m3_b[3] = {0, 0, 0};
+  double t_b[2][3], u_b[2][3], n_b[2][3];
+  for (int a = 0; a < 2; ++a) {    // theta_h = -f q, theta_w = f p; f(s(p, q), c)
+    const double f_b = -M.Mh[a] * kin.q[a] + M.Mw[a] * kin.p[a];
+    const double p_b = M.Mw[a] * kin.f[a] + f_b * kin.g[a] * kin.p[a];
+    const double q_b = -M.Mh[a] * kin.f[a] + f_b * kin.g[a] * kin.q[a];
+    const double c_b = -f_b / kin.r2[a];
+    for (int i = 0; i < 3; ++i) t_b[a][i] = c_b * e[i] + p_b * kin.m2[i] + q_b * kin.m3[i];
+    add_scaled(e_b, c_b, kin.t[a]);
+    add_scaled(m2_b, p_b, kin.t[a]);
+    add_scaled(m3_b, q_b, kin.t[a]);
+  }
+  double tmp[3];
+  cross3(kin.m2, m3_b, tmp);    // m3 = e x m2
+  add_scaled(e_b, 1.0, tmp);
+  cross3(m3_b, e, tmp);
+  add_scaled(m2_b, 1.0, tmp);
+  const double m2m2 = dot3(m2_b, kin.m2);    // m2 = m/|m|, m = n_1 + n_2
+  for (int i = 0; i < 3; ++i) n_b[0][i] = n_b[1][i] = (m2_b[i] - m2m2 * kin.m2[i]) * kin.inv_m;
+
+  const double D = kin.S * kin.S + kin.C * kin.C;    // phi = atan2(S, C)
+  const double S_b = M.Mt * kin.C / D, C_b = -M.Mt * kin.S / D;
+  cross3(kin.n[0], kin.n[1], tmp);    // S = e.(n_1 x n_2), C = n_1.n_2
+  add_scaled(e_b, S_b, tmp);
+  cross3(kin.n[1], e, tmp);
+  add_scaled(n_b[0], S_b, tmp);
+  add_scaled(n_b[0], C_b, kin.n[1]);
+  cross3(e, kin.n[0], tmp);
+  add_scaled(n_b[1], S_b, tmp);
+  add_scaled(n_b[1], C_b, kin.n[0]);
+
+  for (int a = 0; a < 2; ++a) {    // n = u - beta (t + e), beta = (u.e)/(1 + c), c = t.e
+    const double beta = kin.beta[a], inv1c = 1.0 / (1.0 + kin.c[a]);
+    double beta_b = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      u_b[a][i] = n_b[a][i];
+      t_b[a][i] -= beta * n_b[a][i];
+      e_b[i] -= beta * n_b[a][i];
+      beta_b -= n_b[a][i] * (kin.t[a][i] + e[i]);
+    }
+    const double cb = -beta_b * beta * inv1c;
+    add_scaled(u_b[a], beta_b * inv1c, e);
+    add_scaled(e_b, beta_b * inv1c, kin.u[a]);
+    add_scaled(t_b[a], cb, e);
+    add_scaled(e_b, cb, kin.t[a]);
+  }
+
+  // (B8) dU/dx2 = N e + (e_b - (e_b.e) e)/L; f2 = -dU/dx2, f1 = -f2.
+  const double ee = dot3(e_b, e);
   for (int i = 0; i < 3; ++i) {
-    const double dUdx2 = N * e[i] + (g[i] - eg * e[i]) * kin.inv_L;
+    const double dUdx2 = N * e[i] + (e_b[i] - ee * e[i]) * kin.inv_L;
     r.f2[i] = -dUdx2;
     r.f1[i] = dUdx2;
   }
-
-  // (B8): dU/deps1 = Mt tau + g1 x e, dU/deps2 = -Mt tau + g2 x e,
-  // tau = dphi/deps1 = (a13 x a22 - a12 x a23)/2 = -dphi/deps2.
-  double c1[3], c2[3], g1e[3], g2e[3];
-  cross3(kin.a13, kin.a22, c1);
-  cross3(kin.a12, kin.a23, c2);
-  cross3(g1, e, g1e);
-  cross3(g2, e, g2e);
-  for (int i = 0; i < 3; ++i) {
-    const double Mtau = 0.5 * Mt * (c1[i] - c2[i]);
-    r.t1[i] = -Mtau - g1e[i];
-    r.t2[i] = Mtau - g2e[i];
-  }
+  // (B8) torque_a = -(t_a x t_b + u_a x u_b).
+  double tt[3], uu[3];
+  cross3(kin.t[0], t_b[0], tt);
+  cross3(kin.u[0], u_b[0], uu);
+  for (int i = 0; i < 3; ++i) r.t1[i] = -(tt[i] + uu[i]);
+  cross3(kin.t[1], t_b[1], tt);
+  cross3(kin.u[1], u_b[1], uu);
+  for (int i = 0; i < 3; ++i) r.t2[i] = -(tt[i] + uu[i]);
 }
 
 MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const double q1[4], const double q2[4],

@@ -1,5 +1,7 @@
 """The parameter sets in potentials/ load and give the stiffnesses they state."""
 
+import math
+
 import pytest
 
 from conftest import SOURCE, run_lmp
@@ -27,23 +29,32 @@ group end id 2
 run 0
 displace_atoms end move {s} 0 0
 thermo_style custom step ebond evdwl dt
-thermo_modify norm no
+thermo_modify norm no format float %.15g
 run 0
 """
 
 
 @pytest.mark.parametrize(
-    "name, h",
-    [("paper.membrane", 1.0), ("thin.membrane", 0.4)],
+    "name, h, lmax",
+    [("paper.membrane", 1.0, None), ("thin.membrane", 0.4, None),
+     ("paper-tethered.membrane", 1.0, 3.0 ** 0.5)],
 )
-def test_parameter_set(lmp, tmp_path, name, h):
-    s, delta = 1e-3, 2e-3
+@pytest.mark.parametrize("s", [1e-3, 0.5])
+def test_parameter_set(lmp, tmp_path, name, h, lmax, s):
+    delta = 2e-3
     deck = DECK.format(potentials=POTENTIALS, name=name, s=s, touch=1.0 - delta)
     out = run_lmp([lmp, "-log", "none"], tmp_path, stdin=deck).stdout
     table = parse_thermo(out)[-1]
     young, width, ys = 5.0e3, 1.0, 1.0e7
-    # beam: U = 1/2 E A / L0 s^2 with A = w h (potentials: E = 5e3, w = 1)
-    assert table["E_bond"][-1] == pytest.approx(0.5 * young * width * h * s * s, rel=1e-8)
+    # beam: U = 1/2 E A / L0 s^2 with A = w h (potentials: E = 5e3, w = 1), or with a tether
+    # U = -1/2 E A / L0 R^2 ln(1 - s^2/R^2), R = Lmax - L0 (doc/bond_membrane_beam.rst)
+    k = young * width * h
+    if lmax is None:
+        expected = 0.5 * k * s * s
+    else:
+        r = lmax - 1.0
+        expected = -0.5 * k * r * r * math.log(1.0 - s * s / (r * r))
+    assert table["E_bond"][-1] == pytest.approx(expected, rel=1e-8)
     # contact: E = 1/2 Y_s delta^2 (Hooke, Y_s = 1e7)
     assert table["E_vdwl"][-1] == pytest.approx(0.5 * ys * delta * delta, rel=1e-8)
     assert table["Dt"][-1] == pytest.approx(1e-4)

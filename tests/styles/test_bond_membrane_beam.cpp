@@ -4,13 +4,17 @@
 #include "lammps_fixture.h"
 
 #include "atom.h"
+#include "bond.h"
 #include "fix_external.h"
+#include "force.h"
 #include "lammps.h"
 #include "library.h"
 #include "modify.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -587,8 +591,12 @@ TEST_F(BeamTest, BadInput)
   EXPECT_LAMMPS_ERROR("bond_style membrane/beam stiff yes",
                       "Unknown bond_style membrane/beam keyword stiff");
   command("bond_style membrane/beam");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0", "expects 5 bond_coeff arguments");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0 1.0 2.0", "expects 5 bond_coeff arguments");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0", "expects bond_coeff N E nu w h [tether Lmax]");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0 1.0 2.0",
+                      "expects bond_coeff N E nu w h [tether Lmax], got 6");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0 1.0 tethered 2.0",
+                      "Unknown bond_coeff membrane/beam keyword tethered");
+  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0 1.0 tether 0", "tether length Lmax must be > 0");
   EXPECT_LAMMPS_ERROR("bond_coeff 1 0 0.3 1.0 1.0", "Young's modulus E must be > 0");
   EXPECT_LAMMPS_ERROR("bond_coeff 1 -5 0.3 1.0 1.0", "Young's modulus E must be > 0");
   EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.5 1.0 1.0", "Poisson ratio nu must be in (-1, 0.5)");
@@ -634,4 +642,244 @@ TEST_F(BeamTest, CoincidentAtomsStopTheRun)
            "run 0\n"
            "set atom 2 x 0 y 0 z 0\n");
   EXPECT_LAMMPS_ERROR("run 0", "non-finite energy for the bond of atoms 1 and 2");
+}
+
+// ---------------------------------------------------------------- large rotations
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The beam the issue measured the sine measures on: E = 1e4, nu = 0.3, w = 0.8, h = 0.4.
+constexpr double kE1 = 1.0e4, kNu1 = 0.3, kW1 = 0.8, kH1 = 0.4;
+
+std::string log_text(const std::string &file)
+{
+  std::FILE *fp = std::fopen(file.c_str(), "r");
+  if (!fp) return "";
+  std::string text;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
+  std::fclose(fp);
+  return text;
+}
+
+}    // namespace
+
+// One beam, both positions held, end 2 turned by 1..170 degrees about the chord (x) and
+// each section axis (y: thickness h bending, z: width w bending): the energy rises
+// monotonically, the moment about the axis restores at every angle, and below 5 degrees
+// both match the linear beam (GJ/L0, 4 EI/L0) within 2 % -- with the sine measures of
+// earlier versions the moment peaked at 45 degrees and reversed past 90.
+TEST_F(BeamTest, EndRotatedToOneSeventyDegreesIsMonotoneAndRestoring)
+{
+  const double G = kE1 / (2.0 * (1.0 + kNu1));
+  const double J = kW1 * kH1 * kH1 * kH1 *
+      (1.0 / 3.0 - 0.21 * (kH1 / kW1) * (1.0 - std::pow(kH1 / kW1, 4) / 12.0));
+  const double stiff[3] = {G * J, 4.0 * kE1 * kW1 * std::pow(kH1, 3) / 12.0,
+                           4.0 * kE1 * kH1 * std::pow(kW1, 3) / 12.0};
+  const char *axes[3] = {"1 0 0", "0 1 0", "0 0 1"};
+  for (int axis = 0; axis < 3; axis++) {
+    reopen();
+    commands(beam_box(-3, 3) + beam_chain(1, 1.0) + "bond_style membrane/beam\nbond_coeff 1 " +
+             std::to_string(kE1) + " " + std::to_string(kNu1) + " " + std::to_string(kW1) + " " +
+             std::to_string(kH1) +
+             "\nset type 1 diameter 1.0\nset type 1 mass 1.0\n"
+             "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\n");
+    double last = 0.0;
+    for (int deg = 1; deg <= 170; deg++) {
+      command("set atom 2 quat " + std::string(axes[axis]) + " " + std::to_string(deg));
+      run(0);
+      const double e = equal("ebond");
+      const double moment = gather("torque", 3)[3 + axis];
+      const double a = deg * kPi / 180.0;
+      EXPECT_GT(e, last) << "axis " << axis << " at " << deg << " degrees";
+      EXPECT_LT(moment, 0.0) << "axis " << axis << " at " << deg << " degrees";
+      if (deg <= 5) {
+        EXPECT_LT(rel_diff(e, 0.5 * stiff[axis] * a * a), 0.02) << "axis " << axis;
+        EXPECT_LT(rel_diff(-moment, stiff[axis] * a), 0.02) << "axis " << axis;
+      }
+      last = e;
+    }
+  }
+}
+
+// A W = 8 patch of the paper's sheet (E = 5e3, nu = 1/3, w = h = 1) folded along one lattice
+// row, positions held and orientations relaxed (damped rotations, forces zeroed): the fold
+// energy rises monotonically with the fold angle up to 150 degrees (the sine measures gave
+// it a maximum near 110 degrees, a negative fold stiffness beyond).
+TEST_F(BeamTest, FoldOfALatticeRowIsMonotoneToOneFiftyDegrees)
+{
+  const double dy = std::sqrt(3.0) / 2.0, y_fold = 3.0 * dy - 3.0;    // row 3 of beam_sheet
+  double last = 0.0;
+  for (int fold = 10; fold <= 150; fold += 10) {
+    reopen();
+    commands(beam_box(-9, 9) + beam_sheet(8, 7, 1.0, -3.0) +
+             "bond_style membrane/beam\nbond_coeff 1 5.0e3 0.333333333333333 1.0 1.0\n"
+             "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+             "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\n"
+             "region upper block INF INF " +
+             std::to_string(y_fold + 0.1) +
+             " INF INF INF\n"
+             "group upper region upper\n"
+             "displace_atoms upper rotate 0 " +
+             std::to_string(y_fold) + " 0 1 0 0 " + std::to_string(fold) +
+             "\n"
+             "fix nve all nve/bpm/sphere\n"
+             "fix hold all setforce 0 0 0\n"
+             "fix damp all membrane/damping 0 30\n"
+             "timestep 1e-3\n");
+    run(4000);
+    const double e = equal("ebond");
+    const auto t = gather("torque", 3);
+    double tmax = 0.0;
+    for (double v : t) tmax = std::max(tmax, std::fabs(v));
+    // relaxed: the torques are round-off of the elastic moments (~1e4 x 1 rad)
+    EXPECT_LT(tmax, 1e-6) << "fold " << fold;
+    EXPECT_GT(e, last) << "fold " << fold << " degrees";
+    last = e;
+  }
+}
+
+// fix adapt on the beam's E (Bond::reinit -> init_style rebuilds the sections): doubling E
+// doubles every stiffness, so the energy of a deformed state doubles.
+TEST_F(BeamTest, FixAdaptChangesTheModulus)
+{
+  commands(vibrating_sheet("on off"));
+  run(200);
+  const double e1 = equal("ebond");
+  ASSERT_GT(e1, 0.0);
+  commands("variable E2 equal " + std::to_string(2.0 * kE) +
+           "\n"
+           "fix adapt all adapt 1 bond membrane/beam E 1 v_E2 reset no\n");
+  run(0);
+  EXPECT_LT(rel_diff(equal("ebond"), 2.0 * e1), 1e-12);
+}
+
+// ---------------------------------------------------------------- tethers
+
+// bond_coeff ... tether Lmax: the FENE axial law of (B5) through LAMMPS, its
+// data-file line, and the error when a bond reaches Lmax or Lmax <= L0.
+TEST_F(BeamTest, TetherEnergyDataFileAndErrors)
+{
+  const double Lmax = 1.5, s = 0.3, R = Lmax - 1.0;
+  const std::string chain = beam_box(-3, 3) + beam_chain(1, 1.0) +
+      "bond_style membrane/beam\nbond_coeff 1 " + std::to_string(kE) + " " + std::to_string(kNu) +
+      " " + std::to_string(kW) + " " + std::to_string(kH) + " tether " + std::to_string(Lmax) +
+      "\nset type 1 diameter 1.0\nset type 1 mass 1.0\n"
+      "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\ngroup end id 2\n";
+  commands(chain + "displace_atoms end move " + std::to_string(s) + " 0 0\n");
+  run(0);
+  const double EA = kE * kArea;
+  EXPECT_LT(rel_diff(equal("ebond"), -0.5 * EA * R * R * std::log(1.0 - s * s / (R * R))), 1e-12);
+  // the tensile force on atom 1: EA s/(1 - s^2/R^2) along +x
+  EXPECT_LT(rel_diff(gather("f", 3)[0], EA * s / (1.0 - s * s / (R * R))), 1e-12);
+
+  const std::string data = ::testing::TempDir() + "membrane_beam_tether.data";
+  command("write_data " + data);
+  EXPECT_NE(log_text(data).find(" tether 1.5"), std::string::npos);
+  reopen();
+  commands("atom_style bpm/sphere\nbond_style membrane/beam\nread_data " + data +
+           "\ncomm_modify vel yes\n");
+  int dim = 0;
+  auto *tether = static_cast<double *>(lmp->force->bond->extract("Lmax", dim));
+  ASSERT_NE(tether, nullptr);
+  EXPECT_EQ(tether[1], Lmax);
+
+  reopen();
+  commands(chain + "displace_atoms end move 0.6 0 0\n");
+  EXPECT_LAMMPS_ERROR("run 0", "the bond of atoms 1 and 2 reached its tether length 1.5");
+  reopen();
+  commands(beam_box(-3, 3) + beam_chain(1, 1.0) + beam_style("euler") +
+           "bond_coeff 1 5e3 0.3 1.0 1.0 tether 0.9\n"
+           "set type 1 diameter 1.0\nset type 1 mass 1.0\n");
+  EXPECT_LAMMPS_ERROR("run 0", "Lmax must exceed every rest length");
+}
+
+// ---------------------------------------------------------------- strain reports
+
+// compute membrane/strain against the beams' own numbers (bond/local b7 = strain, dist):
+// max, mean, fraction above the threshold and the count longer than sqrt(3) d; single()'s
+// strain extra equals (L - L0)/L0; newton on and off agree.
+TEST_F(BeamTest, StrainComputeMatchesTheBondList)
+{
+  std::vector<double> values[2];
+  const char *newton[2] = {"on on", "on off"};
+  for (int pass = 0; pass < 2; pass++) {
+    reopen();
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-0.45, 0.45);
+    std::string moves, groups;
+    for (int id = 1; id <= 16; id++) {
+      groups += "group g" + std::to_string(id) + " id " + std::to_string(id) + "\n";
+      moves += "displace_atoms g" + std::to_string(id) + " move " + std::to_string(u(rng)) + " " +
+          std::to_string(u(rng)) + " " + std::to_string(u(rng)) + "\n";
+    }
+    commands("newton " + std::string(newton[pass]) + "\n" + beam_box(-8, 8) +
+             beam_sheet(4, 4, 1.0, -1.5) + beam_style("euler") +
+             "set type 1 diameter 1.0\nset type 1 mass 1.0\n" + groups +
+             "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\n" + moves +
+             "change_box all x scale 1.5 y scale 1.5 remap\n"
+             "compute st all membrane/strain threshold 0.6\n"
+             "compute bl all bond/local dist b7\n"
+             "thermo_style custom step ebond c_st[1] c_st[2] c_st[3] c_st[4]\n");
+    run(0);
+    auto **bl =
+        static_cast<double **>(lammps_extract_compute(lmp, "bl", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
+    const int n =
+        *static_cast<int *>(lammps_extract_compute(lmp, "bl", LMP_STYLE_LOCAL, LMP_SIZE_ROWS));
+    ASSERT_EQ(n, 33);
+    double mx = -1e300, sum = 0.0;
+    int above = 0, longer = 0;
+    for (int i = 0; i < n; i++) {
+      const double dist = bl[i][0], strain = bl[i][1];
+      // rest lengths are 1 (lattice spacing) to round-off
+      EXPECT_NEAR(strain, dist - 1.0, 1e-5);
+      mx = std::max(mx, strain);
+      sum += strain;
+      above += strain > 0.6;
+      longer += dist > std::sqrt(3.0);
+    }
+    ASSERT_GT(above, 0);
+    ASSERT_LT(above, n);
+    ASSERT_GT(longer, 0);
+    EXPECT_NEAR(equal("c_st[1]"), mx, 1e-12);
+    EXPECT_NEAR(equal("c_st[2]"), sum / n, 1e-12);
+    EXPECT_NEAR(equal("c_st[3]"), static_cast<double>(above) / n, 1e-12);
+    EXPECT_EQ(equal("c_st[4]"), longer);
+    values[pass] = {equal("c_st[1]"), equal("c_st[2]"), equal("c_st[3]"), equal("c_st[4]")};
+  }
+  for (int k = 0; k < 4; k++) EXPECT_NEAR(values[0][k], values[1][k], 1e-12);
+}
+
+// One-time warnings: an untethered beam past sqrt(3) - 1 of strain, and a reference whose
+// body z axes are far from the beam's thickness direction. Each is printed once.
+TEST_F(BeamTest, WarningsForSelfAvoidanceAndTiltedFrames)
+{
+  const std::string log = ::testing::TempDir() + "membrane_beam_warnings.log";
+  commands("log " + log + "\n" + beam_box(-8, 8) + beam_sheet(3, 3, 1.0, -1.0) +
+           beam_style("euler") +
+           "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+           "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\n"
+           "change_box all x scale 1.9 y scale 1.9 remap\n"
+           "run 0\nrun 0\n"
+           "log none\n");
+  std::string text = log_text(log);
+  size_t first = text.find("stretched by more than sqrt(3) - 1");
+  EXPECT_NE(first, std::string::npos) << text;
+  EXPECT_EQ(text.find("stretched by more than sqrt(3) - 1", first + 1), std::string::npos);
+  EXPECT_EQ(text.find("degrees from the beam's thickness direction"), std::string::npos);
+
+  reopen();
+  commands("log " + log + "\n" + beam_box(-8, 8) + beam_sheet(3, 3, 1.0, -1.0) +
+           beam_style("euler") +
+           "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+           "set group all quat/random 4321\n"
+           "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\nrun 0\nlog none\n");
+  text = log_text(log);
+  first = text.find("degrees from the beam's thickness direction");
+  EXPECT_NE(first, std::string::npos) << text;
+  EXPECT_EQ(text.find("degrees from the beam's thickness direction", first + 1), std::string::npos);
+  EXPECT_EQ(text.find("stretched by more than"), std::string::npos);
 }

@@ -302,56 +302,104 @@ TEST(BeamKernel, FallbackFrameWhenMeanZIsDegenerate)
 }
 
 // Pure modes from a reference with a random but common body frame Q0
-// (bond along Q0 x, e2 = Q0 y, e3 = Q0 z): each measure is the sine of the imposed
-// rotation relative to the chord, the others vanish, and U is the quadratic form.
-TEST(BeamKernel, MeasuresOfPureModes)
+// (bond along Q0 x, e2 = Q0 y, e3 = Q0 z): each measure is the imposed rotation
+// angle relative to the chord (B3, B4), exactly, up to 170 degrees; the others
+// vanish, and U is the quadratic form of (B5).
+TEST(BeamKernel, MeasuresOfPureModesAreExactAngles)
 {
   Rng rng(7);
-  const double L0 = 1.3, alpha = 0.37, sa = std::sin(alpha);
+  const double L0 = 1.3;
   for (BeamTheory theory : kTheories) {
-    const Quat Q0 = rng.any_rotation();
-    const Vec3 e1 = rotate(Q0, {1, 0, 0}), e2 = rotate(Q0, {0, 1, 0}), e3 = rotate(Q0, {0, 0, 1});
-    Bond ref_bond{scale(L0, e1), Q0, Q0, {}, {}};
-    ref_bond.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, theory);
-    ASSERT_TRUE(membrane::beam_reference(ref_bond.dx.data(), Q0.data(), Q0.data(), ref_bond.ref));
-    const BeamStiffness &k = ref_bond.k;
+    for (const double alpha : {0.37, 1.2, kPi / 2, 2.2, 170.0 * kPi / 180.0}) {
+      const Quat Q0 = rng.any_rotation();
+      const Vec3 e1 = rotate(Q0, {1, 0, 0}), e2 = rotate(Q0, {0, 1, 0}), e3 = rotate(Q0, {0, 0, 1});
+      Bond ref_bond{scale(L0, e1), Q0, Q0, {}, {}};
+      ref_bond.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, theory);
+      ASSERT_TRUE(membrane::beam_reference(ref_bond.dx.data(), Q0.data(), Q0.data(), ref_bond.ref));
+      const BeamStiffness &k = ref_bond.k;
 
-    struct Mode {
-      Vec3 dx;
-      Quat q1, q2;
-      double s, phi, th0, th1, tw0, tw1;
-    };
-    const double d = 0.21, Ld = std::hypot(L0, d);
-    const std::vector<Mode> modes = {
-        {scale(L0 + 0.05, e1), Q0, Q0, 0.05, 0, 0, 0, 0, 0},                    // stretch
-        {scale(L0, e1), Q0, qmul(qaxis(e1, alpha), Q0), 0, sa, 0, 0, 0, 0},     // twist
-        {scale(L0, e1), qmul(qaxis(e1, -alpha), Q0), Q0, 0, sa, 0, 0, 0, 0},    // twist, end 1
-        {scale(L0, e1), qmul(qaxis(e2, alpha), Q0), Q0, 0, 0, sa, 0, 0, 0},     // about e2, end 1
-        {scale(L0, e1), Q0, qmul(qaxis(e2, alpha), Q0), 0, 0, 0, sa, 0, 0},     // about e2, end 2
-        {scale(L0, e1), qmul(qaxis(e3, alpha), Q0), Q0, 0, 0, 0, 0, sa, 0},     // about e3, end 1
-        {scale(L0, e1), Q0, qmul(qaxis(e3, alpha), Q0), 0, 0, 0, 0, 0, sa},     // about e3, end 2
-        {add(scale(L0, e1), scale(d, e3)), Q0, Q0, Ld - L0, 0, d / Ld, d / Ld, 0,
-         0},    // chord tilt
-        {add(scale(L0, e1), scale(d, e2)), Q0, Q0, Ld - L0, 0, 0, 0, -d / Ld, -d / Ld},
-    };
-    for (const Mode &m : modes) {
-      Bond b = ref_bond;
-      b.dx = m.dx;
-      b.q1 = m.q1;
-      b.q2 = m.q2;
-      const BeamResult r = compute(b);
-      EXPECT_NEAR(r.stretch, m.s, 1e-14);
-      EXPECT_NEAR(r.twist, m.phi, 1e-14);
-      EXPECT_NEAR(r.theta_h[0], m.th0, 1e-14);
-      EXPECT_NEAR(r.theta_h[1], m.th1, 1e-14);
-      EXPECT_NEAR(r.theta_w[0], m.tw0, 1e-14);
-      EXPECT_NEAR(r.theta_w[1], m.tw1, 1e-14);
-      const double U = 0.5 * k.k_axial * m.s * m.s + 0.5 * k.k_twist * m.phi * m.phi +
-          0.5 * (k.kh_diag * (m.th0 * m.th0 + m.th1 * m.th1) + 2 * k.kh_off * m.th0 * m.th1) +
-          0.5 * (k.kw_diag * (m.tw0 * m.tw0 + m.tw1 * m.tw1) + 2 * k.kw_off * m.tw0 * m.tw1);
-      EXPECT_NEAR(r.energy, U, 1e-12 * U);
-      EXPECT_NEAR(energy(b), U, 1e-12 * U);
+      struct Mode {
+        Vec3 dx;
+        Quat q1, q2;
+        double s, phi, th0, th1, tw0, tw1;
+      };
+      const double a = alpha;
+      // chord tilted by the angle alpha/2 (kept below 90 degrees), ends fixed
+      const double tilt = 0.5 * alpha, d = L0 * std::tan(tilt), Ld = std::hypot(L0, d);
+      const std::vector<Mode> modes = {
+          {scale(L0 + 0.05, e1), Q0, Q0, 0.05, 0, 0, 0, 0, 0},                // stretch
+          {scale(L0, e1), Q0, qmul(qaxis(e1, a), Q0), 0, a, 0, 0, 0, 0},      // twist
+          {scale(L0, e1), qmul(qaxis(e1, -a), Q0), Q0, 0, a, 0, 0, 0, 0},     // twist, end 1
+          {scale(L0, e1), qmul(qaxis(e2, a), Q0), Q0, 0, 0, a, 0, 0, 0},      // about e2, end 1
+          {scale(L0, e1), Q0, qmul(qaxis(e2, -a), Q0), 0, 0, 0, -a, 0, 0},    // about e2, end 2
+          {scale(L0, e1), qmul(qaxis(e3, -a), Q0), Q0, 0, 0, 0, 0, -a, 0},    // about e3, end 1
+          {scale(L0, e1), Q0, qmul(qaxis(e3, a), Q0), 0, 0, 0, 0, 0, a},      // about e3, end 2
+          {add(scale(L0, e1), scale(d, e3)), Q0, Q0, Ld - L0, 0, tilt, tilt, 0, 0},    // tilt
+          {add(scale(L0, e1), scale(d, e2)), Q0, Q0, Ld - L0, 0, 0, 0, -tilt, -tilt},
+      };
+      for (const Mode &m : modes) {
+        Bond b = ref_bond;
+        b.dx = m.dx;
+        b.q1 = m.q1;
+        b.q2 = m.q2;
+        const BeamResult r = compute(b);
+        EXPECT_NEAR(r.stretch, m.s, 1e-14);
+        EXPECT_NEAR(r.twist, m.phi, 1e-13) << "alpha " << alpha;
+        EXPECT_NEAR(r.theta_h[0], m.th0, 1e-13) << "alpha " << alpha;
+        EXPECT_NEAR(r.theta_h[1], m.th1, 1e-13) << "alpha " << alpha;
+        EXPECT_NEAR(r.theta_w[0], m.tw0, 1e-13) << "alpha " << alpha;
+        EXPECT_NEAR(r.theta_w[1], m.tw1, 1e-13) << "alpha " << alpha;
+        const double U = 0.5 * k.k_axial * m.s * m.s + 0.5 * k.k_twist * m.phi * m.phi +
+            0.5 * (k.kh_diag * (m.th0 * m.th0 + m.th1 * m.th1) + 2 * k.kh_off * m.th0 * m.th1) +
+            0.5 * (k.kw_diag * (m.tw0 * m.tw0 + m.tw1 * m.tw1) + 2 * k.kw_off * m.tw0 * m.tw1);
+        EXPECT_NEAR(r.energy, U, 1e-12 * U);
+        EXPECT_NEAR(energy(b), U, 1e-12 * U);
+      }
     }
+  }
+}
+
+// At large twist the bending angles are measured in the common element frame (B3):
+// both ends bent by the same angle in the same physical plane, with a twist of 120
+// degrees between them, give equal theta_h at both ends (and no theta_w).
+TEST(BeamKernel, BendingPlanesStayRightAtLargeTwist)
+{
+  const double L0 = 1.0, beta = 0.4, twist = 2.0 * kPi / 3.0;
+  const Quat id = {1.0, 0.0, 0.0, 0.0};
+  Bond b{{L0, 0.0, 0.0}, id, id, {}, {}};
+  b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, BeamTheory::euler);
+  ASSERT_TRUE(membrane::beam_reference(b.dx.data(), id.data(), id.data(), b.ref));
+  // Twist the two ends by -+twist/2 about the chord, then bend both about y by beta.
+  const Quat bend = qaxis({0, 1, 0}, beta);
+  b.q1 = qmul(bend, qaxis({1, 0, 0}, -0.5 * twist));
+  b.q2 = qmul(bend, qaxis({1, 0, 0}, 0.5 * twist));
+  const BeamResult r = compute(b);
+  EXPECT_NEAR(r.theta_h[0], beta, 1e-12);
+  EXPECT_NEAR(r.theta_h[1], beta, 1e-12);
+  EXPECT_NEAR(r.theta_w[0], 0.0, 1e-12);
+  EXPECT_NEAR(r.theta_w[1], 0.0, 1e-12);
+  // The twist stays exact although both ends are bent (each end's frame is carried
+  // onto the chord by its smallest rotation): e1 and the bent axis are in the xz plane.
+  EXPECT_NEAR(r.twist, twist, 1e-12);
+}
+
+// Near rest the measures are the components of the end's rotation vector to first
+// order (as the sines of earlier versions were), so the stiffness at rest, and every
+// small-load closed form below, is unchanged.
+TEST(BeamKernel, SmallRotationsMeasureTheRotationVector)
+{
+  const double L0 = 1.0;
+  const Quat id = {1.0, 0.0, 0.0, 0.0};
+  Bond b{{L0, 0.0, 0.0}, id, id, {}, {}};
+  b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, BeamTheory::euler);
+  ASSERT_TRUE(membrane::beam_reference(b.dx.data(), id.data(), id.data(), b.ref));
+  for (const double a : {1e-6, 1e-4, 1e-3, 2e-2}) {
+    b.q1 = qaxis({0.3, 1.0, -0.6}, a);    // rotation with components on all three axes
+    const BeamResult r = compute(b);
+    const Vec3 rv = qlog(b.q1);
+    EXPECT_NEAR(r.twist, -rv[0], a * a);
+    EXPECT_NEAR(r.theta_h[0], rv[1], a * a);
+    EXPECT_NEAR(r.theta_w[0], rv[2], a * a);
   }
 }
 
@@ -745,7 +793,135 @@ TEST(BeamKernel, CantileverShearTermIsSignificant)
   EXPECT_GT(ut[2] / ue[2] - 1.0, 0.1);
 }
 
-// --------------------------------------------------------------- 6. degenerate
+// ------------------------------------------------------------ 6. large rotation
+
+// The classic test of corotational beams: a straight chain of 16 elements clamped at
+// one end, loaded by a pure end moment M, rolls into a circular arc; each element
+// turns by M L0/(EI) (the exact angles make this hold at any M, not only near 0),
+// the nodes lie on a circle of radius L0/(2 sin(alpha/2)) -> EI/M, and at
+// M = 2 pi EI/L the chain closes into a full circle: the tip back at the base.
+TEST(BeamKernel, PureMomentRollsTheChainIntoACircle)
+{
+  constexpr int kElements = 16;
+  constexpr double L = 1.0, L0 = L / kElements;
+  const BeamSection sec = membrane::beam_section(kE, kNu, kW, kH);
+  struct Plane {
+    int axis;    // moment about y (h plane, EI_h) or z (w plane, EI_w)
+    double EI;
+  };
+  for (BeamTheory theory : kTheories) {
+    for (const Plane plane : {Plane{1, sec.EI_h}, Plane{2, sec.EI_w}}) {
+      Cantilever chain(kElements, L, theory);
+      const double M_full = 2.0 * kPi * plane.EI / L;
+      constexpr int kLoadSteps = 32;
+      for (int step = 1; step <= kLoadSteps; ++step) {
+        const double M = M_full * step / kLoadSteps;
+        Vec3 Mv = {0.0, 0.0, 0.0};
+        Mv[plane.axis] = M;
+        const double res = chain.solve_static({0.0, 0.0, 0.0}, Mv);
+        ASSERT_LT(res, 1e-8 * M / L0) << "load step " << step;
+        const double alpha = M * L0 / plane.EI;    // turn of each element
+        for (int i = 0; i < kElements; ++i) {
+          const Vec3 rel = qlog(qmul(chain.q[i + 1], qconj(chain.q[i])));
+          EXPECT_NEAR(norm(rel), alpha, 1e-7 * alpha) << "element " << i << " step " << step;
+          EXPECT_NEAR(norm(sub(chain.x[i + 1], chain.x[i])), L0, 1e-9 * L0);
+        }
+        // the nodes lie on the circle through the base tangent to x
+        const double R = L0 / (2.0 * std::sin(0.5 * alpha));
+        Vec3 centre = {0.0, 0.0, 0.0};
+        centre[plane.axis == 1 ? 2 : 1] = plane.axis == 1 ? -R : R;
+        for (int i = 0; i <= kElements; ++i)
+          EXPECT_NEAR(norm(sub(chain.x[i], centre)), R, 1e-8 * R) << "node " << i;
+        EXPECT_LT(std::fabs(R * M / plane.EI - 1.0), 7e-3);    // arc radius EI/M
+      }
+      // full circle: every element turned 22.5 degrees, the tip is back at the base
+      const Vec3 tip = chain.x[kElements];
+      EXPECT_LT(norm(tip), 1e-6 * L);
+      EXPECT_LT(norm(tip), 1e-2 * L);    // the 1 % of L
+      const Vec3 rel = qlog(qmul(chain.q[1], qconj(chain.q[0])));
+      EXPECT_NEAR(norm(rel) * 180.0 / kPi, 22.5, 1e-6);
+    }
+  }
+}
+
+// One end rotated by 0..170 degrees about each section axis and about the chord, the
+// positions held: the energy rises monotonically, the moment about the rotation axis
+// restores at every angle, and equals the linear beam's (4 EI/L0 or GJ/L0 times the
+// angle) exactly, not only near rest.
+TEST(BeamKernel, EndRotationToOneSeventyDegreesIsMonotoneAndRestoring)
+{
+  const double L0 = 1.0;
+  const Quat id = {1.0, 0.0, 0.0, 0.0};
+  for (BeamTheory theory : kTheories) {
+    Bond b{{L0, 0.0, 0.0}, id, id, {}, {}};
+    b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, theory);
+    ASSERT_TRUE(membrane::beam_reference(b.dx.data(), id.data(), id.data(), b.ref));
+    const double stiff[3] = {b.k.k_twist, b.k.kh_diag, b.k.kw_diag};
+    for (int axis = 0; axis < 3; ++axis) {
+      Vec3 n = {0.0, 0.0, 0.0};
+      n[axis] = 1.0;
+      double last = -1.0;
+      for (int deg = 1; deg <= 170; ++deg) {
+        const double a = deg * kPi / 180.0;
+        b.q2 = qaxis(n, a);
+        const BeamResult r = compute(b);
+        EXPECT_GT(r.energy, last) << "axis " << axis << " at " << deg << " deg";
+        last = r.energy;
+        const double moment = dot(v3(r.t2), n);
+        EXPECT_LT(moment, 0.0) << "axis " << axis << " at " << deg << " deg";
+        EXPECT_NEAR(-moment, stiff[axis] * a, 1e-9 * stiff[axis] * a) << "axis " << axis;
+        EXPECT_NEAR(r.energy, 0.5 * stiff[axis] * a * a, 1e-9 * stiff[axis] * a * a);
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------- 7. tether
+
+// (B5): with a tether the axial force is k s (1 + O(s^2/R^2)): within 1 % of the
+// linear law below 2 % strain, diverging at Lmax; linear in compression; and it is
+// the derivative of the tether energy.
+TEST(BeamKernel, TetherIsLinearAtSmallStrainAndDivergesAtLmax)
+{
+  const double L0 = 1.0, Lmax = std::sqrt(3.0);
+  const Quat id = {1.0, 0.0, 0.0, 0.0};
+  const BeamSection sec = membrane::beam_section(kE, kNu, kW, kH);
+  Bond b{{L0, 0.0, 0.0}, id, id, {}, {}};
+  ASSERT_TRUE(membrane::beam_reference(b.dx.data(), id.data(), id.data(), b.ref));
+  b.k = membrane::beam_stiffness(sec, L0, BeamTheory::euler, Lmax);
+  EXPECT_NEAR(b.k.tether_range, Lmax - L0, 1e-15);
+  const double EA_L0 = sec.EA / L0;
+  double last_ratio = 1.0;
+  for (const double strain : {-0.3, -0.02, 0.001, 0.01, 0.02, 0.2, 0.5, 0.7, 0.73, 0.732}) {
+    b.dx = {L0 * (1.0 + strain), 0.0, 0.0};
+    const BeamResult r = compute(b);
+    const double N = r.f1[0];    // tension pulls end 1 towards +x
+    const double ratio = N / (EA_L0 * L0 * strain);
+    if (strain <= 0.0) {
+      EXPECT_NEAR(ratio, 1.0, 1e-12) << strain;
+      continue;
+    }
+    if (strain <= 0.02) { EXPECT_LT(ratio - 1.0, 1e-2) << strain; }
+    const double s = L0 * strain, y2 = s * s / ((Lmax - L0) * (Lmax - L0));
+    EXPECT_NEAR(ratio, 1.0 / (1.0 - y2), 1e-10 / (1.0 - y2));
+    EXPECT_GT(ratio, last_ratio);
+    last_ratio = ratio;
+    // energy: -k R^2 ln(1 - s^2/R^2)/2, and N = dU/ds (central difference)
+    const double h = 1e-4 * std::min(L0, Lmax - b.dx[0]);
+    Bond bp = b, bm = b;
+    bp.dx[0] += h;
+    bm.dx[0] -= h;
+    EXPECT_NEAR((energy(bp) - energy(bm)) / (2 * h), N, 1e-6 * N);
+  }
+  EXPECT_GT(last_ratio, 100.0);    // 0.2 % below Lmax
+  // without a tether the law stays linear
+  b.k = membrane::beam_stiffness(sec, L0, BeamTheory::euler);
+  EXPECT_EQ(b.k.tether_range, 0.0);
+  b.dx = {1.7 * L0, 0.0, 0.0};
+  EXPECT_NEAR(compute(b).f1[0], EA_L0 * 0.7 * L0, 1e-12 * EA_L0);
+}
+
+// --------------------------------------------------------------- 8. degenerate
 
 TEST(BeamKernel, DegenerateReferenceIsRejected)
 {
