@@ -313,9 +313,11 @@ void BondMembraneBeam::store_bond(int n, int i1, int i2)
 
 /* ---------------------------------------------------------------------- */
 
-void BondMembraneBeam::evaluate(int i1, int i2, const double *history, const Rotation &R1,
-                                const Rotation &R2, const BeamStiffness &stiffness,
-                                BeamResult &result) const
+// inlined into both clones of compute_bonds()
+MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate(int i1, int i2, const double *history,
+                                                     const Rotation &R1, const Rotation &R2,
+                                                     const BeamStiffness &stiffness,
+                                                     BeamResult &result) const
 {
   double **x = atom->x;
   const double dx[3] = {x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i2][2] - x[i1][2]};
@@ -375,6 +377,21 @@ void BondMembraneBeam::compute(int eflag, int vflag)
   if (static_cast<int>(stiffness_cache.size()) < neighbor->nbondlist)
     stiffness_cache.resize(neighbor->nbondlist);
 
+  compute_bonds();
+
+  if (hybrid_flag) fix_bond_history->uncompress_history();
+  warn_once(first);
+}
+
+/* ----------------------------------------------------------------------
+   the bond loop of compute(), compiled twice where the compiler can
+   (MEMBRANE_TARGET_CLONES): for x86-64-v3 (AVX2 and FMA: a third fewer
+   instructions in the beam kernel, counted with callgrind) and for the
+   baseline; the loader picks the first one the CPU runs
+------------------------------------------------------------------------- */
+
+MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
+{
   double **x = atom->x;
   double **f = atom->f;
   double **torque = atom->torque;
@@ -419,9 +436,6 @@ void BondMembraneBeam::compute(int eflag, int vflag)
       ev_tally_xyz(i1, i2, nlocal, newton_bond, result.energy, result.f1[0], result.f1[1],
                    result.f1[2], x[i1][0] - x[i2][0], x[i1][1] - x[i2][1], x[i1][2] - x[i2][2]);
   }
-
-  if (hybrid_flag) fix_bond_history->uncompress_history();
-  warn_once(first);
 }
 
 /* ----------------------------------------------------------------------

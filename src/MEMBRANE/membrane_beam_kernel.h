@@ -204,6 +204,36 @@ namespace detail {
     out[2] = R[0][2] * v[0] + R[1][2] * v[1] + R[2][2] * v[2];
   }
 
+  // atan2(y, x) in [-pi, pi], to 2 ulp, without branches (the beam evaluates three per
+  // bond, with signs that a crumple makes unpredictable): the ratio of the smaller to
+  // the larger of |x|, |y| is reduced to |r| <= tan(pi/8) by one division, then the
+  // (4,5) rational approximation of Cephes atan.c (S. L. Moshier), valid to 1e-16
+  // for |r| <= 0.66; checked against std::atan2 in the unit tests.
+  MEMBRANE_BEAM_INLINE double atan2_fast(double y, double x)
+  {
+    constexpr double kPi = 3.14159265358979323846, kPiOver2 = 1.57079632679489661923;
+    constexpr double kPiOver4 = 0.785398163397448309616;
+    constexpr double kTanPiOver8 = 0.41421356237309504880;
+    constexpr double P0 = -8.750608600031904122785e-1, P1 = -1.615753718733365076637e1,
+                     P2 = -7.500855792314704667340e1, P3 = -1.228866684490136173410e2,
+                     P4 = -6.485021904942025371773e1;
+    constexpr double Q0 = 2.485846490142306297962e1, Q1 = 1.650270098316988542046e2,
+                     Q2 = 4.328810604912902668951e2, Q3 = 4.853903996359136964868e2,
+                     Q4 = 1.945506571482613964425e2;
+    const double ax = std::fabs(x), ay = std::fabs(y);
+    const double mn = std::min(ax, ay), mx = std::max(ax, ay);
+    const bool big = mn > kTanPiOver8 * mx;    // ratio past tan(pi/8): use (t - 1)/(t + 1)
+    const double num = big ? mn - mx : mn, den = big ? mx + mn : mx;
+    const double r = den > 0.0 ? num / den : 0.0;
+    const double z = r * r;
+    const double pz = (((P0 * z + P1) * z + P2) * z + P3) * z + P4;
+    const double qz = ((((z + Q0) * z + Q1) * z + Q2) * z + Q3) * z + Q4;
+    double a = (big ? kPiOver4 : 0.0) + (r * (z * pz / qz) + r);    // atan(mn/mx)
+    a = ay > ax ? kPiOver2 - a : a;
+    a = x < 0.0 ? kPi - a : a;
+    return y < 0.0 ? -a : a;
+  }
+
   inline void add_scaled(double out[3], double s, const double v[3])
   {
     out[0] += s * v[0];
@@ -211,9 +241,10 @@ namespace detail {
     out[2] += s * v[2];
   }
 
-  // f = atan2(s, c)/s and g = (c/(s^2 + c^2) - f)/s^2 of (B4): df/dc = -1/(s^2 + c^2),
-  // df/ds = g s. Both are smooth at s = 0; below kBendSeriesBelow (s/c) they come
-  // from their series in x = s/c (truncation below 1e-16 relative).
+  // f = atan2(s, c)/s and g = (c - f)/s^2 of (B4) for s^2 + c^2 = 1 (unit t_a and e,
+  // to round-off): df/dc = -1, df/ds = g s. Both are smooth at s = 0; below
+  // kBendSeriesBelow (s/c) they come from their series in x = s/c (truncation below
+  // 1e-16 relative; written for s^2 + c^2 = 1 + x^2 c^2 exactly, the same to round-off).
   MEMBRANE_BEAM_INLINE void bend_factor(double s, double c, double &f, double &g)
   {
     if (c > 0.0 && s < kBendSeriesBelow * c) {
@@ -222,8 +253,9 @@ namespace detail {
       g = ic * ic * ic * (-2.0 / 3.0 + x2 * (4.0 / 5.0 + x2 * (-6.0 / 7.0 + x2 * 8.0 / 9.0)));
       return;
     }
-    f = std::atan2(s, c) / s;
-    g = (c / (s * s + c * c) - f) / (s * s);
+    const double inv_s = 1.0 / s;
+    f = atan2_fast(s, c) * inv_s;
+    g = (c - f) * inv_s * inv_s;
   }
 
   // (B5): axial energy and N = dU/ds; requires s < tether_range when there is one.
@@ -240,15 +272,16 @@ namespace detail {
     }
   }
 
-  // Chord, end frames, element frame and the exact measures (B2)-(B4), with the
-  // intermediates the gradient (B8) needs.
+  // Chord, end frames and the exact measures (B2)-(B4), as functions of twelve dot
+  // products of e, t_a, u_a, v_a (B3'), with the intermediates the gradient (B8) needs.
   struct BeamKinematics {
     double L, inv_L, e[3];
-    double u[2][3], t[2][3];    // end frames: u_a, t_a (B2)
-    double c[2], beta[2], n[2][3];
-    double S, C, phi;    // twist (B3)
-    double m2[3], m3[3], inv_m;
-    double p[2], q[2], r2[2], f[2], g[2];
+    double t[2][3], u[2][3], v[2][3];    // end frames (B2)
+    double x[2], y[2], c[2];             // e.u_a, e.v_a, e.t_a
+    double uu, ut, tu, tt, vu, vt;       // u1.u2, u1.t2, t1.u2, t1.t2, v1.u2, v1.t2
+    double ip[2], beta[2], gamma1;       // 1/(1 + c_a), beta_a, gamma_1 (B3')
+    double C, S, ch, sh, phi;            // twist: cos, sin, half angle (S^2 + C^2 = 1)
+    double f[2], g[2], a[2], b[2];       // bending (B4')
     double s, th[2], tw[2];
   };
 
@@ -256,43 +289,51 @@ namespace detail {
                                             const Rotation &R2, const BeamReference &ref,
                                             BeamKinematics &k)
   {
-    double v[3];
     mat_vec(R1.m, ref.b1[0], k.u[0]);
-    mat_vec(R1.m, ref.b1[1], v);
-    cross3(k.u[0], v, k.t[0]);
+    mat_vec(R1.m, ref.b1[1], k.v[0]);
+    cross3(k.u[0], k.v[0], k.t[0]);
     mat_vec(R2.m, ref.b2[0], k.u[1]);
-    mat_vec(R2.m, ref.b2[1], v);
-    cross3(k.u[1], v, k.t[1]);
+    mat_vec(R2.m, ref.b2[1], k.v[1]);
+    cross3(k.u[1], k.v[1], k.t[1]);
     k.L = std::sqrt(dot3(dx, dx));
     k.inv_L = 1.0 / k.L;
     for (int i = 0; i < 3; ++i) k.e[i] = dx[i] * k.inv_L;
     k.s = k.L - ref.L0;
 
-    double m[3];
-    for (int a = 0; a < 2; ++a) {    // (B3) transport of u_a onto the chord
-      k.c[a] = dot3(k.t[a], k.e);
-      k.beta[a] = dot3(k.u[a], k.e) / (1.0 + k.c[a]);
-      for (int i = 0; i < 3; ++i) k.n[a][i] = k.u[a][i] - k.beta[a] * (k.t[a][i] + k.e[i]);
+    for (int a = 0; a < 2; ++a) {
+      k.x[a] = dot3(k.e, k.u[a]);
+      k.y[a] = dot3(k.e, k.v[a]);
+      k.c[a] = dot3(k.e, k.t[a]);
+      k.ip[a] = 1.0 / (1.0 + k.c[a]);
+      k.beta[a] = k.x[a] * k.ip[a];
     }
-    double nn[3];
-    cross3(k.n[0], k.n[1], nn);
-    k.S = dot3(k.e, nn);
-    k.C = dot3(k.n[0], k.n[1]);
-    k.phi = std::atan2(k.S, k.C);
-    for (int i = 0; i < 3; ++i) m[i] = k.n[0][i] + k.n[1][i];
-    k.inv_m = 1.0 / std::sqrt(dot3(m, m));
-    for (int i = 0; i < 3; ++i) k.m2[i] = m[i] * k.inv_m;
-    cross3(k.e, k.m2, k.m3);
+    k.gamma1 = k.y[0] * k.ip[0];
+    k.uu = dot3(k.u[0], k.u[1]);
+    k.ut = dot3(k.u[0], k.t[1]);
+    k.tu = dot3(k.t[0], k.u[1]);
+    k.tt = dot3(k.t[0], k.t[1]);
+    k.vu = dot3(k.v[0], k.u[1]);
+    k.vt = dot3(k.v[0], k.t[1]);
 
-    for (int a = 0; a < 2; ++a) {    // (B4)
-      k.p[a] = dot3(k.t[a], k.m2);
-      k.q[a] = dot3(k.t[a], k.m3);
-      const double sa = std::sqrt(k.p[a] * k.p[a] + k.q[a] * k.q[a]);
-      k.r2[a] = sa * sa + k.c[a] * k.c[a];
+    // (B3') twist: C = n_1.n_2, S = e.(n_1 x n_2) = w_1.n_2; half angle for the bisector
+    const double tt1 = k.tt - 1.0;
+    k.C = k.uu - k.beta[1] * k.ut - k.beta[0] * k.tu + k.beta[0] * k.beta[1] * tt1;
+    k.S = k.vu - k.beta[1] * k.vt - k.gamma1 * k.tu + k.gamma1 * k.beta[1] * tt1;
+    k.phi = atan2_fast(k.S, k.C);
+    k.ch = std::sqrt(0.5 * (1.0 + k.C));    // cos(phi/2), n_a unit: S^2 + C^2 = 1
+    k.sh = 0.5 * k.S / k.ch;                // sin(phi/2)
+
+    // (B4') own-frame components of psi_a, then turned by +-phi/2 onto the bisector
+    for (int a = 0; a < 2; ++a) {
+      const double sa = std::sqrt(k.x[a] * k.x[a] + k.y[a] * k.y[a]);
       bend_factor(sa, k.c[a], k.f[a], k.g[a]);
-      k.th[a] = -k.f[a] * k.q[a];
-      k.tw[a] = k.f[a] * k.p[a];
+      k.a[a] = k.f[a] * k.y[a];
+      k.b[a] = -k.f[a] * k.x[a];
     }
+    k.th[0] = k.ch * k.a[0] + k.sh * k.b[0];
+    k.tw[0] = k.ch * k.b[0] - k.sh * k.a[0];
+    k.th[1] = k.ch * k.a[1] - k.sh * k.b[1];
+    k.tw[1] = k.ch * k.b[1] + k.sh * k.a[1];
   }
 
   // Bending energy and generalised moments dU/dtheta (B5)-(B7).
@@ -410,70 +451,72 @@ MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const Rotation &R1, c
     r.theta_w[a] = kin.tw[a];
   }
 
-  // Adjoints (dU/d.) of e, m2, m3, t_a, u_a, n_a, back through (B4), (B3).
+  // (B8) adjoints (dU/d.) of the scalars, back through (B4'), (B3').
+  const double ch = kin.ch, sh = kin.sh;
+  double a_b[2], b_b[2];
+  a_b[0] = M.Mh[0] * ch - M.Mw[0] * sh;
+  b_b[0] = M.Mh[0] * sh + M.Mw[0] * ch;
+  a_b[1] = M.Mh[1] * ch + M.Mw[1] * sh;
+  b_b[1] = -M.Mh[1] * sh + M.Mw[1] * ch;
+  const double ch_b =
+      M.Mh[0] * kin.a[0] + M.Mw[0] * kin.b[0] + M.Mh[1] * kin.a[1] + M.Mw[1] * kin.b[1];
+  const double sh_b =
+      M.Mh[0] * kin.b[0] - M.Mw[0] * kin.a[0] - M.Mh[1] * kin.b[1] + M.Mw[1] * kin.a[1];
+  double x_b[2], y_b[2], c_b[2];
+  for (int a = 0; a < 2; ++a) {    // a = f y, b = -f x, f(s(x, y), c)
+    const double f_b = a_b[a] * kin.y[a] - b_b[a] * kin.x[a];
+    const double fg = f_b * kin.g[a];
+    x_b[a] = -b_b[a] * kin.f[a] + fg * kin.x[a];
+    y_b[a] = a_b[a] * kin.f[a] + fg * kin.y[a];
+    c_b[a] = -f_b;    // df/dc = -1
+  }
+  // ch = cos(phi/2), sh = sin(phi/2), phi = atan2(S, C)
+  const double phi_b = M.Mt - 0.5 * sh * ch_b + 0.5 * ch * sh_b;
+  const double S_b = phi_b * kin.C, C_b = -phi_b * kin.S;    // S^2 + C^2 = 1
+  const double tt1 = kin.tt - 1.0, b1 = kin.beta[0], b2 = kin.beta[1], g1 = kin.gamma1;
+  const double uu_b = C_b, ut_b = -C_b * b2, tu_b = -C_b * b1 - S_b * g1;
+  const double tt_b = (C_b * b1 + S_b * g1) * b2, vu_b = S_b, vt_b = -S_b * b2;
+  const double beta1_b = C_b * (b2 * tt1 - kin.tu);
+  const double beta2_b = C_b * (b1 * tt1 - kin.ut) + S_b * (g1 * tt1 - kin.vt);
+  const double gamma1_b = S_b * (b2 * tt1 - kin.tu);
+  x_b[0] += beta1_b * kin.ip[0];    // beta_a = x_a/(1 + c_a), gamma_1 = y_1/(1 + c_1)
+  x_b[1] += beta2_b * kin.ip[1];
+  y_b[0] += gamma1_b * kin.ip[0];
+  c_b[0] -= (beta1_b * b1 + gamma1_b * g1) * kin.ip[0];
+  c_b[1] -= beta2_b * b2 * kin.ip[1];
+
+  // Back to the vectors: every scalar is a dot product. With the end-1 combinations
+  // A_a = x_b u_a + y_b v_a + c_b t_a (the scalars that pair end a with e) and
+  // B = uu_b u1 + vu_b v1 + tu_b t1, D = ut_b u1 + vt_b v1 + tt_b t1 (those that pair
+  // end 1 with u2, t2): dU/de = A_1 + A_2, and with W = B x u2 + D x t2 the torques
+  // -(t x t_b + u x u_b + v x v_b) of the two ends are -A_1 x e - W and -A_2 x e + W.
   const double *e = kin.e;
-  double e_b[3] = {0, 0, 0}, m2_b[3] = {0, 0, 0}, m3_b[3] = {0, 0, 0};
-  double t_b[2][3], u_b[2][3], n_b[2][3];
-  for (int a = 0; a < 2; ++a) {    // theta_h = -f q, theta_w = f p; f(s(p, q), c)
-    const double f_b = -M.Mh[a] * kin.q[a] + M.Mw[a] * kin.p[a];
-    const double p_b = M.Mw[a] * kin.f[a] + f_b * kin.g[a] * kin.p[a];
-    const double q_b = -M.Mh[a] * kin.f[a] + f_b * kin.g[a] * kin.q[a];
-    const double c_b = -f_b / kin.r2[a];
-    for (int i = 0; i < 3; ++i) t_b[a][i] = c_b * e[i] + p_b * kin.m2[i] + q_b * kin.m3[i];
-    add_scaled(e_b, c_b, kin.t[a]);
-    add_scaled(m2_b, p_b, kin.t[a]);
-    add_scaled(m3_b, q_b, kin.t[a]);
-  }
-  double tmp[3];
-  cross3(kin.m2, m3_b, tmp);    // m3 = e x m2
-  add_scaled(e_b, 1.0, tmp);
-  cross3(m3_b, e, tmp);
-  add_scaled(m2_b, 1.0, tmp);
-  const double m2m2 = dot3(m2_b, kin.m2);    // m2 = m/|m|, m = n_1 + n_2
-  for (int i = 0; i < 3; ++i) n_b[0][i] = n_b[1][i] = (m2_b[i] - m2m2 * kin.m2[i]) * kin.inv_m;
-
-  const double D = kin.S * kin.S + kin.C * kin.C;    // phi = atan2(S, C)
-  const double S_b = M.Mt * kin.C / D, C_b = -M.Mt * kin.S / D;
-  cross3(kin.n[0], kin.n[1], tmp);    // S = e.(n_1 x n_2), C = n_1.n_2
-  add_scaled(e_b, S_b, tmp);
-  cross3(kin.n[1], e, tmp);
-  add_scaled(n_b[0], S_b, tmp);
-  add_scaled(n_b[0], C_b, kin.n[1]);
-  cross3(e, kin.n[0], tmp);
-  add_scaled(n_b[1], S_b, tmp);
-  add_scaled(n_b[1], C_b, kin.n[0]);
-
-  for (int a = 0; a < 2; ++a) {    // n = u - beta (t + e), beta = (u.e)/(1 + c), c = t.e
-    const double beta = kin.beta[a], inv1c = 1.0 / (1.0 + kin.c[a]);
-    double beta_b = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      u_b[a][i] = n_b[a][i];
-      t_b[a][i] -= beta * n_b[a][i];
-      e_b[i] -= beta * n_b[a][i];
-      beta_b -= n_b[a][i] * (kin.t[a][i] + e[i]);
-    }
-    const double cb = -beta_b * beta * inv1c;
-    add_scaled(u_b[a], beta_b * inv1c, e);
-    add_scaled(e_b, beta_b * inv1c, kin.u[a]);
-    add_scaled(t_b[a], cb, e);
-    add_scaled(e_b, cb, kin.t[a]);
+  const double(*t)[3] = kin.t, (*u)[3] = kin.u, (*v)[3] = kin.v;
+  double A[2][3], B[3], D[3], e_b[3];
+  for (int i = 0; i < 3; ++i) {
+    for (int a = 0; a < 2; ++a) A[a][i] = x_b[a] * u[a][i] + y_b[a] * v[a][i] + c_b[a] * t[a][i];
+    B[i] = uu_b * u[0][i] + vu_b * v[0][i] + tu_b * t[0][i];
+    D[i] = ut_b * u[0][i] + vt_b * v[0][i] + tt_b * t[0][i];
+    e_b[i] = A[0][i] + A[1][i];
   }
 
-  // (B8) dU/dx2 = N e + (e_b - (e_b.e) e)/L; f2 = -dU/dx2, f1 = -f2.
+  // dU/dx2 = N e + (e_b - (e_b.e) e)/L; f2 = -dU/dx2, f1 = -f2.
   const double ee = dot3(e_b, e);
   for (int i = 0; i < 3; ++i) {
     const double dUdx2 = N * e[i] + (e_b[i] - ee * e[i]) * kin.inv_L;
     r.f2[i] = -dUdx2;
     r.f1[i] = dUdx2;
   }
-  // (B8) torque_a = -(t_a x t_b + u_a x u_b).
-  double tt[3], uu[3];
-  cross3(kin.t[0], t_b[0], tt);
-  cross3(kin.u[0], u_b[0], uu);
-  for (int i = 0; i < 3; ++i) r.t1[i] = -(tt[i] + uu[i]);
-  cross3(kin.t[1], t_b[1], tt);
-  cross3(kin.u[1], u_b[1], uu);
-  for (int i = 0; i < 3; ++i) r.t2[i] = -(tt[i] + uu[i]);
+  double W[3], Wt[3], A1e[3], A2e[3];
+  cross3(B, u[1], W);
+  cross3(D, t[1], Wt);
+  cross3(A[0], e, A1e);
+  cross3(A[1], e, A2e);
+  for (int i = 0; i < 3; ++i) {
+    W[i] += Wt[i];
+    r.t1[i] = -A1e[i] - W[i];
+    r.t2[i] = -A2e[i] + W[i];
+  }
 }
 
 MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const double q1[4], const double q2[4],

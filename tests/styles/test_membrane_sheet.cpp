@@ -359,9 +359,10 @@ TEST_F(SheetTest, PrintsWhatItCreated)
 
 TEST_F(SheetTest, FlatSheetHasNoBeamEnergy)
 {
-  // the reference state of membrane/beam is the sheet as built: a flat sheet stores no
-  // energy at all, a noisy one only round-off (lengths to 1e-16: E L0 (1e-16)^2 ~ 1e-28)
-  constexpr double kRoundOffEnergy = 1e-20;
+  // the reference state of membrane/beam is the sheet as built: flat or noisy, it stores
+  // only round-off (angles and lengths to 1e-16: E L0 (1e-16)^2 ~ 1e-28 per beam; the
+  // beam's FMA build contracts a.b + c.d, so even the flat sheet's e.u is not exactly 0)
+  constexpr double kRoundOffEnergy = 1e-24;    // measured: up to 1.5e-26
   for (const std::string newton : {"on", "off"})
     for (const std::string noise : {"", " noise 0.02 seed 99"}) {
       commands(sheet_box(-12, 12, newton));
@@ -373,10 +374,7 @@ TEST_F(SheetTest, FlatSheetHasNoBeamEnergy)
                "thermo_style custom step pe ebond\n"
                "thermo_modify norm no\n");
       run(0);
-      if (noise.empty())
-        EXPECT_EQ(thermo("ebond"), 0.0) << newton;
-      else
-        EXPECT_LT(std::fabs(thermo("ebond")), kRoundOffEnergy) << newton << noise;
+      EXPECT_LT(std::fabs(thermo("ebond")), kRoundOffEnergy) << newton << noise;
       EXPECT_EQ(thermo("ebond"), thermo("pe")) << newton << noise;
       // and it stays at rest
       run(10);
