@@ -921,7 +921,43 @@ TEST(BeamKernel, TetherIsLinearAtSmallStrainAndDivergesAtLmax)
   EXPECT_NEAR(compute(b).f1[0], EA_L0 * 0.7 * L0, 1e-12 * EA_L0);
 }
 
-// --------------------------------------------------------------- 8. degenerate
+// ------------------------------------------------------------ 8. atan2
+
+// The kernel's branch-free atan2 (Cephes rational approximation) against std::atan2 over
+// every octant, near the range-reduction boundary tan(pi/8), at tiny and huge ratios and
+// on the axes: within 2 ulp of the angle (or 2 ulp of pi/4 near zero).
+TEST(BeamKernel, FastAtan2MatchesTheLibrary)
+{
+  Rng rng(77);
+  const double ulp = std::numeric_limits<double>::epsilon();
+  double worst = 0.0;
+  auto check = [&](double y, double x) {
+    const double want = std::atan2(y, x), got = membrane::detail::atan2_fast(y, x);
+    const double err = std::fabs(got - want) / std::max(std::fabs(want), kPi / 4);
+    worst = std::max(worst, err);
+    EXPECT_LE(err, 2 * ulp) << "atan2(" << y << ", " << x << ")";
+  };
+  for (int i = 0; i < 200000; ++i) {
+    const double a = rng.uniform(-kPi, kPi), r = std::exp(rng.uniform(-30.0, 30.0));
+    check(r * std::sin(a), r * std::cos(a));
+  }
+  const double t8 = std::tan(kPi / 8);
+  for (const double t : {t8, std::nextafter(t8, 0.0), std::nextafter(t8, 1.0), 1e-300, 1e-20, 1e-8,
+                         0.66, 1.0, 1e8, 1e300})
+    for (const double sx : {1.0, -1.0})
+      for (const double sy : {1.0, -1.0}) {
+        check(sy * t, sx);
+        check(sy, sx * t);
+      }
+  for (const double v : {1.0, -1.0, 1e-300}) {
+    check(0.0, v);
+    check(v, 0.0);
+  }
+  EXPECT_EQ(membrane::detail::atan2_fast(0.0, 0.0), 0.0);
+  EXPECT_GT(worst, 0.0);    // the comparison did see round-off differences
+}
+
+// --------------------------------------------------------------- 9. degenerate
 
 TEST(BeamKernel, DegenerateReferenceIsRejected)
 {
