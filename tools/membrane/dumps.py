@@ -1,23 +1,18 @@
-"""Read LAMMPS text dumps and data files; build an MDAnalysis Universe of a sheet.
+"""Read LAMMPS local dumps and data files (atom dumps: :mod:`membrane.mda`).
 
-- Atom dumps (``dump custom``): ``ITEM: TIMESTEP`` / ``NUMBER OF ATOMS`` / ``BOX BOUNDS`` /
-  ``ATOMS id type x y z c_bend c_eb c_es ...``: :func:`read_atom_dump` returns one
-  :class:`Frame` per snapshot, columns as numpy arrays sorted by ``id`` (any per-atom column,
-  including those MDAnalysis does not carry).
 - Local dumps (``dump local`` of e.g. ``compute pair/local eng``): ``ITEM: NUMBER OF ENTRIES``
-  / ``ITEM: ENTRIES c_pl ...``: :func:`read_local_dump`, one :class:`Frame` per snapshot.
+  / ``ITEM: ENTRIES c_pl ...``: :func:`read_local_dump`, one :class:`Frame` per snapshot
+  (MDAnalysis reads no local dump).
 - Data files written by ``write_data`` for ``atom_style bpm/sphere``: ``Atoms`` lines are
   ``id molecule type diameter density x y z [ix iy iz]``, then ``Velocities``
-  (``id vx vy vz wx wy wz``) and ``Bonds`` (``id type atom1 atom2``). :func:`universe` gives an
-  MDAnalysis 2.4 Universe with the bonds, through its DATAParser with
-  ``atom_style="id resid type diameter density x y z"`` (molecule -> resid), after copying the
-  data file without the sections that parser does not know (``PairIJ Coeffs``,
-  ``Velocities`` with angular velocities ...). Coordinates come from a dump
-  (``format="LAMMPSDUMP"``) if one is given. Lengths in the deck's units (``units lj``: d).
+  (``id vx vy vz wx wy wz``) and ``Bonds`` (``id type atom1 atom2``): :func:`read_data`;
+  :func:`mda_copy` writes a copy with only the sections MDAnalysis 2.4's DATA parser knows
+  (for :func:`membrane.mda.universe`, which reads atom dumps with the MEMBRANEDUMP reader).
+  Lengths in the deck's units (``units lj``: d).
 
 Command line::
 
-    python3 -m membrane.dumps dump.atoms            # list snapshots and columns
+    python3 -m membrane.dumps dump.contacts         # list snapshots and columns of a local dump
     python3 -m membrane.dumps data.sheet --data     # atoms, bonds, box of a data file
 """
 
@@ -27,16 +22,14 @@ import argparse
 import os
 import sys
 import tempfile
-import warnings
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional
+from typing import Dict, List
 
 import numpy as np
 
 from .thermo import LogFormatError
 
 BPM_SPHERE_STYLE = "id resid type diameter density x y z"
-_MDA_SECTIONS = {"Atoms", "Masses", "Bonds", "Angles", "Dihedrals", "Impropers"}
 _DATA_SECTIONS = {
     "Atoms", "Velocities", "Masses", "Ellipsoids", "Lines", "Triangles", "Bodies", "Bonds",
     "Angles", "Dihedrals", "Impropers", "Pair Coeffs", "PairIJ Coeffs", "Bond Coeffs",
@@ -149,20 +142,9 @@ def _read_dump(path: str, count_item: str, rows_item: str) -> List[Frame]:
             raise LogFormatError(f"{path}:{i + 1}: rows of the snapshot at step {step} have "
                                  f"{sorted(widths)} fields, the header {len(names)}")
         columns = {name: data[:, k] for k, name in enumerate(names)}
-        if "id" in columns:
-            order = np.argsort(columns["id"], kind="stable")
-            columns = {k: v[order] for k, v in columns.items()}
-            columns["id"] = columns["id"].astype(int)
-        if "type" in columns:
-            columns["type"] = columns["type"].astype(int)
         frames.append(Frame(step=step, box=box, columns=columns))
         i += count
     return frames
-
-
-def read_atom_dump(path: str) -> List[Frame]:
-    """Snapshots of a ``dump custom`` text file (columns sorted by atom id)."""
-    return _read_dump(path, "NUMBER OF ATOMS", "ATOMS")
 
 
 def read_local_dump(path: str) -> List[Frame]:
@@ -247,7 +229,7 @@ def read_data(path: str, atom_style: str = "id molecule type diameter density x 
     return DataFile(atoms=atoms, bonds=bonds, box=box, header=head)
 
 
-def _mda_copy(path: str) -> str:
+def mda_copy(path: str) -> str:
     """Copy of a data file with only the header and the sections MDAnalysis 2.4 parses."""
     lines, header, sections = _data_sections(path)
     out = [lines[0] if lines else "LAMMPS data file", ""]
@@ -261,49 +243,9 @@ def _mda_copy(path: str) -> str:
     return handle.name
 
 
-def universe(data: str, dump: Optional[str] = None, atom_style: str = BPM_SPHERE_STYLE):
-    """MDAnalysis Universe with the bonds of ``data`` and (if given) the frames of ``dump``.
-
-    ``atom_style`` is MDAnalysis's description of the Atoms columns (the default fits
-    ``write_data`` of ``atom_style bpm/sphere``; the molecule ID becomes ``resid``). Without a
-    dump the coordinates are the data file's (MDAnalysis's LAMMPSDUMP reader gives positions
-    relative to the box's lower corner). Masses are density * (pi/6) d^3. Checks that atom and bond counts match the file.
-    """
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)  # xdrlib, inside MDAnalysis 2.4
-        import MDAnalysis as mda  # slow import: only when needed
-
-    parsed = read_data(data)
-    if dump is not None and not os.path.isfile(dump):
-        raise FileNotFoundError(f"LAMMPS dump not found: {dump}")
-    copy = _mda_copy(data)
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # mass guessing: masses are set below
-            if dump is None:
-                u = mda.Universe(copy, format="DATA", topology_format="DATA",
-                                 atom_style=atom_style)
-            else:
-                u = mda.Universe(copy, dump, topology_format="DATA", format="LAMMPSDUMP",
-                                 atom_style=atom_style)
-    finally:
-        os.unlink(copy)
-    atoms = parsed.atoms
-    if "diameter" in atoms and "density" in atoms and len(u.atoms) == len(atoms["id"]):
-        # bpm/sphere: mass = density * (pi/6) d^3 (a point particle, d = 0, has mass = density)
-        d = atoms["diameter"]
-        u.atoms.masses = np.where(d > 0, atoms["density"] * np.pi / 6 * d ** 3, atoms["density"])
-    if len(u.atoms) != len(parsed.atoms["id"]) or len(u.bonds) != len(parsed.bonds):
-        raise LogFormatError(f"{data}: MDAnalysis read {len(u.atoms)} atoms and {len(u.bonds)} "
-                             f"bonds, the file has {len(parsed.atoms['id'])} and "
-                             f"{len(parsed.bonds)}")
-    return u
-
-
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("file")
-    parser.add_argument("--local", action="store_true", help="a dump local file")
     parser.add_argument("--data", action="store_true", help="a data file")
     args = parser.parse_args(argv)
     try:
@@ -311,7 +253,7 @@ def main(argv: List[str] | None = None) -> int:
             d = read_data(args.file)
             print(f"{len(d.atoms['id'])} atoms, {len(d.bonds)} bonds, box {d.box.tolist()}")
             return 0
-        frames = read_local_dump(args.file) if args.local else read_atom_dump(args.file)
+        frames = read_local_dump(args.file)
     except (OSError, ValueError, KeyError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

@@ -9,9 +9,12 @@ same ridges is measured by the overlap |A and B|/|A| (etc.) and the Jaccard inde
 |A and B|/|A or B|, against the value for unrelated sets of the same size (the set fraction f).
 
 Inputs: an atom dump (``dump custom ... id type x y z c_bend c_eb c_es``; columns configurable),
-``compute membrane/bending`` (p), ``compute pe/atom bond`` (E_b), ``compute pe/atom pair`` (E_s).
-Reference coordinates: the first snapshot of the dump, or a data file (``--data``, through
-MDAnalysis). Lengths in d.
+``compute membrane/bending`` (p), ``compute pe/atom bond`` (E_b), ``compute pe/atom pair`` (E_s),
+read as an MDAnalysis Universe (:func:`membrane.mda.universe`, the columns in ``ts.data``);
+:class:`Ridges` is the MDAnalysis analysis (per frame: the sets and their overlaps). p may
+also be computed from the positions (``p=None``: :class:`membrane.bending.LocalBending`'s
+Eq. 1). Reference coordinates: the first snapshot of the dump, or a data file (``--data``).
+Lengths in d.
 
 Command line::
 
@@ -27,8 +30,11 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
+from .analysis import MembraneAnalysis
+from .bending import local_bending, reference_pairs
 from .common import number, plt, run_cli, save_figure, write_json
-from .dumps import read_atom_dump, read_data
+from .dumpreader import frame_positions, positions
+from .dumps import read_data
 
 
 def top_set(values: np.ndarray, size: int) -> np.ndarray:
@@ -61,11 +67,9 @@ def overlaps(sets: Dict[str, np.ndarray]) -> Dict[str, Dict[str, float]]:
     return out
 
 
-def analyse(frame, reference, pcol="c_bend", ebcol="c_eb", escol="c_es", pmax=0.6,
-            fraction: Optional[float] = None):
-    p = frame[pcol]
-    eb = frame[ebcol]
-    es = frame[escol]
+def analyse(p, eb, es, reference=None, pmax=0.6, fraction: Optional[float] = None):
+    """Sets of one frame: (A) p < pmax (or the lowest ``fraction`` of p), (B) and (C) the
+    top E_b and E_s sets of the same size; their overlaps."""
     n = p.size
     setA = p < pmax
     size = int(round(fraction * n)) if fraction else int(setA.sum())
@@ -110,19 +114,71 @@ def figure(res, out, name="fig3", inputs=None, step=None, pmax=0.6):
     return data
 
 
-def reference_xy(frames, data: Optional[str] = None):
-    """Reference (flat) x, y per atom id: from a data file or the first dump snapshot."""
+class Ridges(MembraneAnalysis):
+    """Top sets of p, E_b, E_s of ``atomgroup`` and their overlaps, per frame (:func:`analyse`).
+
+    ``p``, ``eb``, ``es``: dump columns (``ts.data``) of p, E_b, E_s; ``p=None`` computes p
+    by Eq. (1) from the positions (pairs from frame 0). ``pmax``, ``fraction``: the size of
+    the sets. Results: ``steps``, ``size``, ``overlap`` (per frame: dicts), ``sets`` (name ->
+    n_frames x n_atoms booleans), ``p``, ``E_b``, ``E_s`` (n_frames x n_atoms).
+    """
+
+    def __init__(self, atomgroup, p: Optional[str] = "c_bend", eb: str = "c_eb",
+                 es: str = "c_es", pmax: float = 0.6, fraction: Optional[float] = None,
+                 **kwargs):
+        super().__init__(atomgroup, **kwargs)
+        self.columns = (p, eb, es)
+        self.pmax, self.fraction = pmax, fraction
+
+    def _column(self, name: str) -> np.ndarray:
+        if name not in self._ts.data:
+            raise KeyError(f"dump frame at step {self._ts.data.get('step')} has no column "
+                           f"{name!r}")
+        return np.asarray(self._ts.data[name], float)[self._ag.ix]
+
+    def _prepare(self):
+        if self.columns[0] is None:
+            self._pairs = reference_pairs(self._ag, frame_positions(self._universe.atoms, 0))
+        self._frames = []
+
+    def _single_frame(self):
+        pcol, ebcol, escol = self.columns
+        p = self._column(pcol) if pcol is not None else local_bending(
+            positions(self._universe.atoms, self._ts), self._ag.ix, self._pairs)
+        res = analyse(p, self._column(ebcol), self._column(escol), None, self.pmax,
+                      self.fraction)
+        self._frames.append((self._ts.data.get("step", self._ts.frame), res))
+
+    def _conclude(self):
+        frames = [r for _, r in self._frames]
+        self.results.steps = np.array([s for s, _ in self._frames])
+        self.results.size = np.array([r["size"] for r in frames])
+        self.results.overlap = [r["overlap"] for r in frames]
+        self.results.sets = {k: np.array([r["sets"][k] for r in frames])
+                             for k in ("p", "E_b", "E_s")}
+        for k in ("p", "E_b", "E_s"):
+            self.results[k] = np.array([r[k] for r in frames])
+        self.results.frames = frames
+
+
+def reference_xy(u, data: Optional[str] = None):
+    """Reference (flat) x, y of the Universe's atoms: from a data file or the first frame."""
     if data:
         d = read_data(data)
-        return d.atoms["id"], d.atoms["x"], d.atoms["y"]
-    f0 = frames[0]
-    return f0["id"], f0["x"], f0["y"]
+        rows = np.searchsorted(d.atoms["id"], u.atoms.ids)
+        if np.any(rows >= len(d.atoms["id"])) or \
+                not np.array_equal(d.atoms["id"][np.minimum(rows, len(rows) - 1)], u.atoms.ids):
+            raise ValueError(f"atoms of the dump are not all in the reference {data}")
+        return d.atoms["x"][rows], d.atoms["y"][rows]
+    xyz = frame_positions(u.atoms, 0)
+    return xyz[:, 0], xyz[:, 1]
 
 
-def pick(frames, step: Optional[int]):
+def pick(steps, step: Optional[int]) -> int:
+    """Index of the frame nearest ``step`` (the first on ties; the last frame without one)."""
     if step is None:
-        return frames[-1]
-    return min(frames, key=lambda f: abs(f.step - step))
+        return len(steps) - 1
+    return int(np.argmin(np.abs(np.asarray(steps) - step)))
 
 
 def main(argv: List[str] | None = None) -> int:
@@ -142,19 +198,14 @@ def main(argv: List[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     def body():
-        frames = read_atom_dump(args.dump)
-        if not frames:
-            raise ValueError(f"{args.dump}: no snapshot")
-        frame = pick(frames, args.step)
-        ids, rx, ry = reference_xy(frames, args.data)
-        lookup = dict(zip(ids.tolist(), range(len(ids))))
-        try:
-            idx = np.array([lookup[i] for i in frame["id"].tolist()])
-        except KeyError as err:
-            raise ValueError(f"atom {err} of the dump is not in the reference") from None
-        res = analyse(frame, (rx[idx], ry[idx]), args.p, args.eb, args.es, args.pmax,
-                      args.fraction)
-        data = figure(res, args.out, args.name, {"dump": args.dump}, frame.step, args.pmax)
+        from .mda import universe
+        u = universe(args.dump, args.data)
+        k = pick(u.trajectory.steps, args.step)
+        ridge = Ridges(u.atoms, args.p, args.eb, args.es, args.pmax, args.fraction).run(k, k + 1)
+        res = ridge.results.frames[0]
+        res["ref"] = reference_xy(u, args.data)
+        data = figure(res, args.out, args.name, {"dump": args.dump}, int(ridge.results.steps[0]),
+                      args.pmax)
         for k, v in data["numbers"].items():
             print(f"{k}: {v['value']}")
 
