@@ -110,12 +110,15 @@ def contact_files(tmp_path, phis=(0.04, 0.37, 0.57, 0.76), n=4000, seed=3):
     return dump, log
 
 
-def atom_dump_text(frames, columns=("id", "type", "x", "y", "z", "c_bend", "c_eb", "c_es")):
-    """``dump custom`` text: ``frames`` = [(step, 2d array of rows), ...]."""
+def atom_dump_text(frames, columns=("id", "type", "x", "y", "z", "c_bend", "c_eb", "c_es"),
+                   boundary="ff ff ff", bounds=("-30 30",) * 3):
+    """``dump custom`` text: ``frames`` = [(step, 2d array of rows), ...]; ``boundary`` the
+    flags of the BOX BOUNDS line (with "xy xz yz" first for a triclinic box), ``bounds`` its
+    three lines."""
     out = []
     for step, rows in frames:
         out += ["ITEM: TIMESTEP", str(step), "ITEM: NUMBER OF ATOMS", str(len(rows)),
-                "ITEM: BOX BOUNDS ff ff ff", "-30 30", "-30 30", "-30 30",
+                f"ITEM: BOX BOUNDS {boundary}", *bounds,
                 "ITEM: ATOMS " + " ".join(columns)]
         out += [" ".join(f"{v:.8g}" for v in r) for r in rows]
     return "\n".join(out) + "\n"

@@ -107,24 +107,26 @@ def read_header(handle, where: str) -> Optional[Header]:
 
     if not line.startswith(b"ITEM: TIMESTEP"):
         raise LogFormatError(f"{where}: expected 'ITEM: TIMESTEP', found {line.strip()!r}")
+    text = need("the timestep")
     try:
-        step = int(need("the timestep").split()[0])
+        step = int(text.split()[0])
     except (ValueError, IndexError):
         raise LogFormatError(f"{where}: timestep is not an integer") from None
     n_atoms, box, boundary = None, None, ""
     while True:
         line = need("'ITEM: ATOMS'")
         if line.startswith(b"ITEM: NUMBER OF ATOMS"):
+            text = need("the atom count")
             try:
-                n_atoms = int(need("the atom count").split()[0])
+                n_atoms = int(text.split()[0])
             except (ValueError, IndexError):
                 raise LogFormatError(f"{where}: atom count is not an integer") from None
         elif line.startswith(b"ITEM: BOX BOUNDS"):
             words = line.decode().split()[3:]
             boundary = " ".join(w for w in words if w not in ("xy", "xz", "yz"))
+            rows = [need("box bounds") for _ in range(3)]
             try:
-                box = np.array([[float(v) for v in need("box bounds").split()]
-                                for _ in range(3)])
+                box = np.array([[float(v) for v in r.split()] for r in rows])
             except ValueError:
                 raise LogFormatError(f"{where}: bad box bounds at step {step}") from None
         elif line.startswith(b"ITEM: ATOMS"):
