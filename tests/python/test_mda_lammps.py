@@ -175,3 +175,19 @@ def test_gzipped_dump_gives_the_same_results(run, tmp_path):
         results.append((pos, lb.results.p, ce.results.total, mda.positions(u.atoms)))
     for a, b in zip(*results):
         np.testing.assert_array_equal(np.asarray(a), np.asarray(b))
+
+
+def test_one_file_per_snapshot_equals_one_file(run, tmp_path):
+    out, _ = run
+    text = (out / "dump.crumple").read_text()
+    frames = text.split("ITEM: TIMESTEP\n")[1:]
+    for f in frames[::-1]:   # written in reverse: the order comes from the names' numbers
+        (tmp_path / f"dump.crumple.{int(f.split()[0])}").write_text("ITEM: TIMESTEP\n" + f)
+    one = mda.universe(str(out / "dump.crumple"), str(out / "data.sheet"))
+    many = mda.universe(str(tmp_path / "dump.crumple.*"), str(out / "data.sheet"))
+    assert many.trajectory.n_frames == 21 and many.trajectory.steps == one.trajectory.steps
+    np.testing.assert_array_equal(mda.LocalBending(many.atoms).run().results.p,
+                                  mda.LocalBending(one.atoms).run().results.p)
+    many.trajectory[13]
+    one.trajectory[13]
+    np.testing.assert_array_equal(mda.positions(many.atoms), mda.positions(one.atoms))

@@ -17,7 +17,9 @@ What it does that MDAnalysis 2.4's LAMMPSDUMP reader does not:
   (:func:`membrane.mda.positions` picks them);
 - **streaming**: one pass over the file at open records the byte offset of every frame
   (``reader.offsets``) and its step (``reader.steps``); a frame is parsed when it is read;
-- ``.gz`` and ``.bz2`` files are read through :mod:`gzip` / :mod:`bz2` (same numbers).
+- ``.gz`` and ``.bz2`` files are read through :mod:`gzip` / :mod:`bz2` (same numbers);
+- one file per snapshot (``dump ... dump.quickstart.*``): give the pattern with ``*`` or a
+  list of files; the files are read in the order of the numbers in their names.
 
 Per frame also: ``ts.data["step"]``, ``ts.data["time"] = step * timestep`` (``timestep=``,
 default 1: time in steps), ``ts.data["box"]`` (3 x 2 lo/hi of the dump, or 3 x 3 with the
@@ -163,6 +165,24 @@ def index_dump(path: str) -> Tuple[List[int], List[int], Header]:
     return offsets, steps, first
 
 
+def dump_files(filename) -> List[str]:
+    """The files of a dump: a path, a list of paths, or a pattern with ``*`` (files in the
+    order of the numbers in their names, e.g. the steps of ``dump.quickstart.*``)."""
+    import glob
+    import re
+    if isinstance(filename, (list, tuple)):
+        files = [str(f) for f in filename]
+    elif "*" in str(filename):
+        def natural(path):
+            return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", path)]
+        files = sorted(glob.glob(str(filename)), key=natural)
+    else:
+        files = [str(filename)]
+    if not files:
+        raise FileNotFoundError(f"LAMMPS dump not found: {filename}")
+    return files
+
+
 def coordinate_columns(names: List[str], choice: str = "auto") -> Tuple[str, ...]:
     """The three position columns: ``choice`` ("xu", "x", "xsu", "xs") or the first present."""
     order = list(COORDINATE_COLUMNS) if choice == "auto" else [choice]
@@ -184,8 +204,14 @@ class MembraneDumpReader(base.ReaderBase):
 
     def __init__(self, filename, coordinates: str = "auto", unwrap_images: bool = False,
                  timestep: float = 1.0, **kwargs):
-        super().__init__(filename, **kwargs)
-        self.offsets, self.steps, head = index_dump(self.filename)
+        self.filenames = dump_files(filename)
+        super().__init__(self.filenames[0], **kwargs)
+        self.offsets, self.steps, head = [], [], None
+        for k, path in enumerate(self.filenames):
+            offsets, steps, first = index_dump(path)
+            self.offsets += [(k, off) for off in offsets]
+            self.steps += steps
+            head = head or first
         self.columns = head.columns
         self._xyz = coordinate_columns(head.columns, coordinates)
         if unwrap_images and not all(c in head.columns for c in ("ix", "iy", "iz")):
@@ -194,7 +220,7 @@ class MembraneDumpReader(base.ReaderBase):
         self._timestep = float(timestep)
         self._n_atoms = head.n_atoms
         self._ids: Optional[np.ndarray] = None
-        self._file = None
+        self._file, self._open = None, None
         self._reopen()
         self._read_next_timestep()
         self._ids = self._frame_ids
@@ -214,17 +240,24 @@ class MembraneDumpReader(base.ReaderBase):
 
     def _reopen(self):
         self.close()
-        self._file = open_dump(self.filename)
+        self._open_file(0)
         self.ts = self._Timestep(self.n_atoms, **self._ts_kwargs)
         self.ts.frame = -1
+
+    def _open_file(self, k: int):
+        self.close()
+        self._file, self._open = open_dump(self.filenames[k]), k
 
     def close(self):
         if getattr(self, "_file", None) is not None:
             self._file.close()
-            self._file = None
+            self._file, self._open = None, None
 
     def _read_frame(self, frame: int):
-        self._file.seek(self.offsets[frame])
+        k, offset = self.offsets[frame]
+        if k != self._open:
+            self._open_file(k)
+        self._file.seek(offset)
         self.ts.frame = frame - 1
         return self._read_next_timestep()
 
@@ -233,7 +266,11 @@ class MembraneDumpReader(base.ReaderBase):
         frame = ts.frame + 1
         if frame >= self.n_frames:
             raise EOFError
-        where = f"{self.filename}: frame {frame}"
+        k, offset = self.offsets[frame]
+        if k != self._open:    # the next file of a dump written one file per snapshot
+            self._open_file(k)
+            self._file.seek(offset)
+        where = f"{self.filenames[k]}: frame {frame}"
         head = read_header(self._file, where)
         if head.n_atoms != self.n_atoms:
             raise ValueError(f"{where}: {head.n_atoms} atoms, the first frame "

@@ -1,7 +1,7 @@
 """The MDAnalysis face of MEMBRANE: a Universe of a sheet from its dumps, and the paper's measures.
 
 ``universe(dump, data=None)`` gives an MDAnalysis Universe whose trajectory is a ``dump custom``
-text file (plain or .gz) read by :class:`membrane.dumpreader.MembraneDumpReader` (format
+text file (plain or .gz; or one file per snapshot: a pattern with ``*`` or a list) read by :class:`membrane.dumpreader.MembraneDumpReader` (format
 ``MEMBRANEDUMP``: true positions, every other column in ``ts.data[name]``, frames streamed) and
 whose topology is
 
@@ -39,7 +39,7 @@ from typing import List, Optional
 
 import numpy as np
 
-from .dumpreader import FORMAT, MembraneDumpReader, frame_positions, positions
+from .dumpreader import FORMAT, MembraneDumpReader, dump_files, frame_positions, positions
 from .dumps import BPM_SPHERE_STYLE, mda_copy, read_data
 from .thermo import LogFormatError
 
@@ -79,10 +79,13 @@ def _from_data(dump: str, data: str, atom_style: str, **reader):
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # mass guessing: masses are set below
-            u = mda.Universe(copy, dump, topology_format="DATA", format=MembraneDumpReader,
-                             atom_style=atom_style, **reader)
+            u = mda.Universe(copy, format="DATA", topology_format="DATA", atom_style=atom_style)
     finally:
         os.unlink(copy)
+    traj = MembraneDumpReader(dump, **reader)  # a list of files too (no ChainReader)
+    if traj.n_atoms != len(u.atoms):
+        raise LogFormatError(f"{dump}: {traj.n_atoms} atoms, {data} {len(u.atoms)}")
+    u.trajectory = traj
     atoms = parsed.atoms
     if len(u.atoms) != len(atoms["id"]) or len(u.bonds) != len(parsed.bonds):
         raise LogFormatError(f"{data}: MDAnalysis read {len(u.atoms)} atoms and {len(u.bonds)} "
@@ -125,9 +128,10 @@ def universe(dump: str, data: Optional[str] = None, *, bond_cutoff: Optional[flo
     """MDAnalysis Universe of a sheet: the trajectory of ``dump`` (MEMBRANEDUMP reader; its
     options ``coordinates``, ``unwrap_images``, ``timestep`` may be given), the topology of
     ``data`` or of the first frame's lattice (module docstring)."""
-    dump = os.fspath(dump)
-    if not os.path.isfile(dump):
-        raise FileNotFoundError(f"LAMMPS dump not found: {dump}")
+    dump = dump if isinstance(dump, (list, tuple)) else os.fspath(dump)
+    for path in dump_files(dump):
+        if not os.path.isfile(path):
+            raise FileNotFoundError(f"LAMMPS dump not found: {path}")
     if data is not None:
         u = _from_data(dump, os.fspath(data), atom_style, **reader)
     else:
