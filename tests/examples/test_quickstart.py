@@ -110,3 +110,26 @@ def test_outputs_and_plots(run):
                    capture_output=True, timeout=300)
     for name in ["stiffness.png", "stiffness.svg", "stiffness.json", "energy.png", "energy.json"]:
         assert (out / name).exists(), name
+
+
+def test_mdanalysis_script_from_a_copy(run, tmp_path):
+    """examples/quickstart/analysis.py, copied out of the repository (tools/ through
+    MEMBRANE_TOOLS), reads the dumps: its last p and E_s are the thermo's c_bend[1..2] and
+    v_Es of that step, to the 6 digits of the deck's dump (%g)."""
+    import re
+    import shutil
+    out, t = run
+    script = tmp_path / "analysis.py"
+    shutil.copy(QUICKSTART / "analysis.py", script)
+    env = {**os.environ, "MEMBRANE_TOOLS": str(SOURCE / "tools")}
+    proc = subprocess.run(["/usr/bin/python3", str(script), str(out)], env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert (out / "analysis.png").stat().st_size > 1000
+    m = re.search(r"^step (\d+): mean p (\S+), min p (\S+), (\d+) contacts, E_s (\S+)$",
+                  proc.stdout, re.M)
+    assert m and int(m.group(1)) == t["Step"][-1], proc.stdout
+    assert float(m.group(2)) == pytest.approx(t["c_bend[1]"][-1], abs=1e-4)
+    assert float(m.group(3)) == pytest.approx(t["c_bend[2]"][-1], abs=1e-4)
+    assert int(m.group(4)) > 100
+    assert float(m.group(5)) == pytest.approx(t["v_Es"][-1], rel=1e-4)
