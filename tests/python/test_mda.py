@@ -258,3 +258,17 @@ def test_command_lines(tmp_path, module, extra, expect):
                           capture_output=True, text=True, env=env, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert expect in proc.stdout
+
+
+def test_pyproject_entry_points_exist():
+    import importlib
+    import pathlib
+    import tomllib
+    path = pathlib.Path(__file__).resolve().parents[2] / "tools" / "pyproject.toml"
+    scripts = tomllib.loads(path.read_text())["project"]["scripts"]
+    modules = {p.stem for p in path.parent.glob("membrane/*.py")} - {"__init__", "common",
+                                                                      "analysis"}
+    assert {t.split(":")[0].split(".")[1] for t in scripts.values()} == modules
+    for target in scripts.values():
+        module, func = target.split(":")
+        assert callable(getattr(importlib.import_module(module), func)), target
