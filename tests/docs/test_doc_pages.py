@@ -8,7 +8,8 @@ import pytest
 import docpages
 from conftest import DOC, deck_for, run_deck
 
-PAGES = sorted(DOC.glob("*.rst"))
+GUIDES = {"analysis"}   # doc pages that are no style's (doc/README.md): not checked here
+PAGES = sorted(p for p in DOC.glob("*.rst") if p.stem not in GUIDES)
 
 
 def test_every_registered_style_has_a_page(registered_styles):
