@@ -6,6 +6,7 @@
 #   in.contact.*         membrane/contact vs granular hertz/material and gran/hooke, 2e4 spheres
 #   in.crumple.*         the quickstart step mix vs the closest stock set-up, same crumpled state
 #   profile.sh           callgrind instruction profiles of small cases
+#   bench_reader.py      membrane.mda's dump reader vs the old parser (in.reader: 100 frames, W = 80)
 add_custom_target(bench
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh ${CMAKE_BINARY_DIR}
   DEPENDS membraneplugin
