@@ -19,8 +19,10 @@ def test_report_references_figures_and_numbers(tmp_path):
     (root / "fig6" / "results").mkdir(parents=True)
     (root / "fig6" / "results" / "fig6.json").write_text("{broken")
     out = tmp_path / "docs" / "REPRODUCTION.md"
+    (root / "preface.md").write_text("## What changed\n\nThe beam.\n")
     assert report.main(["--root", str(root), "--output", str(out)]) == 0
     text = out.read_text()
+    assert text.index("## What changed") < text.index("## Fig. 1")
     assert "![fig2](../examples/fig2/results/fig2.png)" in text
     assert "![fig5](../examples/fig5/results/fig5.png)" in text
     slope = json.loads((root / "fig2" / "results" / "fig2.json").read_text())[

@@ -776,6 +776,16 @@ TEST_F(BeamTest, TetherEnergyDataFileAndErrors)
   // the tensile force on atom 1: EA s/(1 - s^2/R^2) along +x
   EXPECT_LT(rel_diff(gather("f", 3)[0], EA * s / (1.0 - s * s / (R * R))), 1e-12);
 
+  // restart: the tether and the stretched state come back, with the same energy
+  const double e_tethered = equal("ebond");
+  const std::string restart = ::testing::TempDir() + "membrane_beam_tether.restart";
+  command("write_restart " + restart);
+  reopen();
+  commands("read_restart " + restart +
+           "\ncomm_modify vel yes\nthermo_style custom step ebond\nthermo_modify norm no\n");
+  run(0);
+  EXPECT_LT(rel_diff(equal("ebond"), e_tethered), 1e-14);
+
   const std::string data = ::testing::TempDir() + "membrane_beam_tether.data";
   command("write_data " + data);
   EXPECT_NE(log_text(data).find(" tether 1.5"), std::string::npos);
