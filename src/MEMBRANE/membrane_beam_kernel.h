@@ -36,9 +36,11 @@
    (B5) U = U_axial(s) + k_twist phi^2/2 + theta_h^T K_h theta_h/2
           + theta_w^T K_w theta_w/2,  s = L - L0.
         U_axial = k_axial s^2/2, or with a tether of length Lmax (R = Lmax - L0)
-        and s > 0: U_axial = -k_axial R^2 ln(1 - s^2/R^2)/2, axial force
-        N = k_axial s/(1 - s^2/R^2) (FENE; equal to k_axial s to O(s^2/R^2),
-        diverging at L = Lmax; the linear law for s <= 0).
+        and s > 0: U_axial = k_axial s^2 / (2 (1 - s^2/R^2)), axial force
+        N = k_axial s/(1 - s^2/R^2)^2 (equal to k_axial s to 2 s^2/R^2, diverging
+        at L = Lmax; the linear law for s <= 0). Under a load N near Lmax its
+        stiffness grows as N^(3/2), not as N^2 as FENE's (-k R^2 ln(1 - s^2/R^2)/2)
+        does: for EA = 5e3, R = 0.73 6x softer at N = 1e6, which explicit time steps need.
    (B6) Euler: K = EI/L0 [[4, 2], [2, 4]].
    (B7) Timoshenko: Phi = 12 EI/(kappa G A L0^2),
         K = EI/(L0 (1+Phi)) [[4+Phi, 2-Phi], [2-Phi, 4+Phi]].
@@ -263,9 +265,9 @@ namespace detail {
   {
     const double R = k.tether_range;
     if (R > 0.0 && s > 0.0) {
-      const double y2 = (s / R) * (s / R);
-      U = -0.5 * k.k_axial * R * R * std::log1p(-y2);
-      N = k.k_axial * s / (1.0 - y2);
+      const double g = 1.0 / (1.0 - (s / R) * (s / R));
+      U = 0.5 * k.k_axial * s * s * g;
+      N = k.k_axial * s * g * g;
     } else {
       U = 0.5 * k.k_axial * s * s;
       N = k.k_axial * s;

@@ -47,13 +47,13 @@ def test_parameter_set(lmp, tmp_path, name, h, lmax, s):
     table = parse_thermo(out)[-1]
     young, width, ys = 5.0e3, 1.0, 1.0e7
     # beam: U = 1/2 E A / L0 s^2 with A = w h (potentials: E = 5e3, w = 1), or with a tether
-    # U = -1/2 E A / L0 R^2 ln(1 - s^2/R^2), R = Lmax - L0 (doc/bond_membrane_beam.rst)
+    # U = 1/2 E A / L0 s^2/(1 - s^2/R^2), R = Lmax - L0 (doc/bond_membrane_beam.rst)
     k = young * width * h
     if lmax is None:
         expected = 0.5 * k * s * s
     else:
         r = lmax - 1.0
-        expected = -0.5 * k * r * r * math.log(1.0 - s * s / (r * r))
+        expected = 0.5 * k * s * s / (1.0 - s * s / (r * r))
     assert table["E_bond"][-1] == pytest.approx(expected, rel=1e-8)
     # contact: E = 1/2 Y_s delta^2 (Hooke, Y_s = 1e7)
     assert table["E_vdwl"][-1] == pytest.approx(0.5 * ys * delta * delta, rel=1e-8)

@@ -28,23 +28,37 @@ NBONDS = 3 * NX * NY - 2 * NX - 2 * NY + 1
 SKIN = 0.3    # neighbor 0.3 bin in potentials/paper.membrane
 
 
-def comm_cutoff(path):
-    """The ghost cutoff of the comm_modify line of a parameter file."""
-    for line in path.read_text().splitlines():
+def comm_cutoff(log):
+    """The ghost cutoff of the last comm_modify line of a LAMMPS log (variables substituted,
+    as LAMMPS echoes them: the parameter file sets it through membrane_comm_cutoff)."""
+    cutoff = None
+    for line in log.read_text().splitlines():
         tok = line.split("#")[0].split()
-        if tok[:1] == ["comm_modify"] and "cutoff" in tok:
-            return float(tok[tok.index("cutoff") + 1])
-    raise AssertionError(f"no comm_modify cutoff in {path}")
+        if tok[:1] == ["comm_modify"] and "cutoff" in tok and "$" not in line:
+            cutoff = float(tok[tok.index("cutoff") + 1])
+    assert cutoff is not None, f"no comm_modify cutoff in {log}"
+    return cutoff
+
+
+def quick_run(lmp, out, *extra):
+    run_lmp([lmp, "-in", str(QUICKSTART / "in.quickstart"), "-var", "quick", "1",
+             "-var", "membrane_dir", str(SOURCE / "potentials"), "-log", "log.lammps", *extra],
+            cwd=out, timeout=900)
+    return out, read_thermo(str(out / "log.lammps"))[-1]
 
 
 @pytest.fixture(scope="module")
 def run(lmp, tmp_path_factory):
-    out = tmp_path_factory.mktemp("quickstart")
-    run_lmp([lmp, "-in", str(QUICKSTART / "in.quickstart"), "-var", "quick", "1",
-             "-var", "membrane_dir", str(SOURCE / "potentials"), "-log", "log.lammps"],
-            cwd=out, timeout=900)
-    table = read_thermo(str(out / "log.lammps"))[-1]
-    return out, table
+    return quick_run(lmp, tmp_path_factory.mktemp("quickstart"))
+
+
+@pytest.fixture(scope="module")
+def tethered(lmp, tmp_path_factory):
+    # to phi = 0.65: at this rate (4x the full quickstart's) the contacts of the tethered sheet
+    # overlapped by more than a radius at phi = 0.68 in one trajectory (pair membrane/contact's
+    # check stops the run); the untethered sheet gives way by stretching its beams instead
+    return quick_run(lmp, tmp_path_factory.mktemp("quickstart_tethered"),
+                     "-var", "membrane_potential", "paper-tethered", "-var", "phi_end", "0.65")
 
 
 def test_no_atom_or_bond_lost(run):
@@ -87,8 +101,9 @@ def test_longest_beam_within_the_ghost_cutoff(run):
     and every beam stays shorter than the ghost cutoff of potentials/paper.membrane minus the
     neighbor skin, which the 2-rank runs need (measured: the quick run reaches 1.14, the full
     quickstart 1.6-2.0; the full run stopped with the former cutoff 2.0)."""
-    _, t = run
-    cutoff = comm_cutoff(SOURCE / "potentials" / "paper.membrane")
+    out, t = run
+    cutoff = comm_cutoff(out / "log.lammps")
+    assert cutoff == 3.5    # potentials/paper.membrane
     stretch = t["c_maxstretch"]
     assert stretch[0] == 0.0
     assert stretch.max() > 0.0
@@ -97,6 +112,38 @@ def test_longest_beam_within_the_ghost_cutoff(run):
 
 def test_energy_balance_closes(run):
     _, t = run
+    assert_energy_balance(t)
+
+
+def test_strain_report_agrees_with_the_longest_beam(run):
+    """compute membrane/strain's max strain is the longest stretch over a rest length: the
+    rest lengths are 1 to 1.005 (noise 0.05 in z: L0 <= sqrt(1 + 0.1^2)), so max strain lies
+    between max stretch / 1.005 and max stretch; the untethered paper set stretches beams
+    past sqrt(3) - 1 (measured: 1.33 in this run), and the beam says so once."""
+    out, t = run
+    strain, stretch = t["c_strain[1]"], t["c_maxstretch"] / SPACING
+    assert np.all(strain <= stretch + 1e-12)
+    assert np.all(strain >= stretch / np.sqrt(1.0 + 0.1**2) - 1e-12)
+    assert t["c_strain[1]"].max() > math.sqrt(3) - 1
+    assert t["c_strain[4]"].max() >= 1
+    text = (out / "log.lammps").read_text()
+    assert text.count("stretched by more than sqrt(3) - 1") == 1
+
+
+def test_tethers_keep_the_sheet_self_avoiding(tethered):
+    """potentials/paper-tethered.membrane: no beam ever gets longer than sqrt(3) d, no warning,
+    the ghost cutoff shrinks to 2.5 and still holds every beam, and the run still crumples
+    (force rises) with its energy balance closed."""
+    out, t = tethered
+    assert t["c_strain[1]"].max() < math.sqrt(3) - 1
+    assert t["c_strain[1]"].max() > 0.2    # the tethers did work
+    np.testing.assert_array_equal(t["c_strain[4]"], 0)
+    assert "stretched by more than" not in (out / "log.lammps").read_text()
+    cutoff = comm_cutoff(out / "log.lammps")
+    assert cutoff == 2.5
+    assert SPACING + t["c_maxstretch"].max() + SKIN < cutoff
+    np.testing.assert_array_equal(t["Bonds"], NBONDS)
+    assert_force_rises(t["f_favg"], 20, what="tethered quickstart")
     assert_energy_balance(t)
 
 

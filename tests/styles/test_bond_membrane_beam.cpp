@@ -759,7 +759,7 @@ TEST_F(BeamTest, FixAdaptChangesTheModulus)
 
 // ---------------------------------------------------------------- tethers
 
-// bond_coeff ... tether Lmax: the FENE axial law of (B5) through LAMMPS, its
+// bond_coeff ... tether Lmax: the tethered axial law of (B5) through LAMMPS, its
 // data-file line, and the error when a bond reaches Lmax or Lmax <= L0.
 TEST_F(BeamTest, TetherEnergyDataFileAndErrors)
 {
@@ -772,9 +772,10 @@ TEST_F(BeamTest, TetherEnergyDataFileAndErrors)
   commands(chain + "displace_atoms end move " + std::to_string(s) + " 0 0\n");
   run(0);
   const double EA = kE * kArea;
-  EXPECT_LT(rel_diff(equal("ebond"), -0.5 * EA * R * R * std::log(1.0 - s * s / (R * R))), 1e-12);
-  // the tensile force on atom 1: EA s/(1 - s^2/R^2) along +x
-  EXPECT_LT(rel_diff(gather("f", 3)[0], EA * s / (1.0 - s * s / (R * R))), 1e-12);
+  const double g = 1.0 / (1.0 - s * s / (R * R));
+  EXPECT_LT(rel_diff(equal("ebond"), 0.5 * EA * s * s * g), 1e-12);
+  // the tensile force on atom 1: EA s/(1 - s^2/R^2)^2 along +x
+  EXPECT_LT(rel_diff(gather("f", 3)[0], EA * s * g * g), 1e-12);
 
   // restart: the tether and the stretched state come back, with the same energy
   const double e_tethered = equal("ebond");

@@ -878,9 +878,9 @@ TEST(BeamKernel, EndRotationToOneSeventyDegreesIsMonotoneAndRestoring)
 
 // ---------------------------------------------------------------- 7. tether
 
-// (B5): with a tether the axial force is k s (1 + O(s^2/R^2)): within 1 % of the
-// linear law below 2 % strain, diverging at Lmax; linear in compression; and it is
-// the derivative of the tether energy.
+// (B5): with a tether the axial force is k s/(1 - s^2/R^2)^2 (energy k s^2/(2 (1 - s^2/R^2))):
+// within 1 % of the linear law below 2 % strain, diverging at Lmax; linear in compression;
+// and the derivative of the tether energy.
 TEST(BeamKernel, TetherIsLinearAtSmallStrainAndDivergesAtLmax)
 {
   const double L0 = 1.0, Lmax = std::sqrt(3.0);
@@ -903,10 +903,11 @@ TEST(BeamKernel, TetherIsLinearAtSmallStrainAndDivergesAtLmax)
     }
     if (strain <= 0.02) { EXPECT_LT(ratio - 1.0, 1e-2) << strain; }
     const double s = L0 * strain, y2 = s * s / ((Lmax - L0) * (Lmax - L0));
-    EXPECT_NEAR(ratio, 1.0 / (1.0 - y2), 1e-10 / (1.0 - y2));
+    EXPECT_NEAR(ratio, 1.0 / ((1.0 - y2) * (1.0 - y2)), 1e-10 / ((1.0 - y2) * (1.0 - y2)));
+    EXPECT_NEAR(r.energy, 0.5 * EA_L0 * s * s / (1.0 - y2), 1e-12 * r.energy / (1.0 - y2));
     EXPECT_GT(ratio, last_ratio);
     last_ratio = ratio;
-    // energy: -k R^2 ln(1 - s^2/R^2)/2, and N = dU/ds (central difference)
+    // and N = dU/ds (central difference)
     const double h = 1e-4 * std::min(L0, Lmax - b.dx[0]);
     Bond bp = b, bm = b;
     bp.dx[0] += h;
