@@ -66,6 +66,7 @@ void reference_to_history(const BeamReference &ref, double *h)
       h[BondMembraneBeam::kHistoryEnd1 + 3 * a + k] = ref.b1[a][k];
       h[BondMembraneBeam::kHistoryEnd2 + 3 * a + k] = ref.b2[a][k];
     }
+  h[BondMembraneBeam::kHistoryTwist] = 0.0;    // no twist at the reference
 }
 
 }    // namespace
@@ -78,7 +79,7 @@ BondMembraneBeam::BondMembraneBeam(LAMMPS *_lmp) :
     warned_strain(false), local_frame_flags(0), local_max_strain(0.0)
 {
   nhistory = kHistorySize;
-  update_flag = 0;
+  update_flag = 1;    // the twist (kHistoryTwist) evolves; the reference does not
   id_fix_bond_history = utils::strdup("HISTORY_MEMBRANE_BEAM");
   break_flag = 0;             // beams do not break
   ignore_special_flag = 1;    // exclusions are the user's special_bonds setting
@@ -323,7 +324,7 @@ MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate(int i1, int i2, const doubl
   const double dx[3] = {x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i2][2] - x[i1][2]};
   BeamReference ref;
   history_to_reference(history, ref);
-  membrane::beam_compute(dx, R1, R2, ref, stiffness, result);
+  membrane::beam_compute(dx, R1, R2, ref, stiffness, result, history[kHistoryTwist]);
 }
 
 /* ----------------------------------------------------------------------
@@ -419,6 +420,7 @@ MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
                  "step {}: the run is unstable (reduce the time step), the atoms coincide, or an "
                  "end turned by 180 degrees against the chord or the other end",
                  atom->tag[i1], atom->tag[i2], update->ntimestep);
+    bondstore[n][kHistoryTwist] = result.twist;    // its winding, for the next step (B3)
 
     if (newton_bond || i1 < nlocal)
       for (int k = 0; k < 3; k++) {

@@ -44,11 +44,13 @@ class BondMembraneBeam : public BondBPM {
   double rest_length(int i, int m) const;
 
   // Values kept per bond by fix BOND_HISTORY: L0, then e2 and e3 of the reference bond
-  // frame in the body frame of end 1 (smaller atom ID) and of end 2.
+  // frame in the body frame of end 1 (smaller atom ID) and of end 2, and the twist of the
+  // last evaluation (it carries the twist's winding past pi from step to step, B3).
   static constexpr int kHistoryL0 = 0;
   static constexpr int kHistoryEnd1 = 1;
   static constexpr int kHistoryEnd2 = 7;
-  static constexpr int kHistorySize = 13;
+  static constexpr int kHistoryTwist = 13;
+  static constexpr int kHistorySize = 14;
 
  protected:
   membrane::BeamTheory theory;

@@ -23,8 +23,11 @@
    (B3) Element frame (Battini-Pacoste): each end frame is carried onto the
         chord by the smallest rotation taking t_a to e,
         n_a = u_a - beta_a (t_a + e), beta_a = (u_a.e)/(1 + c_a), c_a = t_a.e;
-        twist phi = atan2(e.(n_1 x n_2), n_1.n_2) (exact angle, |phi| < pi);
-        common section axes m2 = (n_1 + n_2)/|n_1 + n_2|, m3 = e x m2.
+        twist phi = atan2(e.(n_1 x n_2), n_1.n_2) + 2 pi k (exact angle; the
+        winding k is the one closest to the bond's previous twist, kept by the
+        caller, so phi grows continuously past pi); common section axes: n_1
+        turned by phi/2 about e, m2 = (n_1 + n_2)/|n_1 + n_2| for |phi| < pi,
+        m3 = e x m2.
    (B4) Bending: the rotation vector of the smallest rotation from e to t_a is
         psi_a = f_a (e x t_a), f_a = atan2(s_a, c_a)/s_a, s_a = |e x t_a|
         (log map: |psi_a| is the exact angle between t_a and the chord); its
@@ -32,7 +35,7 @@
         theta_h,a = psi_a.m2 = -f_a q_a (about m2), theta_w,a = psi_a.m3 = f_a p_a.
         To first order these are the sines e.v_a, -e.u_a of earlier versions, so
         the stiffness at rest is unchanged; they stay monotone and restoring up
-        to a reversal of the chord (c_a -> -1) or a twist of pi.
+        to a reversal of the chord (c_a -> -1); the twist at any angle.
    (B5) U = U_axial(s) + k_twist phi^2/2 + theta_h^T K_h theta_h/2
           + theta_w^T K_w theta_w/2,  s = L - L0.
         U_axial = k_axial s^2/2, or with a tether of length Lmax (R = Lmax - L0)
@@ -114,7 +117,7 @@ struct BeamResult {
   double f1[3], f2[3];    // forces on end 1, end 2
   double t1[3], t2[3];    // torques on end 1, end 2 (space frame)
   double stretch;         // s = L - L0
-  double twist;           // phi (B3), radians
+  double twist;           // phi (B3), radians, with its winding (keep it as the next twist_prev)
   double theta_h[2];      // out-of-plane bending angles at end 1, 2 (B4)
   double theta_w[2];      // in-plane bending angles at end 1, 2 (B4)
 };
@@ -282,14 +285,14 @@ namespace detail {
     double x[2], y[2], c[2];             // e.u_a, e.v_a, e.t_a
     double uu, ut, tu, tt, vu, vt;       // u1.u2, u1.t2, t1.u2, t1.t2, v1.u2, v1.t2
     double ip[2], beta[2], gamma1;       // 1/(1 + c_a), beta_a, gamma_1 (B3')
-    double C, S, ch, sh, phi;            // twist: cos, sin, half angle (S^2 + C^2 = 1)
+    double C, S, ch, sh, phi;            // twist: cos, sin (S^2 + C^2 = 1), cos and sin of phi/2
     double f[2], g[2], a[2], b[2];       // bending (B4')
     double s, th[2], tw[2];
   };
 
   MEMBRANE_BEAM_INLINE void beam_kinematics(const double dx[3], const Rotation &R1,
                                             const Rotation &R2, const BeamReference &ref,
-                                            BeamKinematics &k)
+                                            double twist_prev, BeamKinematics &k)
   {
     mat_vec(R1.m, ref.b1[0], k.u[0]);
     mat_vec(R1.m, ref.b1[1], k.v[0]);
@@ -321,9 +324,23 @@ namespace detail {
     const double tt1 = k.tt - 1.0;
     k.C = k.uu - k.beta[1] * k.ut - k.beta[0] * k.tu + k.beta[0] * k.beta[1] * tt1;
     k.S = k.vu - k.beta[1] * k.vt - k.gamma1 * k.tu + k.gamma1 * k.beta[1] * tt1;
-    k.phi = atan2_fast(k.S, k.C);
-    k.ch = std::sqrt(0.5 * (1.0 + k.C));    // cos(phi/2), n_a unit: S^2 + C^2 = 1
-    k.sh = 0.5 * k.S / k.ch;                // sin(phi/2)
+    // half angle of the principal value (n_a unit: S^2 + C^2 = 1), from the better
+    // conditioned of cos and sin, then the winding closest to the previous twist
+    if (k.C >= 0.0) {
+      k.ch = std::sqrt(0.5 * (1.0 + k.C));
+      k.sh = 0.5 * k.S / k.ch;
+    } else {
+      k.sh = std::copysign(std::sqrt(0.5 * (1.0 - k.C)), k.S);
+      k.ch = 0.5 * k.S / k.sh;
+    }
+    constexpr double kTwoPi = 6.28318530717958647692;
+    const double raw = atan2_fast(k.S, k.C);
+    const double turns = std::nearbyint((twist_prev - raw) / kTwoPi);
+    k.phi = raw + kTwoPi * turns;
+    if (std::fmod(turns, 2.0) != 0.0) {    // odd winding: phi/2 moves by pi
+      k.ch = -k.ch;
+      k.sh = -k.sh;
+    }
 
     // (B4') own-frame components of psi_a, then turned by +-phi/2 onto the bisector
     for (int a = 0; a < 2; ++a) {
@@ -415,10 +432,11 @@ inline bool beam_reference(const double dx[3], const double q1[4], const double 
 
 // Energy only (B5); same inputs and preconditions as beam_compute.
 MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const Rotation &R1, const Rotation &R2,
-                                        const BeamReference &ref, const BeamStiffness &k)
+                                        const BeamReference &ref, const BeamStiffness &k,
+                                        double twist_prev = 0.0)
 {
   detail::BeamKinematics kin;
-  detail::beam_kinematics(dx, R1, R2, ref, kin);
+  detail::beam_kinematics(dx, R1, R2, ref, twist_prev, kin);
   detail::BeamMoments M;
   double U_axial, N;
   detail::axial_law(kin.s, k, U_axial, N);
@@ -426,22 +444,25 @@ MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const Rotation &R1, 
 }
 
 MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const double q1[4], const double q2[4],
-                                        const BeamReference &ref, const BeamStiffness &k)
+                                        const BeamReference &ref, const BeamStiffness &k,
+                                        double twist_prev = 0.0)
 {
-  return beam_energy(dx, beam_rotation(q1), beam_rotation(q2), ref, k);
+  return beam_energy(dx, beam_rotation(q1), beam_rotation(q2), ref, k, twist_prev);
 }
 
 // Energy, forces and torques: the exact gradient of (B5) by (B8).
 // Preconditions (the result is not finite otherwise; the caller checks): |dx| > 0,
-// no end turned by pi against the chord (c_a > -1), |phi| < pi, and s < tether_range
-// when there is a tether. R1, R2 are beam_rotation() of the ends' quaternions.
+// no end turned by pi against the chord (c_a > -1), and s < tether_range when there is
+// a tether. R1, R2 are beam_rotation() of the ends' quaternions; twist_prev is the
+// bond's twist at its previous evaluation (0 at the reference), which picks the winding
+// (B3): the caller keeps r.twist for the next call.
 MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const Rotation &R1, const Rotation &R2,
                                        const BeamReference &ref, const BeamStiffness &k,
-                                       BeamResult &r)
+                                       BeamResult &r, double twist_prev = 0.0)
 {
   using namespace detail;
   BeamKinematics kin;
-  beam_kinematics(dx, R1, R2, ref, kin);
+  beam_kinematics(dx, R1, R2, ref, twist_prev, kin);
   BeamMoments M;
   double U_axial, N;
   axial_law(kin.s, k, U_axial, N);
@@ -523,9 +544,9 @@ MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const Rotation &R1, c
 
 MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const double q1[4], const double q2[4],
                                        const BeamReference &ref, const BeamStiffness &k,
-                                       BeamResult &r)
+                                       BeamResult &r, double twist_prev = 0.0)
 {
-  beam_compute(dx, beam_rotation(q1), beam_rotation(q2), ref, k, r);
+  beam_compute(dx, beam_rotation(q1), beam_rotation(q2), ref, k, r, twist_prev);
 }
 
 }    // namespace membrane

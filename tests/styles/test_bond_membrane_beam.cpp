@@ -894,3 +894,34 @@ TEST_F(BeamTest, WarningsForSelfAvoidanceAndTiltedFrames)
   EXPECT_EQ(text.find("degrees from the beam's thickness direction", first + 1), std::string::npos);
   EXPECT_EQ(text.find("stretched by more than"), std::string::npos);
 }
+
+// The twist's winding is kept per bond (fix BOND_HISTORY) from step to step and through a
+// restart: one end of a beam turned about the chord in 5 degree steps to 340 degrees stores
+// GJ/(2 L0) phi^2 of the whole angle; read back from a restart file written at 300 degrees,
+// the next evaluation still sees 300 degrees, not the principal value -60.
+TEST_F(BeamTest, TwistWindingSurvivesStepsAndRestarts)
+{
+  const double nu = std::stod(std::to_string(kNu));    // as coeff_line() passes it
+  const double G = kE / (2.0 * (1.0 + nu));
+  const std::string deck = beam_box(-3, 3) + beam_chain(1, 1.0) + beam_style("euler") +
+      "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+      "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\n";
+  const std::string restart = ::testing::TempDir() + "membrane_beam_twist.restart";
+  commands(deck);
+  double last = 0.0;
+  for (int deg = 5; deg <= 340; deg += 5) {
+    command("set atom 2 quat 1 0 0 " + std::to_string(deg));
+    run(0);
+    const double a = deg * kPi / 180.0;
+    EXPECT_LT(rel_diff(equal("ebond"), 0.5 * G * kJ * a * a), 1e-9) << deg << " degrees";
+    EXPECT_GT(equal("ebond"), last) << deg;
+    last = equal("ebond");
+    if (deg == 300) command("write_restart " + restart);
+  }
+  reopen();
+  commands("read_restart " + restart +
+           "\ncomm_modify vel yes\nthermo_style custom step ebond\nthermo_modify norm no\n");
+  run(0);
+  const double a300 = 300.0 * kPi / 180.0;
+  EXPECT_LT(rel_diff(equal("ebond"), 0.5 * G * kJ * a300 * a300), 1e-9);
+}

@@ -12,9 +12,9 @@ namespace {
 
 // Every style the package promises (DESIGN.md, "Styles"); the test fails if one is missing.
 const std::set<std::string> kExpectedStyles = {
-    "bond membrane/beam",       "command membrane/sheet", "compute membrane/bending",
-    "compute membrane/wrinkle", "fix membrane/box",       "fix membrane/damping",
-    "pair membrane/contact",
+    "bond membrane/beam",      "command membrane/sheet",   "compute membrane/bending",
+    "compute membrane/strain", "compute membrane/wrinkle", "fix membrane/box",
+    "fix membrane/damping",    "pair membrane/contact",
 };
 
 std::set<std::string> registered_membrane_styles()

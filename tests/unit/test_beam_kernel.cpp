@@ -876,6 +876,80 @@ TEST(BeamKernel, EndRotationToOneSeventyDegreesIsMonotoneAndRestoring)
   }
 }
 
+// The twist keeps its winding past pi when the caller passes the previous twist (B3):
+// one end turned about the chord in 5 degree steps to 340 degrees stores GJ/(2 L0) phi^2
+// with phi the whole angle, the moment restores at every step, the gradient is exact
+// beyond pi, and bending planes stay right at a twist of 200 degrees.
+TEST(BeamKernel, TwistKeepsItsWindingPastPi)
+{
+  const double L0 = 1.0;
+  const Quat id = {1.0, 0.0, 0.0, 0.0};
+  for (BeamTheory theory : kTheories) {
+    Bond b{{L0, 0.0, 0.0}, id, id, {}, {}};
+    b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, theory);
+    ASSERT_TRUE(membrane::beam_reference(b.dx.data(), id.data(), id.data(), b.ref));
+    double prev = 0.0, last_energy = 0.0;
+    for (int deg = 5; deg <= 340; deg += 5) {
+      const double a = deg * kPi / 180.0;
+      b.q2 = qaxis({1, 0, 0}, a);
+      BeamResult r;
+      membrane::beam_compute(b.dx.data(), b.q1.data(), b.q2.data(), b.ref, b.k, r, prev);
+      EXPECT_NEAR(r.twist, a, 1e-12) << deg;
+      EXPECT_NEAR(r.energy, 0.5 * b.k.k_twist * a * a, 1e-9 * r.energy) << deg;
+      EXPECT_GT(r.energy, last_energy) << deg;
+      EXPECT_NEAR(r.t2[0], -b.k.k_twist * a, 1e-9 * b.k.k_twist * a) << deg;
+      EXPECT_NEAR(membrane::beam_energy(b.dx.data(), b.q1.data(), b.q2.data(), b.ref, b.k, prev),
+                  r.energy, 1e-12 * r.energy);
+      last_energy = r.energy;
+      prev = r.twist;
+    }
+    // without the history the principal value comes back: 340 degrees reads as -20
+    BeamResult r0;
+    membrane::beam_compute(b.dx.data(), b.q1.data(), b.q2.data(), b.ref, b.k, r0);
+    EXPECT_NEAR(r0.twist, -20.0 * kPi / 180.0, 1e-12);
+
+    // finite differences of the energy at a twist of 200 degrees, deformed, prev = 195
+    Rng rng(5);
+    const double prev200 = 195.0 * kPi / 180.0;
+    Bond d = b;
+    d.q2 = qmul(rng.rotation(0.3), qaxis({1, 0, 0}, 200.0 * kPi / 180.0));
+    d.q1 = rng.rotation(0.3);
+    d.dx = add(b.dx, rng.in_ball(0.1));
+    BeamResult r;
+    membrane::beam_compute(d.dx.data(), d.q1.data(), d.q2.data(), d.ref, d.k, r, prev200);
+    ASSERT_GT(std::fabs(r.twist), kPi);
+    const double h = 1e-6;
+    std::vector<Vec3> t_fd(2), t_got = {v3(r.t1), v3(r.t2)};
+    for (int c = 0; c < 3; ++c) {
+      Vec3 hv = {0.0, 0.0, 0.0};
+      hv[c] = h;
+      for (int end = 0; end < 2; ++end) {
+        Bond p = d, m = d;
+        Quat &qp = end ? p.q2 : p.q1, &qm = end ? m.q2 : m.q1;
+        qp = qmul(qexp(hv), qp);
+        qm = qmul(qexp(scale(-1.0, hv)), qm);
+        t_fd[end][c] =
+            -(membrane::beam_energy(p.dx.data(), p.q1.data(), p.q2.data(), p.ref, p.k, prev200) -
+              membrane::beam_energy(m.dx.data(), m.q1.data(), m.q2.data(), m.ref, m.k, prev200)) /
+            (2 * h);
+      }
+    }
+    EXPECT_LT(rel_err(t_got, t_fd), 1e-6);
+
+    // both ends bent by 0.4 about y after a relative twist of 200 degrees: equal theta_h
+    const Quat bend = qaxis({0, 1, 0}, 0.4);
+    Bond e = b;
+    e.q1 = qmul(bend, qaxis({1, 0, 0}, -100.0 * kPi / 180.0));
+    e.q2 = qmul(bend, qaxis({1, 0, 0}, 100.0 * kPi / 180.0));
+    membrane::beam_compute(e.dx.data(), e.q1.data(), e.q2.data(), e.ref, e.k, r, prev200);
+    EXPECT_NEAR(r.twist, 200.0 * kPi / 180.0, 1e-12);
+    EXPECT_NEAR(r.theta_h[0], 0.4, 1e-12);
+    EXPECT_NEAR(r.theta_h[1], 0.4, 1e-12);
+    EXPECT_NEAR(r.theta_w[0], 0.0, 1e-12);
+    EXPECT_NEAR(r.theta_w[1], 0.0, 1e-12);
+  }
+}
+
 // ---------------------------------------------------------------- 7. tether
 
 // (B5): with a tether the axial force is k s/(1 - s^2/R^2)^2 (energy k s^2/(2 (1 - s^2/R^2))):
