@@ -580,7 +580,8 @@ def main(argv=None):
 
     res = {"tiny": args.tiny, "repeat": repeat, "machine": machine_info(),
            "date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
-           "git_commit": git_commit(), "load_before": loadavg(), "lmp": lmp}
+           "git_commit": git_commit(), "load_before": loadavg(),
+           "lmp": os.path.relpath(lmp, out)}    # relative to the results folder
     start = datetime.datetime.now()
     cases = {}
     try:

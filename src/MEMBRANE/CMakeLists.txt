@@ -6,6 +6,7 @@ set(MEMBRANE_STYLE_SOURCES
   compute_membrane_wrinkle.cpp
   fix_membrane_damping.cpp
   fix_membrane_box.cpp
+  membrane_checks.cpp
   membrane_sheet.cpp
   pair_membrane_contact.cpp
 )

@@ -16,6 +16,7 @@
 #include "error.h"
 #include "fix_bond_history.h"
 #include "force.h"
+#include "membrane_checks.h"
 #include "memory.h"
 #include "neighbor.h"
 #include "update.h"
@@ -174,6 +175,7 @@ void BondMembraneBeam::coeff(int narg, char **arg)
 void BondMembraneBeam::init_style()
 {
   BondBPM::init_style();
+  membrane_checks::check_beams(lmp, fix_bond_history);    // integrator, reference state
   stiffness_cache.clear();    // bond_coeff or theory may have changed since the last run
 
   if (!atom->quat_flag || !atom->radius_flag || !atom->omega_flag || !atom->torque_flag)

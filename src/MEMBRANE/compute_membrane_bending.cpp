@@ -39,6 +39,10 @@ constexpr int kStoreColumns = kStateColumn + 1;
 constexpr double kPairsNotFound = -1.0;
 // most bonded partners one atom may have when pairs are searched
 constexpr int kMaxPartners = 64;
+// an interior site of a triangular lattice has 6 bonded partners in 3 opposite pairs; when more
+// than this fraction of them find fewer pairs in the reference, the reference was not flat
+constexpr int kInteriorPartners = 6;
+constexpr double kIncompleteFraction = 0.01;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -109,7 +113,19 @@ void ComputeMembraneBending::init()
 
 void ComputeMembraneBending::setup()
 {
-  find_pairs();
+  double interior[3] = {0.0, 0.0, 0.0}, interior_all[3];    // sites, incomplete, sum of p_ref
+  find_pairs(interior);
+  MPI_Allreduce(interior, interior_all, 3, MPI_DOUBLE, MPI_SUM, world);
+  if (interior_all[0] > 0.0 && interior_all[1] > kIncompleteFraction * interior_all[0] &&
+      comm->me == 0)
+    error->warning(FLERR,
+                   "Compute membrane/bending {}: the reference lattice (the positions when the "
+                   "compute was defined) is not a flat sheet: {} of {} interior sites found fewer "
+                   "than 3 pairs of opposite bonds (mean p of the reference {:.3g}); p is "
+                   "measured against this shape with these pairs: define the compute on the flat "
+                   "sheet, before it deforms",
+                   id, static_cast<bigint>(interior_all[1]), static_cast<bigint>(interior_all[0]),
+                   interior_all[2] / interior_all[0]);
 
   double **store = fix->astore;
   int *mask = atom->mask;
@@ -130,7 +146,13 @@ void ComputeMembraneBending::setup()
                group->names[igroup]);
 }
 
-void ComputeMembraneBending::find_pairs()
+/* ----------------------------------------------------------------------
+   pairs of every group atom not paired yet; interior[0..2] += the number of
+   interior sites paired now, those with fewer than 3 pairs, and their p in
+   the reference lattice (missing pairs counted as 0)
+------------------------------------------------------------------------- */
+
+void ComputeMembraneBending::find_pairs(double *interior)
 {
   double **store = fix->astore;
   int *mask = atom->mask;
@@ -158,6 +180,13 @@ void ComputeMembraneBending::find_pairs()
                                                      : 0;
     }
     store[i][kStateColumn] = npairs;
+    if (nbond != kInteriorPartners) continue;
+    double p_ref = 0.0;
+    for (int p = 0; p < npairs; p++)
+      p_ref += membrane::pair_alignment(d[pairs[p][0]], d[pairs[p][1]]);
+    interior[0] += 1.0;
+    if (npairs < membrane::kLatticeDirections) interior[1] += 1.0;
+    interior[2] += p_ref / membrane::kLatticeDirections;
   }
 }
 

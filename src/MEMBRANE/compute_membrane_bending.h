@@ -37,7 +37,7 @@ class ComputeMembraneBending : public Compute {
   double *bending;
   double summary[3];
 
-  void find_pairs();
+  void find_pairs(double *interior);
   int partner(int i, tagint tag) const;
 };
 

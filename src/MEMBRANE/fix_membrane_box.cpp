@@ -15,6 +15,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "group.h"
 #include "input.h"
 #include "modify.h"
 #include "update.h"
@@ -345,6 +346,7 @@ void FixMembraneBox::apply(Stage stage)
 {
   const double X_prev = X;
   const double F_prev = Fsum;
+  const bool first = !have_side;    // the cube's first position: nothing has moved yet
   if (stage == Stage::step)
     X = next_side();
   else if (stage == Stage::setup || !have_side)
@@ -396,14 +398,15 @@ void FixMembraneBox::apply(Stage stage)
   }
   MPI_Allreduce(local, sums, kNumSums, MPI_DOUBLE, MPI_SUM, world);
 
+  if (sums[kSumEscaped] > 0.0 && first) cube_smaller_than_sheet();
   if (sums[kSumEscaped] > 0.0) {
-    tagint first = 0;
-    MPI_Allreduce(&escaped_tag, &first, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+    tagint first_tag = 0;
+    MPI_Allreduce(&escaped_tag, &first_tag, 1, MPI_LMP_TAGINT, MPI_MIN, world);
     error->all(FLERR,
                "Fix membrane/box: atom {} is on or outside a wall of the cube (side {}) at step "
                "{}: it went through the wall ({} atoms outside); reduce the timestep or the wall "
                "speed, or raise Yw",
-               first, X, update->ntimestep, static_cast<bigint>(sums[kSumEscaped]));
+               first_tag, X, update->ntimestep, static_cast<bigint>(sums[kSumEscaped]));
   }
 
   Fsum = 0.0;
@@ -411,6 +414,41 @@ void FixMembraneBox::apply(Stage stage)
   if (stage == Stage::step && have_side)
     W_ext += membrane::wall_work_increment(F_prev, Fsum, X_prev, X);
   have_side = true;
+}
+
+/* ----------------------------------------------------------------------
+   atoms outside the cube where it starts: nothing went through a wall, the
+   cube is too small for the sheet; say so with both sizes
+------------------------------------------------------------------------- */
+
+void FixMembraneBox::cube_smaller_than_sheet()
+{
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; k++) {
+    lo[k] = std::numeric_limits<double>::max();
+    hi[k] = -std::numeric_limits<double>::max();
+  }
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    for (int k = 0; k < 3; k++) {
+      lo[k] = std::fmin(lo[k], x[i][k] - atom->radius[i]);
+      hi[k] = std::fmax(hi[k], x[i][k] + atom->radius[i]);
+    }
+  }
+  double lo_all[3], hi_all[3];
+  MPI_Allreduce(lo, lo_all, 3, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(hi, hi_all, 3, MPI_DOUBLE, MPI_MAX, world);
+  double need = 0.0;    // side of the smallest cube about the centre that holds the sheet
+  for (int k = 0; k < 3; k++)
+    need = std::fmax(need, 2.0 * std::fmax(hi_all[k] - center[k], center[k] - lo_all[k]));
+  error->all(FLERR,
+             "Fix membrane/box: the cube starts smaller than the sheet: side {} at step {}, but "
+             "the atoms of group {} (with their radii) span {:.6g} x {:.6g} x {:.6g} and need a "
+             "cube of side {:.6g} about the centre ({}, {}, {}); start the cube at X0 >= {:.6g}",
+             X, update->ntimestep, group->names[igroup], hi_all[0] - lo_all[0],
+             hi_all[1] - lo_all[1], hi_all[2] - lo_all[2], need, center[0], center[1], center[2],
+             need);
 }
 
 /* ---------------------------------------------------------------------- */

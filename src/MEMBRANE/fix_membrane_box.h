@@ -68,6 +68,7 @@ class FixMembraneBox : public Fix {
   double current_side();
   double next_side();
   void check_cube();
+  void cube_smaller_than_sheet();
   std::string mode_name() const;
 };
 

@@ -11,6 +11,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "membrane_checks.h"
 #include "update.h"
 
 #include "membrane_damping_kernel.h"
@@ -28,9 +29,9 @@ constexpr int kRotation = 1;
 /* ---------------------------------------------------------------------- */
 
 FixMembraneDamping::FixMembraneDamping(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), gamma_t(0.0),
-    gamma_r(0.0), local_dissipated{0.0, 0.0}, restart_dissipated{0.0, 0.0}, dissipated{0.0, 0.0},
-    dissipated_step(-1)
+    Fix(lmp, narg, arg), gamma_t(0.0), gamma_r(0.0),
+    inertia_prefactor(membrane::kSphereInertiaFactor), local_dissipated{0.0, 0.0},
+    restart_dissipated{0.0, 0.0}, dissipated{0.0, 0.0}, dissipated_step(-1)
 {
   if (narg != 5)
     error->all(FLERR, "Fix membrane/damping expects 2 arguments (gamma_t gamma_r), got {}",
@@ -65,6 +66,8 @@ void FixMembraneDamping::init()
 {
   if (!atom->rmass_flag && !atom->mass_setflag)
     error->all(FLERR, "Fix membrane/damping requires per-atom or per-type masses");
+  // the rotational tally needs the integrator's moment of inertia (fix nve/bpm/sphere disc)
+  inertia_prefactor = membrane_checks::inertia_prefactor(lmp, groupbit);
 }
 
 /* ----------------------------------------------------------------------
@@ -98,7 +101,8 @@ void FixMembraneDamping::apply(bool tally)
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
     const double *omega = rotation ? atom->omega[i] : zero;
     double *torque = rotation ? atom->torque[i] : no_torque;
-    const double inertia = rotation ? membrane::sphere_inertia(m, atom->radius[i]) : 1.0;
+    const double inertia =
+        rotation ? membrane::sphere_inertia(m, atom->radius[i], inertia_prefactor) : 1.0;
 
     double fd[3], td[3];
     membrane::damping_force(gamma_t, v[i], fd);      // f_d = -gamma_t v

@@ -32,6 +32,7 @@ class FixMembraneDamping : public Fix {
 
  private:
   double gamma_t, gamma_r;
+  double inertia_prefactor;        // I = c m r^2 of the integrator (0.4 sphere, 0.5 disc)
   double local_dissipated[2];      // this rank's tally since the run began: translation, rotation
   double restart_dissipated[2];    // the total read from a restart file
   double dissipated[2];            // global totals, valid at step `dissipated_step`

@@ -4,12 +4,12 @@
    Shared by pair_style membrane/contact (sphere-sphere) and fix membrane/box
    (sphere-wall).  No LAMMPS includes; plain numbers in and out.
 
-   Reference: DESIGN.md, section "Contact".
+   Reference: doc/design.rst, section "Contact" (C1)-(C4).
      overlap  delta = r_i + r_j - r  (contact only for delta > 0)
      hooke    F = Y delta,                      E = 1/2 Y delta^2     (the paper)
      hertz    F = 4/3 E* sqrt(R*) delta^{3/2},  E = 8/15 E* sqrt(R*) delta^{5/2}
               R* = r_i r_j / (r_i + r_j)
-   For a sphere against a flat wall (DESIGN.md, "Cube") the same law is used
+   For a sphere against a flat wall (doc/design.rst, "Cube") the same law is used
    with R* = r, the sphere radius.
 ------------------------------------------------------------------------- */
 
@@ -22,7 +22,7 @@ namespace membrane {
 
 enum class ContactLaw { hooke, hertz };
 
-// Law prefactors (DESIGN.md "Contact").
+// Law prefactors (doc/design.rst, "Contact").
 constexpr double kHookeEnergyPrefactor = 0.5;           // E = 1/2 Y delta^2
 constexpr double kHertzForcePrefactor = 4.0 / 3.0;      // F = 4/3 E* sqrt(R*) delta^{3/2}
 constexpr double kHertzEnergyPrefactor = 8.0 / 15.0;    // E = 8/15 E* sqrt(R*) delta^{5/2}
@@ -32,7 +32,7 @@ struct ContactResult {
   double fmag;      // repulsive normal force magnitude (>= 0)
 };
 
-// R* = r_i r_j / (r_i + r_j)  (DESIGN.md "Contact")
+// R* = r_i r_j / (r_i + r_j)  (doc/design.rst, "Contact")
 inline double effective_radius(double ri, double rj)
 {
   return ri * rj / (ri + rj);
@@ -57,11 +57,20 @@ inline ContactResult contact_law(ContactLaw law, double coeff, double rstar, dou
   return res;
 }
 
+// Contact stiffness dF/d(delta) at overlap delta > 0 (the stability of the time step):
+// hooke Y; hertz 2 E* sqrt(R* delta) (the derivative of F = 4/3 E* sqrt(R*) delta^{3/2}).
+inline double contact_stiffness(ContactLaw law, double coeff, double rstar, double delta)
+{
+  if (law == ContactLaw::hooke) return coeff;
+  if (!(delta > 0.0)) return 0.0;
+  return 1.5 * kHertzForcePrefactor * coeff * std::sqrt(rstar * delta);
+}
+
 // Pair helper for the inner loop of the pair style, LAMMPS convention:
 // with del = x_i - x_j and rsq = |del|^2, the force on i is del * fpair_over_r
 // (and -del * fpair_over_r on j); fpair_over_r >= 0 is repulsive.
 // Returns false (fpair_over_r = energy = 0) when the spheres do not overlap
-// (r >= r_i + r_j, DESIGN.md "Contact": contact only for delta > 0).
+// (r >= r_i + r_j, doc/design.rst, "Contact": contact only for delta > 0).
 // Coincident centres (rsq == 0) have no force direction: energy is returned,
 // fpair_over_r is 0.
 inline bool sphere_contact(ContactLaw law, double coeff, double ri, double rj, double rsq,

@@ -3,8 +3,8 @@
 
    Used by fix membrane/damping.  No LAMMPS includes.
 
-   Reference: DESIGN.md, "The model in one paragraph" (force -gamma v on each
-   sphere) and "Measures of the paper" (E_d, energy balance
+   Reference: doc/design.rst, "Damping" (D1), (D2) (force -gamma v on each
+   sphere) and "Measures of the paper" (E_d, energy balance (E1)
    W_ext = E_b + E_s + E_ext + E_d + E_m).
 
    Force   f_d = -gamma_t v           torque  t_d = -gamma_r omega
@@ -56,10 +56,10 @@ namespace membrane {
 constexpr double kSphereInertiaFactor = 0.4;        // I = 2/5 m r^2 (solid sphere, LAMMPS)
 constexpr double kDampingCorrectionFactor = 0.5;    // dt^2/(2m) in the tally (*)
 
-// I = 2/5 m r^2
-inline double sphere_inertia(double mass, double radius)
+// I = c m r^2: c = 2/5 for a solid sphere (the default), 1/2 for fix nve/bpm/sphere disc
+inline double sphere_inertia(double mass, double radius, double c = kSphereInertiaFactor)
 {
-  return kSphereInertiaFactor * mass * radius * radius;
+  return c * mass * radius * radius;
 }
 
 // f_d = -gamma_t v

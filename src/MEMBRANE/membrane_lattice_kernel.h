@@ -3,7 +3,7 @@
 
    Used by the membrane/sheet command.  No LAMMPS includes.
 
-   Reference: DESIGN.md, "The model in one paragraph" (a sheet is a triangular
+   Reference: doc/design.rst, "The model" and "Lattice" (a sheet is a triangular
    lattice of spheres, nearest neighbours joined by beams); paper sizes
    W = 40 and 80 with d = a = 1 give about 1.8e3 and 7.4e3 spheres.
 

@@ -33,6 +33,12 @@ namespace {
 constexpr double kDefaultSpacing = 1.0;
 constexpr double kDefaultMass = 1.0;
 constexpr double kHalf = 0.5;
+// a sheet thinner than this fraction of the sphere diameter is flat for neighbor binning: LAMMPS
+// stops ("box size << cutoff") when a shrink-wrapped box is thinner than 1/100 of a bin, and a
+// bin is at least half the contact cutoff d
+constexpr double kFlatFraction = 0.02;
+// Domain::boundary code of a shrink-wrapped side without a minimum (boundary s)
+constexpr int kBoundaryShrink = 2;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -167,6 +173,25 @@ void MembraneSheet::command(int narg, char **arg)
                      "({}, {}, {}), box {} to {} along {})",
                      k + 1, x[0], x[1], x[2], domain->boxlo[dim], domain->boxhi[dim], "xyz"[dim]);
     }
+
+  // a flat sheet in a box that shrink-wraps along z (boundary s) leaves the box no thickness
+
+  double zlo = 0.0, zhi = 0.0;
+  for (long k = 0; k < nsites; ++k) {
+    const double z = xyz[3 * k + 2];
+    zlo = k == 0 ? z : std::min(zlo, z);
+    zhi = k == 0 ? z : std::max(zhi, z);
+  }
+  const bool shrink_z = domain->boundary[2][0] == kBoundaryShrink ||
+      domain->boundary[2][1] == kBoundaryShrink;
+  if (shrink_z && zhi - zlo < kFlatFraction * d && comm->me == 0)
+    error->warning(FLERR,
+                   "membrane/sheet: the sheet is flat (thickness {:.3g} along z) and the box "
+                   "shrink-wraps along z (boundary s): the box loses its thickness and the first "
+                   "run stops with 'Cannot use neighbor bins - box size << cutoff'; add "
+                   "'noise A seed S' (e.g. noise 0.1 seed 4928) or use boundary s s m with a "
+                   "thin initial box",
+                   zhi - zlo);
 
   // room for the bonds: stored once (on the lower ID) with newton_bond on, twice off
 

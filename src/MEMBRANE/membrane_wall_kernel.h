@@ -3,7 +3,7 @@
 
    Used by fix membrane/box.  No LAMMPS includes.
 
-   Reference: DESIGN.md, section "Cube".
+   Reference: doc/design.rst, section "Cube" (W1)-(W4).
      walls at c_k -/+ X/2 on each axis k
      delta_w = r - d, d = distance from the sphere centre to the wall plane
        wall lo: d = x_k - (c_k - X/2)      wall hi: d = (c_k + X/2) - x_k
@@ -49,7 +49,7 @@ inline void cube_walls(ContactLaw law, double Yw, const double c[3], double X, c
     const double d_lo = x[k] - (c[k] - halfX);    // d = x_k - (c_k - X/2)
     const double d_hi = (c[k] + halfX) - x[k];    // d = (c_k + X/2) - x_k
     if (d_lo <= 0.0 || d_hi <= 0.0) res.escaped = true;
-    // delta_w = r - d; the wall is flat, so R* = r (DESIGN.md "Cube")
+    // delta_w = r - d; the wall is flat, so R* = r (doc/design.rst, "Cube")
     const ContactResult lo = contact_law(law, Yw, r, r - d_lo);
     const ContactResult hi = contact_law(law, Yw, r, r - d_hi);
     res.wall_force[2 * k] = lo.fmag;
@@ -61,7 +61,7 @@ inline void cube_walls(ContactLaw law, double Yw, const double c[3], double X, c
   }
 }
 
-// F = sum of the normal force magnitudes on the six walls (DESIGN.md "Cube").
+// F = sum of the normal force magnitudes on the six walls (doc/design.rst, "Cube").
 inline double total_wall_force(const WallResult &res)
 {
   double sum = 0.0;
@@ -70,7 +70,7 @@ inline double total_wall_force(const WallResult &res)
 }
 
 // Rate of work done by the moving walls on the sphere, dW_ext/dt = sum_w F_w v_w
-// (DESIGN.md "Cube"), each wall moving inward at v_w = -1/2 dX/dt; positive when
+// (doc/design.rst, "Cube"), each wall moving inward at v_w = -1/2 dX/dt; positive when
 // the cube shrinks (dXdt < 0) on a pressed sphere.  Equals -dE_ext/dX * dX/dt at
 // fixed x, since d(delta_w)/dX = -1/2 for every wall.
 inline double wall_power(const WallResult &res, double dXdt)
@@ -79,7 +79,7 @@ inline double wall_power(const WallResult &res, double dXdt)
   return total_wall_force(res) * v_in;          // sum_w F_w v_w
 }
 
-// Solid volume fraction phi = sum_i (pi/6) d_i^3 / X^3 (DESIGN.md "Cube"),
+// Solid volume fraction phi = sum_i (pi/6) d_i^3 / X^3 (doc/design.rst, "Cube"),
 // given sum_d3 = sum_i d_i^3 over the spheres (diameters, not radii).
 inline double packing_fraction(double sum_d3, double X)
 {
@@ -108,7 +108,7 @@ inline double mean_wall_pressure(double F, double X)
 
 // Work of the walls on the spheres over one velocity-Verlet step in which the
 // side goes from X_prev to X_now and the total wall force from F_prev to F_now:
-// the trapezoidal rule for int F v_w dt with v_w dt = -1/2 dX (DESIGN.md "Cube"),
+// the trapezoidal rule for int F v_w dt with v_w dt = -1/2 dX (doc/design.rst, "Cube"),
 //   dW = 1/2 (F_prev + F_now) * (-1/2) (X_now - X_prev).
 // Together with the trapezoidal work of velocity Verlet on the atoms this closes
 // the energy balance to O(dt^2); for forces linear in X at fixed x it is exact.

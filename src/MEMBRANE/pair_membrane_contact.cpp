@@ -167,7 +167,7 @@ void PairMembraneContact::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style membrane/contact  (no arguments)
+   pair_style membrane/contact [check/overlap yes|no]
 ------------------------------------------------------------------------- */
 
 void PairMembraneContact::settings(int narg, char **arg)
@@ -266,16 +266,32 @@ void PairMembraneContact::init_style()
 }
 
 /* ----------------------------------------------------------------------
-   the time step must resolve the stiffest Hooke contact: omega = sqrt(2 Y / m_min)
+   during a run in which a fix integrates, the time step must resolve the
+   stiffest contact the run can reach: omega = sqrt(2 k / m_min) with k the
+   contact stiffness dF/d(delta) of membrane_contact_kernel.h (hooke: Y;
+   hertz: at the overlap the guard stops at, the smaller radius, of the
+   largest spheres of the two types). run 0, minimize, write_data: no check
 ------------------------------------------------------------------------- */
 
 void PairMembraneContact::check_timestep()
 {
-  double ymax = 0.0;
+  if (update->whichflag != 1 || atom->natoms == 0) return;
+  bool integrates = false;
+  for (const auto &ifix : modify->get_fix_list())
+    if (ifix->time_integrate) integrates = true;
+  if (!integrates) return;
+
+  double kmax = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j] && law[i][j] == kHooke) ymax = MAX(ymax, stiff[i][j]);
-  if (ymax <= 0.0 || atom->natoms == 0) return;
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!setflag[i][j] || maxrad[i] <= 0.0 || maxrad[j] <= 0.0) continue;
+      const double rstar = membrane::effective_radius(maxrad[i], maxrad[j]);
+      const double delta = MIN(maxrad[i], maxrad[j]);
+      kmax = MAX(kmax,
+                 membrane::contact_stiffness(static_cast<ContactLaw>(law[i][j]), stiff[i][j], rstar,
+                                             delta));
+    }
+  if (kmax <= 0.0) return;
 
   double mmin_local = BIG;
   for (int i = 0; i < atom->nlocal; i++)
@@ -284,18 +300,19 @@ void PairMembraneContact::check_timestep()
   MPI_Allreduce(&mmin_local, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
   if (mmin >= BIG || mmin <= 0.0) return;
 
-  const double omega_dt = sqrt(2.0 * ymax / mmin) * update->dt;
+  const double omega = sqrt(2.0 * kmax / mmin);
+  const double omega_dt = omega * update->dt;
   if (omega_dt > kVerletStabilityLimit)
     error->all(FLERR,
-               "Pair membrane/contact: time step {} is too large for contact stiffness {} and "
-               "mass {}: omega*dt = {:.3g} > 2, velocity Verlet is unstable; use a time step "
+               "Pair membrane/contact: time step {} is too large for contact stiffness {:.6g} and "
+               "mass {:.6g}: omega*dt = {:.3g} > 2, velocity Verlet is unstable; use a time step "
                "below {:.3g}",
-               update->dt, ymax, mmin, omega_dt, kVerletAccuracyLimit / sqrt(2.0 * ymax / mmin));
+               update->dt, kmax, mmin, omega_dt, kVerletAccuracyLimit / omega);
   if (omega_dt > kVerletAccuracyLimit && comm->me == 0)
     error->warning(FLERR,
                    "Pair membrane/contact: time step {} resolves the stiffest contact poorly "
                    "(omega*dt = {:.3g}); a time step below {:.3g} is recommended",
-                   update->dt, omega_dt, kVerletAccuracyLimit / sqrt(2.0 * ymax / mmin));
+                   update->dt, omega_dt, kVerletAccuracyLimit / omega);
 }
 
 /* ----------------------------------------------------------------------

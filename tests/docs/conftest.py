@@ -62,7 +62,7 @@ def sheet_atoms(nx=4, ny=4, a=1.0):
         f"pair_style     zero {1.5 * a}",
         "pair_coeff     * *",
         f"create_bonds   many all all 1 {0.9 * a} {1.1 * a}",
-        "special_bonds  lj 0.0 1.0 1.0",
+        "special_bonds  lj 1.0 1.0 1.0    # bonded neighbours keep their contact (doc/design.rst)",
         "pair_style     membrane/contact",
         "pair_coeff     * * hooke 1.0e7",
         "bond_style     membrane/beam",

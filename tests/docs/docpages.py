@@ -45,6 +45,9 @@ PRE_BOX = {"units", "atom_style", "dimension", "boundary", "atom_modify", "newto
 
 DECKS = ("sheet", "box", "region", "none")
 
+# Pages of doc/ that document the project, not a style: no style sections, no Examples.
+PROJECT_PAGES = {"design"}
+
 # Commands that create the simulation box: a block with one of them gets deck=region
 # (everything of the set-up deck before create_box) unless a marker says otherwise.
 CREATES_BOX = {"create_box", "read_data", "read_restart"}

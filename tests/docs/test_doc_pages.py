@@ -8,7 +8,7 @@ import pytest
 import docpages
 from conftest import DOC, deck_for, run_deck
 
-PAGES = sorted(DOC.glob("*.rst"))
+PAGES = sorted(p for p in DOC.glob("*.rst") if p.stem not in docpages.PROJECT_PAGES)
 
 
 def test_every_registered_style_has_a_page(registered_styles):

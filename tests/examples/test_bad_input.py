@@ -89,6 +89,19 @@ CASES = [
      {"sheet": SECTIONS["sheet"] + "\nvariable big atom 1e300*1e300"
                "\nvariable nan atom v_big-v_big\nset atom 1 quat 0 0 1 v_nan"},
      "has a zero or non-finite quaternion"),
+    # an integrator that does not rotate the quaternions: the beams would see no rotation
+    # (membrane_checks.cpp, issue 17)
+    ("bond", "integrator_nve_sphere", {"integrate": "fix nve all nve/sphere"},
+     "fix nve (style nve/sphere) integrates 16 atoms that carry beams without rotating their "
+     "quaternions"),
+    ("bond", "integrator_nve", {"integrate": "fix nve all nve"},
+     "fix nve (style nve) integrates 16 atoms that carry beams"),
+    ("bond", "integrator_nvt_sphere", {"integrate": "fix nve all nvt/sphere temp 1e-3 1e-3 0.1"},
+     "fix nve (style nvt/sphere) integrates 16 atoms that carry beams"),
+    ("bond", "integrator_second_fix", {"integrate": "group half id <= 8\ngroup rest id > 8\n"
+                                                    "fix nve half nve/bpm/sphere\n"
+                                                    "fix nve2 rest nve/sphere"},
+     "fix nve2 (style nve/sphere) integrates 8 atoms that carry beams"),
     # ---- pair_style membrane/contact (pair_membrane_contact.cpp)
     ("pair", "unknown_keyword", {"pair": "pair_style membrane/contact cutoff 2\n"
                                          "pair_coeff * * hooke 1e7"},
@@ -119,6 +132,11 @@ CASES = [
      "requires atoms with a radius"),
     ("pair", "timestep_too_large", {"timestep": "timestep 1.0e-3"},
      "time step 0.001 is too large for contact stiffness"),
+    # Hertz contacts are checked too, at their stiffest: 2 E* sqrt(R* r) = 7.1e6 here (issue 17)
+    ("pair", "timestep_too_large_hertz", {"pair": "pair_style membrane/contact\n"
+                                                  "pair_coeff * * hertz 1.0e7",
+                                          "timestep": "timestep 1.0e-3"},
+     "time step 0.001 is too large for contact stiffness 7.07"),
     ("pair", "overlap_beyond_radius", {"sheet": SECTIONS["sheet"] + "\nset atom 1 x 0.3 y 0.2 z 0"
                                                 "\nset atom 2 x 0.35 y 0.2 z 0",
                                        "computes": "", "thermo": "thermo 5"},
@@ -194,8 +212,9 @@ CASES = [
     ("box", "sphere_through_wall", {"box_fix": "fix box all membrane/box 1e7 size 8 2 "
                                                "center 0 0 0", "run": "run 10"},
      "went through the wall"),
-    ("box", "sphere_outside_at_start", {"box_fix": "fix box all membrane/box 1e7 size 3 3"},
-     "went through the wall"),
+    # the cube smaller than the sheet at the start: nothing went through a wall (issue 17)
+    ("box", "cube_smaller_than_sheet", {"box_fix": "fix box all membrane/box 1e7 size 3 3"},
+     "the cube starts smaller than the sheet: side 3 at step 0, but the atoms of group all"),
     ("box", "respa", {"run": "run_style respa 2 2 pair 1 bond 1\nrun 10"},
      "does not support run_style respa"),
     # ---- compute membrane/bending (compute_membrane_bending.cpp)
@@ -346,3 +365,79 @@ def test_bad_input_stops_with_a_message(lmp, tmp_path, style, name, replace, exp
     assert any(expected in l for l in errors), \
         f"ERROR does not name the problem (expected {expected!r}):\n" + "\n".join(errors)
     assert not CRASH.search(out), f"crash report in the output\n{out[-3000:]}"
+
+
+# ---- legal input that is probably wrong: a WARNING, printed once, and the run goes on
+# (style, id, sections replaced, expected text in the WARNING line)
+WARNING_CASES = [
+    # the beams' reference state is the current shape (membrane_checks.cpp)
+    ("bond", "reference_after_step_0", {"timestep": "timestep 1.0e-4\nreset_timestep 100"},
+     "takes the beams' reference state at step 100, not 0"),
+    ("bond", "reference_while_moving", {"run": "velocity all set 0.01 0 0\nrun 10"},
+     "takes the beams' reference state while 16 atoms carrying beams move"),
+    # the sheet turned by 180 degrees, so that the spatial sort of reset_atoms renumbers it; the
+    # computes keep atom IDs of their own (the pairs of compute membrane/bending): left out
+    ("bond", "reset_atoms_id_after_reference",
+     {"sheet": SECTIONS["sheet"] + "\ndisplace_atoms all rotate 0 0 0 0 0 1 180 units box",
+      "computes": "", "thermo": "thermo 5", "run": "run 0\nreset_atoms id sort yes\nrun 10"},
+     "atoms carrying beams have other IDs than when the beams' reference state was taken"),
+    # compute membrane/bending defined on a curved sheet (compute_membrane_bending.cpp)
+    ("bending", "reference_not_flat",
+     {"sheet": SECTIONS["sheet"] + "\nvariable zf atom 0.5*x*x\nset group all z v_zf"},
+     "the reference lattice (the positions when the compute was defined) is not a flat sheet"),
+    # a flat sheet in a box that shrink-wraps along z (membrane_sheet.cpp); no run: LAMMPS
+    # would stop at its neighbor bins
+    ("sheet", "flat_in_shrink_wrapped_z",
+     {"atom": "boundary f f s\natom_style bpm/sphere",
+      "sheet": "membrane/sheet 1 1 shape square 4 spacing 1.0 diameter 1.0 mass 1.0 "
+               "center 0 0 0", "run": ""},
+     "the sheet is flat (thickness 0 along z) and the box shrink-wraps along z (boundary s)"),
+]
+
+# legal input that used to stop: now it runs without an ERROR (issue 17, point 2)
+RUNS_CASES = [
+    # a static energy evaluation: no integrator, LAMMPS's default lj time step 0.005
+    ("pair", "run_0_without_integrator", {"integrate": "", "timestep": "", "run": "run 0"}),
+    ("pair", "minimize_with_default_timestep",
+     {"integrate": "", "timestep": "", "box_fix": "", "damp": "",
+      "thermo": "thermo_style custom step pe c_bend[1]",
+      "run": "min_style fire\nminimize 0 1e-8 20 200"}),
+]
+
+
+def run_deck(lmp, tmp_path, text):
+    (tmp_path / "in.deck").write_text(text)
+    proc = subprocess.run([lmp, "-in", "in.deck", "-log", "none"], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120)
+    return proc, proc.stdout + proc.stderr
+
+
+def test_base_deck_runs_without_the_warnings(lmp, tmp_path):
+    """The deck every case starts from is correct: none of the warnings below fires on it."""
+    proc, out = run_deck(lmp, tmp_path, deck())
+    assert proc.returncode == 0, out[-3000:]
+    fired = [l for l in out.splitlines() if "WARNING" in l
+             and any(case[3] in l for case in WARNING_CASES)]
+    assert not fired, "\n".join(fired)
+
+
+@pytest.mark.parametrize("style,name,replace,expected", WARNING_CASES,
+                         ids=[f"{c[0]}-{c[1]}" for c in WARNING_CASES])
+def test_probably_wrong_input_warns_once(lmp, tmp_path, style, name, replace, expected):
+    text = deck(**replace)
+    proc, out = run_deck(lmp, tmp_path, text)
+    assert proc.returncode == 0, f"{style}/{name}: exit {proc.returncode}\n{out[-3000:]}\n{text}"
+    hits = [l for l in out.splitlines() if "WARNING" in l and expected in l]
+    assert len(hits) == 1, (f"{style}/{name}: expected one WARNING with {expected!r}, got "
+                            f"{len(hits)}:\n" + "\n".join(l for l in out.splitlines() if "WARNING" in l)
+                            + f"\n{text}")
+    assert not CRASH.search(out), f"crash report in the output\n{out[-3000:]}"
+
+
+@pytest.mark.parametrize("style,name,replace", RUNS_CASES, ids=[f"{c[0]}-{c[1]}" for c in RUNS_CASES])
+def test_legal_input_runs(lmp, tmp_path, style, name, replace):
+    text = deck(**replace)
+    proc, out = run_deck(lmp, tmp_path, text)
+    errors = [l for l in out.splitlines() if "ERROR" in l]
+    assert proc.returncode == 0 and not errors, f"{style}/{name}: exit {proc.returncode}\n" \
+                                                + "\n".join(errors or out.splitlines()[-20:])

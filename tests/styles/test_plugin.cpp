@@ -10,7 +10,7 @@ using membrane_test::LammpsTest;
 
 namespace {
 
-// Every style the package promises (DESIGN.md, "Styles"); the test fails if one is missing.
+// Every style the package promises (README.md, "Styles"); the test fails if one is missing.
 const std::set<std::string> kExpectedStyles = {
     "bond membrane/beam",       "command membrane/sheet", "compute membrane/bending",
     "compute membrane/wrinkle", "fix membrane/box",       "fix membrane/damping",

@@ -1,4 +1,4 @@
-// Unit tests of membrane_contact_kernel.h (DESIGN.md "Contact").
+// Unit tests of membrane_contact_kernel.h (doc/design.rst, "Contact").
 
 #include "membrane_contact_kernel.h"
 
@@ -14,7 +14,7 @@ namespace {
 constexpr double kRelTol = 1e-12;     // closed forms
 constexpr double kFdRelTol = 1e-7;    // central differences
 
-// Closed forms written out independently of the kernel (DESIGN.md "Contact").
+// Closed forms written out independently of the kernel (doc/design.rst, "Contact").
 double hooke_force(double Y, double delta)
 {
   return Y * delta;

@@ -1,4 +1,4 @@
-// Unit tests of membrane_wall_kernel.h (DESIGN.md "Cube").
+// Unit tests of membrane_wall_kernel.h (doc/design.rst, "Cube").
 
 #include "membrane_wall_kernel.h"
 
@@ -18,7 +18,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kYw = 1e6;
 const ContactLaw kLaws[] = {ContactLaw::hooke, ContactLaw::hertz};
 
-// wall law written out independently (DESIGN.md "Cube"; hertz with R* = r)
+// wall law written out independently (doc/design.rst, "Cube"; hertz with R* = r)
 double wall_force_ref(ContactLaw law, double r, double delta)
 {
   if (delta <= 0.0) return 0.0;

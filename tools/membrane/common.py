@@ -20,7 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 import numpy as np  # noqa: E402
 
-__all__ = ["plt", "save_figure", "write_json", "number", "to_jsonable", "run_cli", "require_file"]
+__all__ = ["plt", "save_figure", "write_json", "relative_paths", "number", "to_jsonable", "run_cli", "require_file"]
 
 
 def require_file(path: str, what: str) -> str:
@@ -68,12 +68,25 @@ def save_figure(fig, out: str, name: str) -> List[str]:
     return paths
 
 
+def relative_paths(value: Any, base: str) -> Any:
+    """Every absolute path in ``value`` (nested dicts and lists of strings) made relative to
+    the folder ``base``, so that a results file does not carry the machine's paths."""
+    if isinstance(value, dict):
+        return {k: relative_paths(v, base) for k, v in value.items()}
+    if isinstance(value, list):
+        return [relative_paths(v, base) for v in value]
+    if isinstance(value, str) and os.path.isabs(value):
+        return os.path.relpath(value, os.path.abspath(base))
+    return value
+
+
 def write_json(data: Dict[str, Any], out: str, name: str) -> str:
-    """Write ``data`` (made JSON-safe) to ``<out>/<name>.json``; return the path."""
+    """Write ``data`` (made JSON-safe) to ``<out>/<name>.json``, with paths relative to ``out``;
+    return the path."""
     os.makedirs(out, exist_ok=True)
     path = os.path.join(out, f"{name}.json")
     with open(path, "w", encoding="utf-8") as handle:
-        json.dump(to_jsonable(data), handle, indent=2, sort_keys=False)
+        json.dump(relative_paths(to_jsonable(data), out), handle, indent=2, sort_keys=False)
         handle.write("\n")
     return path
 

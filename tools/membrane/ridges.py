@@ -78,7 +78,9 @@ def analyse(frame, reference, pcol="c_bend", ebcol="c_eb", escol="c_es", pmax=0.
 
 def figure(res, out, name="fig3", inputs=None, step=None, pmax=0.6):
     x, y = res["ref"]
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4.4), sharex=True, sharey=True)
+    # constrained layout keeps the x labels inside the figure with equal aspect and a suptitle
+    # (tight_layout cut them off)
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.4), sharex=True, sharey=True, layout="constrained")
     titles = {"p": f"(A) local bending p < {pmax}", "E_b": r"(B) highest beam energy $E_b$",
               "E_s": r"(C) highest contact energy $E_s$"}
     for ax, key, cmap in zip(axes, ("p", "E_b", "E_s"), ("viridis_r", "magma", "magma")):
@@ -93,7 +95,6 @@ def figure(res, out, name="fig3", inputs=None, step=None, pmax=0.6):
     fig.suptitle(f"step {step}: top-sets of {res['size']} of {res['n']} sites; overlap with (A): "
                  f"E_b {ov['p&E_b']['of_first']:.2f}, E_s {ov['p&E_s']['of_first']:.2f} "
                  f"(chance {ov['p&E_b']['chance']:.2f})", fontsize=9)
-    fig.tight_layout()
     paths = save_figure(fig, out, name)
     numbers = {
         "overlap p<0.6 with top E_b": number(ov["p&E_b"]["of_first"],

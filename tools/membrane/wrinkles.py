@@ -91,6 +91,12 @@ def analyse(delta, ratio, W: Optional[float], tol: float = 0.1, min_points: int 
             "slope_over_prediction": fit.slope / pred if pred else None}
 
 
+def width_label(W) -> str:
+    """Which width the prediction uses: the sheet's extent along the compression at Delta = 0
+    (centre to centre; 11.5 for the W = 12 deck), not the deck's nominal W."""
+    return f"W = {W:.1f} (extent along the compression at $\\Delta$ = 0)"
+
+
 def figure(delta, ratio, W, res, out, name="fig2", inputs=None):
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
     fit = res["fit"]
@@ -103,7 +109,7 @@ def figure(delta, ratio, W, res, out, name="fig2", inputs=None):
                 label=f"fit $A/\\lambda = s\\sqrt{{\\Delta}}$, s = {fit.slope:.4f}")
         if res["predicted_slope"]:
             ax.plot(xd, res["predicted_slope"] * np.sqrt(d), "--",
-                    label=r"$(1/\pi)\sqrt{\Delta/W}$" + f", W = {W:.1f}")
+                    label=r"$(1/\pi)\sqrt{\Delta/W}$" + f", {width_label(W)}")
         stop = res["delta_stop"] if ax is a else np.sqrt(res["delta_stop"])
         ax.axvline(stop, color="0.5", ls=":", label="end of the √ law")
         ax.set_xlabel(xl)

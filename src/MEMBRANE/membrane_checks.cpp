@@ -1,0 +1,202 @@
+/* ----------------------------------------------------------------------
+   MEMBRANE package: checks of a deck's set-up that the styles share
+   (membrane_checks.h; doc/design.rst, "Checks")
+------------------------------------------------------------------------- */
+
+#include "membrane_checks.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_bond_history.h"
+#include "fix_nve_bpm_sphere.h"
+#include "fix_store_atom.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cmath>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// update->whichflag during a run (1) or a minimization (2); 0 for write_data etc.
+constexpr int kWhichRun = 1;
+
+// per-atom record of the atom IDs when the beams' reference state was taken: the ID and the
+// ID + kRecordMark (a pair that memory left over from a grown array does not make)
+const char *const kTagStoreId = "MEMBRANE_BEAM_TAGS";
+constexpr int kTagColumns = 2;
+constexpr double kRecordMark = 0.5;
+
+constexpr double kSphereInertia = 0.4;    // I = 2/5 m r^2, LAMMPS's solid sphere
+
+// the integrators that rotate atom->quat with omega (fix move: prescribed motion, rotates too)
+bool rotates_quaternions(const Fix *fix)
+{
+  return utils::strmatch(fix->style, "^nve/bpm/sphere") || utils::strmatch(fix->style, "^move$");
+}
+
+// an atom carries a beam if it has bonded partners (either end, newton_bond on or off)
+bool carries_beam(const Atom *atom, int i)
+{
+  if (atom->nspecial) return atom->nspecial[i][0] > 0;
+  return atom->num_bond && atom->num_bond[i] > 0;
+}
+
+bigint count_all(LAMMPS *lmp, bigint local)
+{
+  bigint all = 0;
+  MPI_Allreduce(&local, &all, 1, MPI_LMP_BIGINT, MPI_SUM, lmp->world);
+  return all;
+}
+
+void check_integrators(LAMMPS *lmp)
+{
+  Atom *atom = lmp->atom;
+  for (const auto &fix : lmp->modify->get_fix_list()) {
+    if (!fix->time_integrate || rotates_quaternions(fix)) continue;
+    bigint local = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & fix->groupbit) && carries_beam(atom, i)) ++local;
+    const bigint n = count_all(lmp, local);
+    if (n > 0)
+      lmp->error->all(FLERR,
+                      "Bond style membrane/beam: fix {} (style {}) integrates {} atoms that carry "
+                      "beams without rotating their quaternions, so the beams would see no "
+                      "rotation; integrate them with fix nve/bpm/sphere",
+                      fix->id, fix->style, n);
+  }
+}
+
+// the record of atom IDs; created (empty) if there is none, also when read from a restart file
+FixStoreAtom *tag_store(LAMMPS *lmp, bool &fresh)
+{
+  auto *store = dynamic_cast<FixStoreAtom *>(lmp->modify->get_fix_by_id(kTagStoreId));
+  fresh = false;
+  if (!store) {
+    store = dynamic_cast<FixStoreAtom *>(
+        lmp->modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 1", kTagStoreId, kTagColumns)));
+    fresh = !store->restart_reset;
+    store->restart_reset = 0;
+  }
+  return store;
+}
+
+void record_tags(LAMMPS *lmp, FixStoreAtom *store)
+{
+  Atom *atom = lmp->atom;
+  double **a = store->astore;
+  for (int i = 0; i < atom->nlocal; i++) {
+    a[i][0] = static_cast<double>(atom->tag[i]);
+    a[i][1] = a[i][0] + kRecordMark;
+  }
+}
+
+void warn_reference(LAMMPS *lmp)
+{
+  Atom *atom = lmp->atom;
+  bigint moving = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!carries_beam(atom, i)) continue;
+    const double *v = atom->v[i];
+    const double *w = atom->omega ? atom->omega[i] : nullptr;
+    const double vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    const double ww = w ? w[0] * w[0] + w[1] * w[1] + w[2] * w[2] : 0.0;
+    if (vv > 0.0 || ww > 0.0) ++moving;
+  }
+  moving = count_all(lmp, moving);
+  if (lmp->comm->me != 0) return;
+  const bigint step = lmp->update->ntimestep;
+  if (step > 0)
+    lmp->error->warning(FLERR,
+                        "Bond style membrane/beam takes the beams' reference state at step {}, "
+                        "not 0: the beams are at rest in the current shape, which is the "
+                        "undeformed one only if nothing deformed the sheet before (e.g. after "
+                        "read_data of a crumpled state it is the crumpled one)",
+                        step);
+  if (moving > 0)
+    lmp->error->warning(FLERR,
+                        "Bond style membrane/beam takes the beams' reference state while {} atoms "
+                        "carrying beams move (non-zero v or omega): the reference is the current "
+                        "shape, e.g. a deformed state read by read_data; zero the velocities or "
+                        "take the reference on the undeformed sheet",
+                        moving);
+}
+
+void warn_renumbered(LAMMPS *lmp, FixStoreAtom *store)
+{
+  Atom *atom = lmp->atom;
+  double **a = store->astore;
+  bigint changed = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const bool recorded = a[i][0] > 0.0 && a[i][1] == a[i][0] + kRecordMark;
+    if (recorded && carries_beam(atom, i) && a[i][0] != static_cast<double>(atom->tag[i]))
+      ++changed;
+  }
+  changed = count_all(lmp, changed);
+  if (changed == 0) return;
+  if (lmp->comm->me == 0)
+    lmp->error->warning(FLERR,
+                        "Bond style membrane/beam: {} atoms carrying beams have other IDs than "
+                        "when the beams' reference state was taken (reset_atoms id?); end 1 of a "
+                        "beam is its atom with the smaller ID, so a beam whose ends changed order "
+                        "applies each end's reference frame to the other end; renumber before "
+                        "the first run",
+                        changed);
+  record_tags(lmp, store);    // warn once per renumbering
+}
+
+// FixNVEBPMSphere keeps its prefactor protected; a derived class may name it
+struct InertiaOf : FixNVEBPMSphere {
+  static double of(FixNVEBPMSphere *fix) { return fix->*(&InertiaOf::inertia); }
+};
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+void membrane_checks::check_beams(LAMMPS *lmp, FixBondHistory *history)
+{
+  const int which = lmp->update->whichflag;
+  if (which == kWhichRun) check_integrators(lmp);
+  if (which == 0 || !history) return;    // write_data, write_restart ...: no force evaluation
+
+  bool fresh = false;
+  FixStoreAtom *store = tag_store(lmp, fresh);
+  if (!history->stored_flag) {
+    warn_reference(lmp);
+    record_tags(lmp, store);
+  } else if (fresh) {
+    record_tags(lmp, store);    // a restart file of a version without the record
+  } else {
+    warn_renumbered(lmp, store);
+  }
+}
+
+double membrane_checks::inertia_prefactor(LAMMPS *lmp, int groupbit)
+{
+  Atom *atom = lmp->atom;
+  double factor = kSphereInertia;
+  bool found = false;
+  for (const auto &fix : lmp->modify->get_fix_list()) {
+    auto *nve = dynamic_cast<FixNVEBPMSphere *>(fix);
+    if (!nve) continue;
+    bigint local = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && (atom->mask[i] & fix->groupbit)) ++local;
+    if (count_all(lmp, local) == 0) continue;
+    const double c = InertiaOf::of(nve);
+    if (found && c != factor && lmp->comm->me == 0)
+      lmp->error->warning(FLERR,
+                          "Two fix nve/bpm/sphere of one group use moments of inertia {} m r^2 "
+                          "and {} m r^2; fix membrane/damping tallies with {} m r^2",
+                          factor, c, factor);
+    if (!found) factor = c;
+    found = true;
+  }
+  return factor;
+}

@@ -1,0 +1,36 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MEMBRANE package: checks of a deck's set-up that the styles share
+
+   Legal LAMMPS input that gives silently wrong physics with the MEMBRANE
+   styles: stopped with an ERROR when it is always wrong, a WARNING (once)
+   when it is probably wrong. Documented in doc/design.rst, "Checks".
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MEMBRANE_CHECKS_H
+#define LMP_MEMBRANE_CHECKS_H
+
+namespace LAMMPS_NS {
+
+class LAMMPS;
+class FixBondHistory;
+
+namespace membrane_checks {
+
+  // Called by bond_style membrane/beam at init, after its bond-history fix exists:
+  //  - ERROR if a fix integrates atoms that carry beams without rotating their quaternions
+  //    (any time-integrating fix but nve/bpm/sphere and move: nve, nve/sphere, nvt/sphere ...);
+  //  - before the reference state is taken (at the first force evaluation of this run): WARNING
+  //    if that happens at a step > 0 or while atoms carrying beams move (it is then a deformed
+  //    state), and a note of every atom's ID;
+  //  - once it is taken: WARNING if atom IDs changed since (reset_atoms id: beam ends may swap).
+  void check_beams(LAMMPS *lmp, FixBondHistory *history);
+
+  // Moment-of-inertia prefactor c of I = c m r^2 that the time integrator uses for the atoms of
+  // the group with bit `groupbit`: 0.5 under fix nve/bpm/sphere disc, 0.4 otherwise (solid
+  // spheres). A WARNING if two integrators of the group use different prefactors.
+  double inertia_prefactor(LAMMPS *lmp, int groupbit);
+
+}    // namespace membrane_checks
+}    // namespace LAMMPS_NS
+
+#endif
