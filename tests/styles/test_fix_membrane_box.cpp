@@ -385,11 +385,14 @@ TEST_F(LammpsTest, BoxEscapedAtomIsAnError)
            "set atom 2 vx 47.0\n");
   EXPECT_LAMMPS_ERROR("fix box all membrane/box 1.0 rate 1.5 0.0\nrun 100",
                       "atom 2 is on or outside a wall of the cube (side 1.5) at step 10");
-  // an atom outside the cube at the start
+  // an atom outside the cube at the start: nothing went through a wall, the cube is too small
+  // for the atoms (diameter 0.5), which span -0.25 .. 1.45 along z about the centre 0
   reopen();
   commands(box_deck() + sphere(1, 0, 0, 0, 0.5) + sphere(2, 0.3, 0.3, 1.2, 0.5));
-  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1.0 rate 1.5 0.0\nrun 0",
-                      "atom 2 is on or outside a wall of the cube (side 1.5) at step 0");
+  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1.0 rate 1.5 0.0 center 0 0 0\nrun 0",
+                      "the cube starts smaller than the sheet: side 1.5 at step 0, but the "
+                      "atoms of group all (with their radii) span 0.8 x 0.8 x 1.7 and need a "
+                      "cube of side 2.9 about the centre (0, 0, 0); start the cube at X0 >= 2.9");
 }
 
 TEST_F(LammpsTest, BoxFastWallsWarn)

@@ -92,6 +92,35 @@ TEST_F(LammpsTest, DampingTallyClosesEnergyBalance)
   }
 }
 
+// fix nve/bpm/sphere disc integrates with I = 1/2 m r^2: the rotational tally must use it
+// (membrane_checks::inertia_prefactor). With gamma_r dt / I = 0.01 the tally closes the
+// rotational balance to about (gamma_r dt / I)^2 / 2 = 5e-5; with the sphere's 2/5 m r^2 it
+// would be off by gamma_r dt / 2 (1/I_sphere - 1/I_disc) = 1.25e-3 (issue 17).
+TEST_F(LammpsTest, DampingTallyUsesTheDiscInertiaOfTheIntegrator)
+{
+  constexpr double kGammaDisc = 25.0;
+  constexpr double kDiscInertia = 0.5 * kMass * 0.25 * kDiameter * kDiameter;
+  // disc needs a 2d simulation: one disc spinning about z in the xy plane
+  commands("units lj\ndimension 2\natom_style bpm/sphere\nboundary f f p\n"
+           "region box block -10 10 -10 10 -0.5 0.5\ncreate_box 1 box\n"
+           "create_atoms 1 single 0 0 0\nset atom 1 diameter " +
+           std::to_string(kDiameter) + "\nset atom 1 mass " + std::to_string(kMass) +
+           "\nvelocity all set 0.3 -0.2 0\nset atom 1 omega 0 0 2\ntimestep " +
+           std::to_string(kDt) +
+           "\nfix nve all nve/bpm/sphere disc\nfix damp all membrane/damping " +
+           std::to_string(kGammaT) + " " + std::to_string(kGammaDisc) + "\n");
+  auto erot = [&]() {
+    const auto w = gather("omega", 3);
+    return 0.5 * kDiscInertia * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  };
+  run(0);
+  const double erot0 = erot();
+  run(200);
+  const double erot1 = erot();
+  ASSERT_LT(erot1, 0.5 * erot0);    // most of the spin is gone
+  EXPECT_LT(rel_diff(erot1 + equal("f_damp[2]"), erot0), 3e-4);
+}
+
 TEST_F(LammpsTest, DampingWithoutRotationLeavesSpin)
 {
   commands(free_sphere_deck(kGammaT, 0.0));

@@ -311,3 +311,22 @@ TEST(ContactKernel, GranularHertzAndHookeMapping)
   static_assert(membrane::granular_hooke_k(3.0) == 3.0, "hooke k");
   static_assert(membrane::granular_hertz_material_E(1.0, 0.0) == 2.0, "E = 2(1-nu^2)E*");
 }
+
+// (C4) the stiffness dF/d(delta) that the time-step check uses is the derivative of the force
+// (central differences), for both laws and unequal radii
+TEST(ContactKernel, StiffnessIsTheForceDerivative)
+{
+  constexpr double kCoeff = 3.0e6, kRstar = 0.3, kH = 1.0e-7;
+  for (const ContactLaw law : {ContactLaw::hooke, ContactLaw::hertz}) {
+    for (const double delta : {1.0e-3, 0.05, 0.4}) {
+      const double fp = membrane::contact_law(law, kCoeff, kRstar, delta + kH).fmag;
+      const double fm = membrane::contact_law(law, kCoeff, kRstar, delta - kH).fmag;
+      const double k = membrane::contact_stiffness(law, kCoeff, kRstar, delta);
+      EXPECT_NEAR(k, (fp - fm) / (2.0 * kH), 1e-6 * k) << "delta " << delta;
+    }
+  }
+  EXPECT_DOUBLE_EQ(membrane::contact_stiffness(ContactLaw::hertz, kCoeff, kRstar, 0.0), 0.0);
+  // the stiffest contact of the bad-input deck: two spheres of radius 0.5 at overlap 0.5
+  EXPECT_NEAR(membrane::contact_stiffness(ContactLaw::hertz, 1.0e7, 0.25, 0.5),
+              2.0e7 * std::sqrt(0.125), 1e-6);
+}
