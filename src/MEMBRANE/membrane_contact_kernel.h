@@ -5,10 +5,10 @@
    (sphere-wall).  No LAMMPS includes; plain numbers in and out.
 
    Reference: doc/design.rst, section "Contact" (C1)-(C4).
-     overlap  delta = r_i + r_j - r  (contact only for delta > 0)
-     hooke    F = Y delta,                      E = 1/2 Y delta^2     (the paper)
-     hertz    F = 4/3 E* sqrt(R*) delta^{3/2},  E = 8/15 E* sqrt(R*) delta^{5/2}
-              R* = r_i r_j / (r_i + r_j)
+     (C1) overlap  delta = r_i + r_j - r  (contact only for delta > 0)
+     (C2) hooke    F = Y delta,                      E = 1/2 Y delta^2     (the paper)
+     (C3) hertz    F = 4/3 E* sqrt(R*) delta^{3/2},  E = 8/15 E* sqrt(R*) delta^{5/2}
+                   R* = r_i r_j / (r_i + r_j)
    For a sphere against a flat wall (doc/design.rst, "Cube") the same law is used
    with R* = r, the sphere radius.
 ------------------------------------------------------------------------- */
@@ -57,7 +57,7 @@ inline ContactResult contact_law(ContactLaw law, double coeff, double rstar, dou
   return res;
 }
 
-// Contact stiffness dF/d(delta) at overlap delta > 0 (the stability of the time step):
+// (C4) Contact stiffness dF/d(delta) at overlap delta > 0 (the stability of the time step):
 // hooke Y; hertz 2 E* sqrt(R* delta) (the derivative of F = 4/3 E* sqrt(R*) delta^{3/2}).
 inline double contact_stiffness(ContactLaw law, double coeff, double rstar, double delta)
 {

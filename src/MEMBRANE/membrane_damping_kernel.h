@@ -7,7 +7,7 @@
    sphere) and "Measures of the paper" (E_d, energy balance (E1)
    W_ext = E_b + E_s + E_ext + E_d + E_m).
 
-   Force   f_d = -gamma_t v           torque  t_d = -gamma_r omega
+   (D1) Force   f_d = -gamma_t v           torque  t_d = -gamma_r omega
 
    When it is called.  The fix runs at post_force of LAMMPS velocity Verlet
    (half-kick, drift, forces, post_force, half-kick), so it sees the half-step
@@ -25,7 +25,7 @@
    drift dt u) is therefore only first order (KE + E_d drifts to
    -gamma dt/(2m) KE_0).  Since u - u' = dt f_n/m, the middle term equals
    gamma dt^2/(2m) u.f_{n+1} + O(dt^3), which is computable at post_force.
-   The tally used here is
+   The tally used here, (D2), is
      dE_d = -dt f_d.u + dt^2/(2m) f_d.f
           =  gamma dt |u|^2 - gamma dt^2/(2m) u.f                           (*)
    with f the total force on the atom at step n+1, f_d included.  Its error is

@@ -4,15 +4,15 @@
    Used by fix membrane/box.  No LAMMPS includes.
 
    Reference: doc/design.rst, section "Cube" (W1)-(W4).
-     walls at c_k -/+ X/2 on each axis k
+     (W1) walls at c_k -/+ X/2 on each axis k
      delta_w = r - d, d = distance from the sphere centre to the wall plane
        wall lo: d = x_k - (c_k - X/2)      wall hi: d = (c_k + X/2) - x_k
      hooke  F = Yw delta,  E_ext = 1/2 Yw delta^2 (default)
      hertz  F = 4/3 Yw sqrt(r) delta^{3/2}, E = 8/15 Yw sqrt(r) delta^{5/2}
             (contact_law of membrane_contact_kernel.h with R* = r)
-     total force F = sum of the six normal force magnitudes
-     W_ext = int sum_w F_w v_w dt,  v_w = inward wall speed = -1/2 dX/dt
-     phi = sum_i (pi/6) d_i^3 / X^3
+     (W2) total force F = sum of the six normal force magnitudes
+     (W3) W_ext = int sum_w F_w v_w dt,  v_w = inward wall speed = -1/2 dX/dt
+     (W4) phi = sum_i (pi/6) d_i^3 / X^3
 ------------------------------------------------------------------------- */
 
 #ifndef MEMBRANE_WALL_KERNEL_H
