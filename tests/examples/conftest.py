@@ -86,3 +86,22 @@ def assert_energy_balance(t, tol=0.02):
     np.testing.assert_allclose(wext - terms, t["v_balance"], rtol=1e-6, atol=1e-6 * wext.max())
     assert wext[-1] > 0
     assert np.abs(t["v_balance"]).max() < tol * wext[-1]
+
+
+def assert_frames_the_sheet(png, min_span=0.6, margin=0.02):
+    """A picture of write_dump image (white background) shows the whole sheet, large: the
+    non-background pixels span at least min_span of the picture along its longer side, and
+    none lies within margin of an edge (nothing of the sheet is cut off)."""
+    import matplotlib.image as mpimg
+    import numpy as np
+    rgb = mpimg.imread(str(png))[..., :3]
+    sheet = (rgb < 0.9).any(axis=2)
+    ys, xs = np.nonzero(sheet)
+    assert xs.size, f"{png}: no sheet in the picture"
+    h, w = sheet.shape
+    span = max((xs.max() - xs.min() + 1) / w, (ys.max() - ys.min() + 1) / h)
+    assert span >= min_span, f"{png}: the sheet spans only {span:.2f} of the picture"
+    inside = (xs.min() >= margin * w and xs.max() < (1 - margin) * w and
+              ys.min() >= margin * h and ys.max() < (1 - margin) * h)
+    assert inside, (f"{png}: the sheet is cut off at the edge (pixels x {xs.min()}-{xs.max()}, "
+                    f"y {ys.min()}-{ys.max()} of {w} x {h})")

@@ -12,7 +12,7 @@ import re
 
 import pytest
 
-from conftest import figure_root, run_example
+from conftest import assert_frames_the_sheet, figure_root, run_example
 from membrane import figures
 
 STAGES = ["wrinkle", "ridge", "divergence"]
@@ -47,6 +47,14 @@ def test_snapshots_written(run):
         for view, n in (("top", k), ("side", k + 3)):
             png = out / f"snap{n}_{view}_{stage}.png"
             assert png.stat().st_size > 1000, png
+
+
+def test_snapshots_frame_the_whole_sheet(run):
+    """The zoom follows the shrink-wrapped box: at every stage the sheet is large and whole
+    (issue 17: a zoom made for the fixed cube showed a few spheres)."""
+    _, out, _ = run
+    for png in sorted(out.glob("snap*.png")):
+        assert_frames_the_sheet(png)
 
 
 def test_contact_sheet(run):

@@ -14,7 +14,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import SOURCE, assert_energy_balance, assert_force_rises, run_lmp
+from conftest import (SOURCE, assert_energy_balance, assert_force_rises, assert_frames_the_sheet,
+                      run_lmp)
 from membrane.thermo import read_thermo
 
 QUICKSTART = SOURCE / "examples" / "quickstart"
@@ -104,6 +105,7 @@ def test_outputs_and_plots(run):
     out, _ = run
     for name in ["top.png", "side.png"]:
         assert (out / name).stat().st_size > 1000, name
+        assert_frames_the_sheet(out / name)    # the whole crumpled sheet, large (issue 17)
     assert list(out.glob("dump.quickstart.*")), "no dump written"
     env = dict(os.environ)
     subprocess.run([str(QUICKSTART / "plot.sh"), str(out)], check=True, env=env,
