@@ -69,14 +69,15 @@ def save_figure(fig, out: str, name: str) -> List[str]:
 
 
 def relative_paths(value: Any, base: str) -> Any:
-    """Every absolute path in ``value`` (nested dicts and lists of strings) made relative to
-    the folder ``base``, so that a results file does not carry the machine's paths."""
+    """Every path in ``value`` (nested dicts and lists of strings: absolute paths, and names of
+    existing files relative to the working directory) made relative to the folder ``base``, so
+    that a results file does not carry the machine's paths."""
     if isinstance(value, dict):
         return {k: relative_paths(v, base) for k, v in value.items()}
     if isinstance(value, list):
         return [relative_paths(v, base) for v in value]
-    if isinstance(value, str) and os.path.isabs(value):
-        return os.path.relpath(value, os.path.abspath(base))
+    if isinstance(value, str) and (os.path.isabs(value) or os.path.isfile(value)):
+        return os.path.relpath(os.path.abspath(value), os.path.abspath(base))
     return value
 
 

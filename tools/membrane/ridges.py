@@ -78,9 +78,10 @@ def analyse(frame, reference, pcol="c_bend", ebcol="c_eb", escol="c_es", pmax=0.
 
 def figure(res, out, name="fig3", inputs=None, step=None, pmax=0.6):
     x, y = res["ref"]
-    # constrained layout keeps the x labels inside the figure with equal aspect and a suptitle
-    # (tight_layout cut them off)
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4.4), sharex=True, sharey=True, layout="constrained")
+    # fixed margins: the equal-aspect panels shrink inside them, so the x labels stay in the
+    # picture (tight_layout, and constrained layout depending on the dpi, cut them off)
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.6), sharex=True, sharey=True)
+    fig.subplots_adjust(left=0.06, right=0.99, bottom=0.14, top=0.86, wspace=0.12)
     titles = {"p": f"(A) local bending p < {pmax}", "E_b": r"(B) highest beam energy $E_b$",
               "E_s": r"(C) highest contact energy $E_s$"}
     for ax, key, cmap in zip(axes, ("p", "E_b", "E_s"), ("viridis_r", "magma", "magma")):
