@@ -163,15 +163,18 @@ void membrane_checks::check_beams(LAMMPS *lmp, FixBondHistory *history)
 {
   const int which = lmp->update->whichflag;
   if (which == kWhichRun) check_integrators(lmp);
-  if (which == 0 || !history) return;    // write_data, write_restart ...: no force evaluation
+  if (!history) return;
 
+  // the record exists from the first init on, also one without a run (reset_atoms id and
+  // write_data call init): that init is the last chance to read it from a restart file
   bool fresh = false;
   FixStoreAtom *store = tag_store(lmp, fresh);
   if (!history->stored_flag) {
+    if (which == 0) return;    // no force evaluation: the reference is not taken yet
     warn_reference(lmp);
     record_tags(lmp, store);
   } else if (fresh) {
-    record_tags(lmp, store);    // a restart file of a version without the record
+    record_tags(lmp, store);    // the IDs now are the best knowledge (e.g. an older restart file)
   } else {
     warn_renumbered(lmp, store);
   }

@@ -381,6 +381,15 @@ WARNING_CASES = [
      {"sheet": SECTIONS["sheet"] + "\ndisplace_atoms all rotate 0 0 0 0 0 1 180 units box",
       "computes": "", "thermo": "thermo 5", "run": "run 0\nreset_atoms id sort yes\nrun 10"},
      "atoms carrying beams have other IDs than when the beams' reference state was taken"),
+    # the same after a restart: reset_atoms id calls init before the run, the record of the IDs
+    # must be read from the restart file then
+    ("bond", "reset_atoms_id_after_restart",
+     {"sheet": SECTIONS["sheet"] + "\ndisplace_atoms all rotate 0 0 0 0 0 1 180 units box",
+      "computes": "", "thermo": "thermo 5",
+      "run": "run 10\nwrite_restart tmp.restart\nclear\nread_restart tmp.restart\n"
+             "comm_modify vel yes cutoff 2.0\nfix nve all nve/bpm/sphere\n"
+             "reset_atoms id sort yes\nrun 10"},
+     "atoms carrying beams have other IDs than when the beams' reference state was taken"),
     # compute membrane/bending defined on a curved sheet (compute_membrane_bending.cpp)
     ("bending", "reference_not_flat",
      {"sheet": SECTIONS["sheet"] + "\nvariable zf atom 0.5*x*x\nset group all z v_zf"},
