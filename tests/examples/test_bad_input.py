@@ -368,7 +368,11 @@ def test_bad_input_stops_with_a_message(lmp, tmp_path, style, name, replace, exp
 
 
 # ---- legal input that is probably wrong: a WARNING, printed once, and the run goes on
-# (style, id, sections replaced, expected text in the WARNING line)
+# (style, id, sections replaced, expected text in the WARNING line[, an ERROR the physics of the
+# trap may then lead to])
+# Renumbering the turned sheet swaps the ends of every beam: each end then gets the other's
+# reference frame, turned by 180 degrees, which the exact-angle beam cannot measure
+SWAPPED_ENDS = "non-finite energy for the bond"
 WARNING_CASES = [
     # the beams' reference state is the current shape (membrane_checks.cpp)
     ("bond", "reference_after_step_0", {"timestep": "timestep 1.0e-4\nreset_timestep 100"},
@@ -380,7 +384,8 @@ WARNING_CASES = [
     ("bond", "reset_atoms_id_after_reference",
      {"sheet": SECTIONS["sheet"] + "\ndisplace_atoms all rotate 0 0 0 0 0 1 180 units box",
       "computes": "", "thermo": "thermo 5", "run": "run 0\nreset_atoms id sort yes\nrun 10"},
-     "atoms carrying beams have other IDs than when the beams' reference state was taken"),
+     "atoms carrying beams have other IDs than when the beams' reference state was taken",
+     SWAPPED_ENDS),
     # the same after a restart: reset_atoms id calls init before the run, the record of the IDs
     # must be read from the restart file then
     ("bond", "reset_atoms_id_after_restart",
@@ -389,7 +394,8 @@ WARNING_CASES = [
       "run": "run 10\nwrite_restart tmp.restart\nclear\nread_restart tmp.restart\n"
              "comm_modify vel yes cutoff 2.0\nfix nve all nve/bpm/sphere\n"
              "reset_atoms id sort yes\nrun 10"},
-     "atoms carrying beams have other IDs than when the beams' reference state was taken"),
+     "atoms carrying beams have other IDs than when the beams' reference state was taken",
+     SWAPPED_ENDS),
     # compute membrane/bending defined on a curved sheet (compute_membrane_bending.cpp)
     ("bending", "reference_not_flat",
      {"sheet": SECTIONS["sheet"] + "\nvariable zf atom 0.5*x*x\nset group all z v_zf"},
@@ -426,16 +432,21 @@ def test_base_deck_runs_without_the_warnings(lmp, tmp_path):
     proc, out = run_deck(lmp, tmp_path, deck())
     assert proc.returncode == 0, out[-3000:]
     fired = [l for l in out.splitlines() if "WARNING" in l
-             and any(case[3] in l for case in WARNING_CASES)]
+             and any(c[3] in l for c in WARNING_CASES)]
     assert not fired, "\n".join(fired)
 
 
-@pytest.mark.parametrize("style,name,replace,expected", WARNING_CASES,
-                         ids=[f"{c[0]}-{c[1]}" for c in WARNING_CASES])
-def test_probably_wrong_input_warns_once(lmp, tmp_path, style, name, replace, expected):
+@pytest.mark.parametrize("case", WARNING_CASES, ids=[f"{c[0]}-{c[1]}" for c in WARNING_CASES])
+def test_probably_wrong_input_warns_once(lmp, tmp_path, case):
+    style, name, replace, expected = case[:4]
+    then = case[4] if len(case) > 4 else None
     text = deck(**replace)
     proc, out = run_deck(lmp, tmp_path, text)
-    assert proc.returncode == 0, f"{style}/{name}: exit {proc.returncode}\n{out[-3000:]}\n{text}"
+    errors = [l for l in out.splitlines() if "ERROR" in l]
+    if proc.returncode != 0:    # only the ERROR the trap leads to, after the warning
+        assert then and errors and all(then in l for l in errors), \
+            f"{style}/{name}: exit {proc.returncode}\n{out[-3000:]}\n{text}"
+        assert out.index(expected) < out.index(then), "the ERROR came before the WARNING"
     hits = [l for l in out.splitlines() if "WARNING" in l and expected in l]
     assert len(hits) == 1, (f"{style}/{name}: expected one WARNING with {expected!r}, got "
                             f"{len(hits)}:\n" + "\n".join(l for l in out.splitlines() if "WARNING" in l)
