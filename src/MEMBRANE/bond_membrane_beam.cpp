@@ -16,6 +16,7 @@
 #include "error.h"
 #include "fix_bond_history.h"
 #include "force.h"
+#include "membrane_checks.h"
 #include "memory.h"
 #include "neighbor.h"
 #include "update.h"
@@ -199,6 +200,7 @@ void BondMembraneBeam::coeff(int narg, char **arg)
 void BondMembraneBeam::init_style()
 {
   BondBPM::init_style();
+  membrane_checks::check_beams(lmp, fix_bond_history);    // integrator, reference state
   // Sections come from the per-type coefficients here, so that bond_coeff, read_restart,
   // read_data and fix adapt (which calls init through Bond::reinit) all take effect.
   for (int i = 1; i <= atom->nbondtypes; i++)

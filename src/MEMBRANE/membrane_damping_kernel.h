@@ -3,11 +3,11 @@
 
    Used by fix membrane/damping.  No LAMMPS includes.
 
-   Reference: DESIGN.md, "The model in one paragraph" (force -gamma v on each
-   sphere) and "Measures of the paper" (E_d, energy balance
+   Reference: doc/design.rst, "Damping" (D1), (D2) (force -gamma v on each
+   sphere) and "Measures of the paper" (E_d, energy balance (E1)
    W_ext = E_b + E_s + E_ext + E_d + E_m).
 
-   Force   f_d = -gamma_t v           torque  t_d = -gamma_r omega
+   (D1) Force   f_d = -gamma_t v           torque  t_d = -gamma_r omega
 
    When it is called.  The fix runs at post_force of LAMMPS velocity Verlet
    (half-kick, drift, forces, post_force, half-kick), so it sees the half-step
@@ -25,7 +25,7 @@
    drift dt u) is therefore only first order (KE + E_d drifts to
    -gamma dt/(2m) KE_0).  Since u - u' = dt f_n/m, the middle term equals
    gamma dt^2/(2m) u.f_{n+1} + O(dt^3), which is computable at post_force.
-   The tally used here is
+   The tally used here, (D2), is
      dE_d = -dt f_d.u + dt^2/(2m) f_d.f
           =  gamma dt |u|^2 - gamma dt^2/(2m) u.f                           (*)
    with f the total force on the atom at step n+1, f_d included.  Its error is
@@ -56,10 +56,10 @@ namespace membrane {
 constexpr double kSphereInertiaFactor = 0.4;        // I = 2/5 m r^2 (solid sphere, LAMMPS)
 constexpr double kDampingCorrectionFactor = 0.5;    // dt^2/(2m) in the tally (*)
 
-// I = 2/5 m r^2
-inline double sphere_inertia(double mass, double radius)
+// I = c m r^2: c = 2/5 for a solid sphere (the default), 1/2 for fix nve/bpm/sphere disc
+inline double sphere_inertia(double mass, double radius, double c = kSphereInertiaFactor)
 {
-  return kSphereInertiaFactor * mass * radius * radius;
+  return c * mass * radius * radius;
 }
 
 // f_d = -gamma_t v

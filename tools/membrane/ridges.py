@@ -82,7 +82,10 @@ def analyse(p, eb, es, reference=None, pmax=0.6, fraction: Optional[float] = Non
 
 def figure(res, out, name="fig3", inputs=None, step=None, pmax=0.6):
     x, y = res["ref"]
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4.4), sharex=True, sharey=True)
+    # fixed margins: the equal-aspect panels shrink inside them, so the x labels stay in the
+    # picture (tight_layout, and constrained layout depending on the dpi, cut them off)
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.6), sharex=True, sharey=True)
+    fig.subplots_adjust(left=0.06, right=0.99, bottom=0.14, top=0.86, wspace=0.12)
     titles = {"p": f"(A) local bending p < {pmax}", "E_b": r"(B) highest beam energy $E_b$",
               "E_s": r"(C) highest contact energy $E_s$"}
     for ax, key, cmap in zip(axes, ("p", "E_b", "E_s"), ("viridis_r", "magma", "magma")):
@@ -97,7 +100,6 @@ def figure(res, out, name="fig3", inputs=None, step=None, pmax=0.6):
     fig.suptitle(f"step {step}: top-sets of {res['size']} of {res['n']} sites; overlap with (A): "
                  f"E_b {ov['p&E_b']['of_first']:.2f}, E_s {ov['p&E_s']['of_first']:.2f} "
                  f"(chance {ov['p&E_b']['chance']:.2f})", fontsize=9)
-    fig.tight_layout()
     paths = save_figure(fig, out, name)
     numbers = {
         "overlap p<0.6 with top E_b": number(ov["p&E_b"]["of_first"],
