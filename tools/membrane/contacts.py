@@ -7,28 +7,40 @@ P(x) = exp(-x). The paper shows phi = 0.04, 0.37, 0.57, 0.76 and finds no change
 the crossover phi ~ 0.72; (B) the mean contact energy <E_s> against phi with that region marked.
 As a number for "same shape": the second moment <x^2> of the scaled energies (2 for exp(-x)).
 
-Inputs: a ``dump local`` file of ``compute pair/local eng`` (one block per snapshot:
-``ITEM: TIMESTEP`` / ``ITEM: NUMBER OF ENTRIES`` / ``ITEM: ENTRIES c_pl``; column default
-``c_pl``), and the log whose thermo table has ``Step`` and phi (default ``f_box[11]``) at the
-same steps (the nearest thermo step is used; the largest step mismatch is reported).
+Inputs: the log whose thermo table has ``Step`` and phi (default ``f_box[11]``) at the dump's
+steps (the nearest thermo step is used; the largest step mismatch is reported), and either
+
+- an atom dump (``dump custom ... id type x y z [radius]``, ``%.17g``) with the ``write_data``
+  file of the sheet (``--data``): read as an MDAnalysis Universe (:func:`membrane.mda.universe`),
+  E_s of every touching pair from the positions and radii by
+  :class:`membrane.contact_energies.ContactEnergies` (``--Ys``, ``--law``, ``--special``: the
+  deck's pair_coeff and special_bonds lj); the figure's path (examples/fig6); or
+- a ``dump local`` file of ``compute pair/local eng`` (one block per snapshot: ``ITEM:
+  TIMESTEP`` / ``ITEM: NUMBER OF ENTRIES`` / ``ITEM: ENTRIES c_pl``; column ``--column``):
+  the energies as LAMMPS computed them. Kept for what the Universe cannot give: runs that wrote
+  no atom dump (or one at %g, whose 6 digits lose the overlaps delta ~ 1e-3 d), and pair styles
+  other than the Hooke/Hertz law of membrane/contact.
+
+The kind of dump is told by its first ITEM lines (:func:`membrane.dumps.dump_kind`).
 
 Command line::
 
-    python3 -m membrane.contacts dump.contacts log.lammps --out DIR
-        [--column c_pl] [--phi f_box[11]] [--targets 0.04 0.37 0.57 0.76]
+    python3 -m membrane.contacts dump.atoms log.lammps --data data.sheet --Ys 1e7 --out DIR
+        [--law hooke] [--special 1 1 1] [--phi f_box[11]] [--targets 0.04 0.37 0.57 0.76]
+    python3 -m membrane.contacts dump.contacts log.lammps --out DIR [--column c_pl]
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
-from typing import Dict, List, NamedTuple, Sequence
+from typing import Dict, List, NamedTuple, Optional, Sequence
 
 import numpy as np
 
 from . import thermo
 from .common import number, plt, run_cli, save_figure, write_json
-from .dumps import read_local_dump
+from .dumps import dump_kind, read_local_dump
 
 PAPER = {"targets": [0.04, 0.37, 0.57, 0.76], "crossover": 0.72}
 
@@ -59,21 +71,43 @@ def scaled_histogram(energies, bins: int = 30, xmax: float = 8.0) -> Histogram:
     return Histogram(centres, hist, mean, edges)
 
 
+def _phi_rows(log: str, phi_col: str, allow_incomplete: bool):
+    table = thermo.read_series(log, allow_incomplete=allow_incomplete)
+    return (np.asarray(thermo.column(table, "Step", log)),
+            np.asarray(thermo.column(table, phi_col, log)))
+
+
+def _snapshot(steps, phis, step: int, energies) -> Dict:
+    k = int(np.argmin(np.abs(steps - step)))
+    return {"step": int(step), "phi": float(phis[k]), "mismatch": int(abs(steps[k] - step)),
+            "energies": np.asarray(energies, float)}
+
+
 def snapshots(dump: str, log: str, column: str = "c_pl", phi_col: str = "f_box[11]",
               allow_incomplete: bool = False) -> List[Dict]:
-    """Per snapshot: step, phi (from the thermo row at the nearest step), energies."""
+    """Per snapshot of a ``dump local``: step, phi (thermo row at the nearest step), energies."""
     frames = read_local_dump(dump)
-    table = thermo.read_series(log, allow_incomplete=allow_incomplete)
-    steps = np.asarray(thermo.column(table, "Step", log))
-    phis = np.asarray(thermo.column(table, phi_col, log))
+    steps, phis = _phi_rows(log, phi_col, allow_incomplete)
     out = []
     for f in frames:
-        k = int(np.argmin(np.abs(steps - f.step)))
         e = f[column] if column in f.columns or len(f.columns) != 1 else \
             next(iter(f.columns.values()))
-        out.append({"step": f.step, "phi": float(phis[k]), "mismatch": int(abs(steps[k] - f.step)),
-                    "energies": np.asarray(e, float)})
+        out.append(_snapshot(steps, phis, f.step, e))
     return out
+
+
+def universe_snapshots(dump: str, log: str, Ys: float, data: Optional[str] = None,
+                       law: str = "hooke", special: Sequence[float] = (1.0, 1.0, 1.0),
+                       phi_col: str = "f_box[11]", allow_incomplete: bool = False,
+                       verbose: bool = False) -> List[Dict]:
+    """Per frame of an atom dump: step, phi, and the E_s of every contact from
+    :class:`membrane.contact_energies.ContactEnergies` (energies in the deck's units)."""
+    from .mda import ContactEnergies, universe
+    u = universe(dump, data)
+    ce = ContactEnergies(u.atoms, Ys, law, special).run(verbose=verbose)
+    steps, phis = _phi_rows(log, phi_col, allow_incomplete)
+    return [_snapshot(steps, phis, step, e)
+            for step, e in zip(ce.results.steps, ce.results.energies)]
 
 
 def analyse(snaps: List[Dict], targets: Sequence[float] = PAPER["targets"], bins: int = 30):
@@ -140,23 +174,44 @@ def figure(rows, chosen, out, name="fig6", inputs=None, max_mismatch=0):
 
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("dump", help="dump local file of compute pair/local eng")
+    parser.add_argument("dump", help="atom dump (dump custom, with --data and --Ys), or dump "
+                        "local of compute pair/local eng")
     parser.add_argument("log", help="LAMMPS log with Step and phi")
-    parser.add_argument("--column", default="c_pl")
+    parser.add_argument("--data", default=None, help="write_data file of the sheet (atom dump)")
+    parser.add_argument("--Ys", type=float, default=None,
+                        help="contact stiffness Y of the law (atom dump)")
+    parser.add_argument("--law", choices=("hooke", "hertz"), default="hooke")
+    parser.add_argument("--special", type=float, nargs=3, default=[1.0, 1.0, 1.0],
+                        help="special_bonds lj factors f12 f13 f14 (atom dump)")
+    parser.add_argument("--column", default="c_pl", help="energy column (dump local)")
     parser.add_argument("--phi", default="f_box[11]")
     parser.add_argument("--targets", nargs="+", type=float, default=PAPER["targets"])
     parser.add_argument("--bins", type=int, default=30)
     parser.add_argument("--out", default=".")
     parser.add_argument("--name", default="fig6")
+    parser.add_argument("--verbose", action="store_true", help="progress bar (atom dump)")
     parser.add_argument("--allow-incomplete", action="store_true")
     args = parser.parse_args(argv)
 
     def body():
-        snaps = snapshots(args.dump, args.log, args.column, args.phi, args.allow_incomplete)
+        kind = dump_kind(args.dump)
+        inputs = {**thermo.log_inputs(args.log), "dump": args.dump}
+        if kind == "atoms":
+            if args.Ys is None:
+                raise ValueError("an atom dump needs --Ys (the contact law's Y)")
+            snaps = universe_snapshots(args.dump, args.log, args.Ys, args.data, args.law,
+                                       args.special, args.phi, args.allow_incomplete,
+                                       args.verbose)
+            inputs.update(data=args.data, energies="membrane.mda.ContactEnergies", Ys=args.Ys,
+                          law=args.law, special=list(args.special))
+        elif kind == "local":
+            snaps = snapshots(args.dump, args.log, args.column, args.phi, args.allow_incomplete)
+            inputs.update(energies=f"dump local {args.column}")
+        else:
+            raise ValueError(f"{args.dump}: neither an atom dump nor a dump local")
         rows, chosen = analyse(snaps, args.targets, args.bins)
         mm = max((s["mismatch"] for s in snaps), default=0)
-        data = figure(rows, chosen, args.out, args.name,
-                      {**thermo.log_inputs(args.log), "dump": args.dump}, mm)
+        data = figure(rows, chosen, args.out, args.name, inputs, mm)
         for k, v in data["numbers"].items():
             print(f"{k}: {v['value']}")
 

@@ -36,8 +36,6 @@ Command line::
 from __future__ import annotations
 
 import argparse
-import bz2
-import gzip
 import sys
 import warnings
 from typing import Dict, List, Optional, Tuple
@@ -48,22 +46,13 @@ with warnings.catch_warnings():
     warnings.simplefilter("ignore", DeprecationWarning)  # xdrlib, inside MDAnalysis 2.4
     from MDAnalysis.coordinates import base
 
+from .dumps import open_dump  # noqa: F401  (part of this module's interface)
 from .thermo import LogFormatError
 
 FORMAT = "MEMBRANEDUMP"
 COORDINATE_COLUMNS = {"xu": ("xu", "yu", "zu"), "x": ("x", "y", "z"),
                       "xsu": ("xsu", "ysu", "zsu"), "xs": ("xs", "ys", "zs")}
 _SCALED = {"xs", "xsu"}
-
-
-def open_dump(path: str):
-    """Binary file object of a dump: gzip or bz2 by the name's ending, else plain."""
-    path = str(path)
-    if path.endswith(".gz"):
-        return gzip.open(path, "rb")
-    if path.endswith(".bz2"):
-        return bz2.open(path, "rb")
-    return open(path, "rb")
 
 
 class Header:

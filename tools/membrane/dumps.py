@@ -19,11 +19,13 @@ Command line::
 from __future__ import annotations
 
 import argparse
+import bz2
+import gzip
 import os
 import sys
 import tempfile
 from dataclasses import dataclass, field
-from typing import Dict, List
+from typing import Dict, List, Optional
 
 import numpy as np
 
@@ -55,6 +57,34 @@ class Frame:
 
     def __len__(self) -> int:
         return len(next(iter(self.columns.values()))) if self.columns else 0
+
+
+def open_dump(path: str):
+    """Binary file object of a dump: gzip or bz2 by the name's ending, else plain."""
+    path = str(path)
+    if path.endswith(".gz"):
+        return gzip.open(path, "rb")
+    if path.endswith(".bz2"):
+        return bz2.open(path, "rb")
+    return open(path, "rb")
+
+
+def dump_kind(path: str) -> Optional[str]:
+    """What a file is, from its first ITEM lines: "atoms" (``dump custom``: ``ITEM: NUMBER
+    OF ATOMS``), "local" (``dump local``: ``ITEM: NUMBER OF ENTRIES``), or None (no dump,
+    e.g. a log). A pattern with ``*`` or a list (one file per snapshot) is "atoms"."""
+    if isinstance(path, (list, tuple)) or "*" in os.fspath(path):
+        return "atoms"
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"LAMMPS dump not found: {path}")
+    with open_dump(path) as handle:
+        for _ in range(4):
+            line = handle.readline().strip()
+            if line == b"ITEM: NUMBER OF ATOMS":
+                return "atoms"
+            if line == b"ITEM: NUMBER OF ENTRIES":
+                return "local"
+    return None
 
 
 def _read_lines(path: str, what: str) -> List[str]:

@@ -8,20 +8,24 @@ the inputs are found by these default names, or as an optional ``analysis.json``
 figure  default inputs                                             analysis.json keys
 ======  =========================================================  ===========================
 fig1    ``snap*.png`` (dump image)                                 ``pattern``
-fig2    ``log.lammps`` (c_wr[3], c_wr[4])                          ``log``, ``args``
+fig2    ``dump.atoms`` (id type x y z) and ``data.sheet``, else    ``dump``, ``data``, ``log``,
+        ``log.lammps`` (c_wr[3], c_wr[4])                          ``args``
 fig3    ``dump.ridges`` (id x y z c_bend c_eb c_es), ``data.sheet``  ``dump``, ``data``, ``args``
 fig4    ``log.W<width>*`` (e.g. ``log.W40.lammps``): W from the     ``logs`` [[log, W], ...],
         name; f_box[1], f_box[2], f_box[11]                        ``args``
 fig5    ``log.lammps`` (ebond evdwl f_box[9] f_damp ke c_rke        ``log``, ``args``
         f_box[10])
-fig6    ``dump.contacts`` (dump local c_pl), ``log.lammps``          ``dump``, ``log``, ``args``
+fig6    ``dump.atoms`` and ``data.sheet``, else ``dump.contacts``  ``dump`` (a list: the first
+        (dump local c_pl); and ``log.lammps`` (f_box[11])          found), ``data``, ``log``,
+                                                                   ``args``
 ======  =========================================================  ===========================
 
-``args`` is a list of extra command-line arguments of that figure's module (e.g.
-``["--Ys", "1e7"]``, ``["--width", "23.4"]``, ``["--step", "4000000"]``). Output:
-``<out>/figN/figN.{png,svg,json}`` (``--out``; default: ``ROOT/figN/results``). A figure whose
-inputs are absent is skipped with a message; one whose inputs are broken is reported as failed
-(exit status 1 if any failed).
+fig2 and fig6 take the atom dump (membrane.mda: Wrinkles, ContactEnergies) when there is one,
+else the log (fig2) or the local dump (fig6) of runs that wrote none. ``args`` is a list of
+extra command-line arguments of that figure's module (e.g. ``["--Ys", "1e7"]``,
+``["--width", "23.4"]``, ``["--step", "4000000"]``). Output: ``<out>/figN/figN.{png,svg,json}``
+(``--out``; default: ``ROOT/figN/results``). A figure whose inputs are absent is skipped with a
+message; one whose inputs are broken is reported as failed (exit status 1 if any failed).
 
 Command line::
 
@@ -56,6 +60,11 @@ def _config(folder: str, variant: Optional[str]) -> dict:
     return {}
 
 
+def _data_arg(data: str) -> List[str]:
+    """``--data DATA`` if the data file exists, else nothing (topology from the dump)."""
+    return ["--data", data] if os.path.isfile(data) else []
+
+
 def plan(fig: str, folder: str, out: str, cfg: dict) -> Tuple[Optional[object], List[str], str]:
     """(module, argv, reason-if-skipped) for one figure."""
     j = lambda p: os.path.join(folder, p)  # noqa: E731
@@ -66,18 +75,26 @@ def plan(fig: str, folder: str, out: str, cfg: dict) -> Tuple[Optional[object], 
         if not snapshots.find(folder, pattern):
             return None, [], f"no {pattern} in {folder}"
         return snapshots, [folder, "--pattern", pattern] + common + extra, ""
-    if fig in ("fig2", "fig5"):
+    if fig == "fig2":
+        log = j(cfg.get("log", "log.lammps"))
+        dump = j(cfg.get("dump", "dump.atoms"))
+        if os.path.isfile(dump):
+            argv = [dump] + _data_arg(j(cfg.get("data", "data.sheet")))
+            return wrinkles, argv + (["--log", log] if os.path.isfile(log) else []) + \
+                common + extra, ""
+        if not os.path.isfile(log):
+            return None, [], f"no {dump} and no {log}"
+        return wrinkles, [log] + common + extra, ""
+    if fig == "fig5":
         log = j(cfg.get("log", "log.lammps"))
         if not os.path.isfile(log):
             return None, [], f"no {log}"
-        mod = wrinkles if fig == "fig2" else energy
-        return mod, [log] + common + extra, ""
+        return energy, [log] + common + extra, ""
     if fig == "fig3":
         dump = j(cfg.get("dump", "dump.ridges"))
         if not os.path.isfile(dump):
             return None, [], f"no {dump}"
-        data = j(cfg.get("data", "data.sheet"))
-        argv = [dump] + (["--data", data] if os.path.isfile(data) else [])
+        argv = [dump] + _data_arg(j(cfg.get("data", "data.sheet")))
         return ridges, argv + common + extra, ""
     if fig == "fig4":
         logs = cfg.get("logs")
@@ -93,12 +110,15 @@ def plan(fig: str, folder: str, out: str, cfg: dict) -> Tuple[Optional[object], 
         argv = [a for p, w in logs for a in ("--log", p, str(w))]
         return stiffness, argv + common + extra, ""
     if fig == "fig6":
-        dump = j(cfg.get("dump", "dump.contacts"))
+        dumps = cfg.get("dump", ["dump.atoms", "dump.contacts"])  # the first that exists
+        dumps = [j(p) for p in ([dumps] if isinstance(dumps, str) else dumps)]
+        dump = next((p for p in dumps if os.path.isfile(p)), None)
         log = j(cfg.get("log", "log.lammps"))
-        missing = [p for p in (dump, log) if not os.path.isfile(p)]
+        missing = ([] if dump else dumps) + ([] if os.path.isfile(log) else [log])
         if missing:
             return None, [], "no " + " and no ".join(missing)
-        return contacts, [dump, log] + common + extra, ""
+        return contacts, [dump, log] + _data_arg(j(cfg.get("data", "data.sheet"))) + \
+            common + extra, ""
     raise ValueError(f"unknown figure {fig!r}")
 
 

@@ -9,16 +9,29 @@ The tool fits A/lambda = s sqrt(Delta) (s with a 95% CI and R^2) over the range 
 square-root law holds, compares s with the prediction 1/(pi sqrt(W)), and reports where the
 law stops (the paper: up to Delta ~ 6 for W ~ 23.4). Lengths in d (``units lj``).
 
-Inputs: thermo columns of ``compute membrane/wrinkle`` (global vector [1] lambda, [2] A,
-[3] A/lambda, [4] extent x, [5] extent y), defaults ``c_wr[3]`` (A/lambda) and ``c_wr[4]``
-(extent along the compression); Delta = W - extent with W the first extent (or ``--width``),
-or a Delta column directly (``--delta v_delta``).
+Inputs, either
+
+- an atom dump (``dump custom ... id type x y z``, ``%.17g``; ``--data``: the ``write_data``
+  file of the sheet at step 0) read as an MDAnalysis Universe (:func:`membrane.mda.universe`):
+  A/lambda and the extent along the compression of every frame from
+  :class:`membrane.heightfield.Wrinkles` (the measure of compute membrane/wrinkle; reference
+  the first frame, which must be the positions at which the deck defined the compute;
+  ``--grid`` and ``--axis`` as the compute's); the figure's path (examples/fig2); or
+- a log, with the thermo columns of ``compute membrane/wrinkle`` (global vector [1] lambda,
+  [2] A, [3] A/lambda, [4] extent x, [5] extent y), defaults ``c_wr[3]`` (A/lambda) and
+  ``c_wr[4]`` (extent along the compression), or a Delta column directly (``--delta
+  v_delta``): for runs that wrote no atom dump (the compute's numbers at 8 digits).
+
+Delta = W - extent with W the first extent (or ``--width``). The kind of input is told by its
+first lines (:func:`membrane.dumps.dump_kind`).
 
 Also a Python check of what the compute does: :func:`spectrum` gives lambda and A of a sampled
 height profile h(x) (rfft; A = 2|H_k|/N at the strongest k > 0, lambda = L/k).
 
 Command line::
 
+    python3 -m membrane.wrinkles dump.atoms --data data.sheet --grid 24 4 --out DIR
+        [--log log.lammps] [--axis x] [--width W] [--tol 0.1] [--delta-min 0]
     python3 -m membrane.wrinkles log.lammps --out DIR [--ratio c_wr[3]] [--extent c_wr[4]]
         [--width W] [--delta COLUMN] [--tol 0.1] [--delta-min 0]
 
@@ -36,6 +49,7 @@ import numpy as np
 
 from . import fits, thermo
 from .common import number, plt, run_cli, save_figure, write_json
+from .dumps import dump_kind
 
 PAPER = {"delta_stop": 6.0, "W": 23.4}
 
@@ -79,6 +93,19 @@ def load(path: str, ratio: str = "c_wr[3]", extent: str = "c_wr[4]",
         W = float(ext[0]) if width is None else width
         d = W - ext
     return d, r, W
+
+
+def load_dump(dump, data: Optional[str] = None, grid=(64, 64), axis: str = "x",
+              width: Optional[float] = None, verbose: bool = False):
+    """(Delta, A/lambda, W) from an atom dump by :class:`membrane.heightfield.Wrinkles`:
+    the extent along ``axis`` (x for "x" and "both", y for "y"), Delta = W - extent with W
+    the first frame's extent (or ``width``)."""
+    from .mda import Wrinkles, universe
+    u = universe(dump, data)
+    res = Wrinkles(u.atoms, tuple(grid), axis).run(verbose=verbose).results
+    ext = res.extent[:, 1 if axis == "y" else 0]
+    W = float(ext[0]) if width is None else width
+    return W - ext, res.ratio, W
 
 
 def analyse(delta, ratio, W: Optional[float], tol: float = 0.1, min_points: int = 4,
@@ -134,10 +161,18 @@ def figure(delta, ratio, W, res, out, name="fig2", inputs=None):
 
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("log")
-    parser.add_argument("--ratio", default="c_wr[3]", help="A/lambda column")
-    parser.add_argument("--extent", default="c_wr[4]", help="extent column (Delta = W - it)")
-    parser.add_argument("--delta", default=None, help="a Delta column instead of the extent")
+    parser.add_argument("input", help="atom dump (dump custom) or LAMMPS log")
+    parser.add_argument("--data", default=None, help="write_data file of the sheet (dump)")
+    parser.add_argument("--grid", type=int, nargs=2, default=[64, 64],
+                        help="cells of compute membrane/wrinkle (dump)")
+    parser.add_argument("--axis", choices=("x", "y", "both"), default="x",
+                        help="axis of compute membrane/wrinkle (dump)")
+    parser.add_argument("--log", default=None,
+                        help="the run's log, for the run size in the JSON (dump)")
+    parser.add_argument("--verbose", action="store_true", help="progress bar (dump)")
+    parser.add_argument("--ratio", default="c_wr[3]", help="A/lambda column (log)")
+    parser.add_argument("--extent", default="c_wr[4]", help="extent column, Delta = W - it (log)")
+    parser.add_argument("--delta", default=None, help="a Delta column instead of the extent (log)")
     parser.add_argument("--width", type=float, default=None, help="W (default: first extent)")
     parser.add_argument("--tol", type=float, default=0.1,
                         help="relative deviation that ends the sqrt law")
@@ -149,10 +184,18 @@ def main(argv: List[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     def body():
-        d, r, W = load(args.log, args.ratio, args.extent, args.delta, args.width,
-                       args.allow_incomplete)
+        if dump_kind(args.input) == "atoms":
+            d, r, W = load_dump(args.input, args.data, args.grid, args.axis, args.width,
+                                args.verbose)
+            inputs = {**(thermo.log_inputs(args.log) if args.log else {}), "dump": args.input,
+                      "data": args.data, "grid": list(args.grid), "axis": args.axis,
+                      "measure": "membrane.mda.Wrinkles"}
+        else:
+            d, r, W = load(args.input, args.ratio, args.extent, args.delta, args.width,
+                           args.allow_incomplete)
+            inputs = dict(thermo.log_inputs(args.input))
         res = analyse(d, r, W, args.tol, delta_min=args.delta_min)
-        inputs = {**thermo.log_inputs(args.log), "delta_min": args.delta_min}
+        inputs["delta_min"] = args.delta_min
         data = figure(d, r, W, res, args.out, args.name, inputs)
         for k, v in data["numbers"].items():
             print(f"{k}: {v['value']}")
