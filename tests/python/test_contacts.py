@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from membrane import contacts
-from synthetic import contact_files
+from membrane.dumps import dump_kind
+from synthetic import atom_dump_text, contact_files, log_text
 
 
 @pytest.mark.parametrize("scale, bins, xmax", [(1.0, 30, 8.0), (1e-6, 10, 8.0),
@@ -57,3 +58,37 @@ def test_command_missing_column(tmp_path, capsys):
     dump, log = contact_files(tmp_path)
     assert contacts.main([str(dump), str(log), "--phi", "v_phi", "--out", str(tmp_path)]) == 2
     assert "v_phi" in capsys.readouterr().err
+
+
+def _pair_files(tmp_path, deltas=(0.0, 1e-3, 2e-3, 4e-3)):
+    """An atom dump of two spheres (radius 0.5) overlapping by ``deltas`` (one frame each) and
+    a log with phi at the same steps."""
+    frames = [(1000 * k, np.array([[1, 1, 0.0, 0.0, 0.0, 0.5], [2, 1, 1.0 - d, 0.0, 0.0, 0.5]]))
+              for k, d in enumerate(deltas)]
+    dump = tmp_path / "dump.atoms"
+    dump.write_text(atom_dump_text(frames, ("id", "type", "x", "y", "z", "radius")))
+    log = tmp_path / "log.lammps"
+    steps = 1000 * np.arange(len(deltas))
+    log.write_text(log_text(["Step", "f_box[11]"], np.column_stack([steps, 0.1 * steps / 1000])))
+    return dump, log
+
+
+def test_atom_dump_gives_hooke_energies(tmp_path):
+    dump, log = _pair_files(tmp_path)
+    assert dump_kind(str(dump)) == "atoms" and dump_kind(str(log)) is None
+    out = tmp_path / "out"
+    assert contacts.main([str(dump), str(log), "--Ys", "1e7", "--out", str(out),
+                          "--targets", "0.3"]) == 0
+    data = json.loads((out / "fig6.json").read_text())
+    assert data["inputs"]["energies"] == "membrane.mda.ContactEnergies"
+    series = data["series"]
+    assert [r["contacts"] for r in series] == [0, 1, 1, 1]
+    assert [r["phi"] for r in series] == pytest.approx([0.0, 0.1, 0.2, 0.3])
+    for r, d in zip(series[1:], (1e-3, 2e-3, 4e-3)):
+        assert r["total"] == pytest.approx(0.5 * 1e7 * d * d, rel=1e-9)
+
+
+def test_atom_dump_needs_Ys(tmp_path, capsys):
+    dump, log = _pair_files(tmp_path)
+    assert contacts.main([str(dump), str(log), "--out", str(tmp_path)]) == 2
+    assert "--Ys" in capsys.readouterr().err

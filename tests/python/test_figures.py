@@ -106,3 +106,19 @@ def test_all_figures_reports_broken_input(tmp_path):
     (root / "fig5" / "log.lammps").write_text("Step ebond\n0 1\n1")  # truncated
     status = figures.make_all(str(root), only=["fig5"])
     assert status["fig5"] == "failed"
+
+
+def test_plan_prefers_the_atom_dump(tmp_path):
+    """fig2 and fig6 read dump.atoms (membrane.mda) when there is one, with data.sheet; else
+    the log (fig2) or dump.contacts (fig6)."""
+    root = _examples(tmp_path)
+    for fig in ("fig2", "fig6"):
+        folder = root / fig
+        _, argv, _ = figures.plan(fig, str(folder), "out", {})
+        assert argv[0] == str(folder / ("log.lammps" if fig == "fig2" else "dump.contacts"))
+        (folder / "dump.atoms").write_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n0\n")
+        (folder / "data.sheet").write_text(DATA_FILE)
+        _, argv, _ = figures.plan(fig, str(folder), "out", {})
+        assert argv[0] == str(folder / "dump.atoms")
+        assert argv[argv.index("--data") + 1] == str(folder / "data.sheet")
+        assert str(folder / "log.lammps") in argv
