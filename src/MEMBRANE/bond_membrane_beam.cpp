@@ -413,9 +413,9 @@ MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
     if (bondstore[n][kHistoryL0] <= 0.0) store_bond(n, i1, i2);
 
     const double L0 = bondstore[n][kHistoryL0];
-    const BeamStiffness &k = stiffness_of(n, type, L0);
-    evaluate(i1, i2, bondstore[n], rotations[i1], rotations[i2], k, result);
-    check_tether(i1, i2, L0, k, result);
+    const BeamStiffness &stiff = stiffness_of(n, type, L0);
+    evaluate(i1, i2, bondstore[n], rotations[i1], rotations[i2], stiff, result);
+    check_tether(i1, i2, L0, stiff, result);
     if (!std::isfinite(result.energy))
       error->one(FLERR,
                  "Bond style membrane/beam: non-finite energy for the bond of atoms {} and {} at "

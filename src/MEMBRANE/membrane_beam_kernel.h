@@ -2,8 +2,8 @@
    MEMBRANE package: corotational beam bond, physics kernel.
 
    Header-only, no LAMMPS includes: plain numbers in, energy/forces/torques out.
-   Physics: /work/shared/DESIGN.md, section "Beam". Equation tags (B1)...(B9)
-   below refer to the list in the comment block that follows.
+   Physics: doc/design.rst, section "Beam", and doc/bond_membrane_beam.rst. Equation
+   tags (B1)...(B9) below refer to the list in the comment block that follows.
 
    Conventions
    - Quaternion q = (w, x, y, z) rotates body to space: v_space = R(q) v_body.
