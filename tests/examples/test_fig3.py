@@ -8,10 +8,11 @@ above what unrelated sets of that size would give (f for a set fraction f), and 
 files are written.
 
 The contact-energy map (E_s) is not asserted: at the first ridge of this small sheet it does
-not mark the ridge. Measured over 8 seeds (4928459, 11, ..., 77): the lowest-p set overlaps
-the top-E_b set by 0.57..0.93 (chance 0.049) but the top-E_s set by 0.00..0.07, i.e. at
-chance; an earlier version of this test asserted > 3x chance from the one seed it was tuned
-on, and failed once round-off changed the trajectory. See examples/fig3/remarks.md.
+not mark the ridge consistently. Measured over 8 seeds (4928459, 11, ..., 77) with the
+exact-angle beam: the lowest-p set overlaps the top-E_b set by 0.50..0.79 (chance 0.049; with
+the old sine beam 0.57..0.93) but the top-E_s set by 0.00..0.29 (old 0.00..0.07); an earlier
+version of this test asserted > 3x chance from the one seed it was tuned on, and failed once
+round-off changed the trajectory. See examples/fig3/remarks.md.
 """
 
 import json
@@ -54,4 +55,4 @@ def test_lowest_p_is_highest_beam_energy(run):
     ov = data["overlap"]
     f = ov["p&E_b"]["chance"]
     assert 0.03 < f < 0.07               # the 5% top-sets of analysis.quick.json
-    assert ov["p&E_b"]["of_first"] > 5 * f, ov    # measured 0.57..0.93 over 8 seeds
+    assert ov["p&E_b"]["of_first"] > 5 * f, ov    # measured 0.50..0.79 over 8 seeds
