@@ -56,7 +56,7 @@ CASES = [
                                          "bond_coeff * 5e3 0.3 1 1"},
      "Unknown bond_style membrane/beam keyword stiff"),
     ("bond", "coeff_count", {"bond": "bond_style membrane/beam\nbond_coeff * 5e3 0.3 1"},
-     "expects 5 bond_coeff arguments (N E nu w h), got 4"),
+     "expects bond_coeff N E nu w h [tether Lmax], got 4 arguments"),
     ("bond", "coeff_type_range", {"bond": "bond_style membrane/beam\nbond_coeff 2 5e3 0.3 1 1"},
      "Numeric index 2 is out of bounds"),
     ("bond", "E_negative", {"bond": "bond_style membrane/beam\nbond_coeff * -5e3 0.3 1 1"},

@@ -177,6 +177,16 @@ Bond random_bond(Rng &rng, BeamTheory theory, double max_rot)
   return b;
 }
 
+// A bond of length L0 along x at rest, identity quaternions, reference taken there.
+Bond rest_bond_along_x(double L0, BeamTheory theory, double Lmax = 0.0)
+{
+  const Quat id = {1.0, 0.0, 0.0, 0.0};
+  Bond b{{L0, 0.0, 0.0}, id, id, {}, {}};
+  b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, theory, Lmax);
+  EXPECT_TRUE(membrane::beam_reference(b.dx.data(), id.data(), id.data(), b.ref));
+  return b;
+}
+
 // ---------------------------------------------------------------- 1. section
 
 TEST(BeamKernel, SectionMatchesHandFormulas)
@@ -365,10 +375,7 @@ TEST(BeamKernel, MeasuresOfPureModesAreExactAngles)
 TEST(BeamKernel, BendingPlanesStayRightAtLargeTwist)
 {
   const double L0 = 1.0, beta = 0.4, twist = 2.0 * kPi / 3.0;
-  const Quat id = {1.0, 0.0, 0.0, 0.0};
-  Bond b{{L0, 0.0, 0.0}, id, id, {}, {}};
-  b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, BeamTheory::euler);
-  ASSERT_TRUE(membrane::beam_reference(b.dx.data(), id.data(), id.data(), b.ref));
+  Bond b = rest_bond_along_x(L0, BeamTheory::euler);
   // Twist the two ends by -+twist/2 about the chord, then bend both about y by beta.
   const Quat bend = qaxis({0, 1, 0}, beta);
   b.q1 = qmul(bend, qaxis({1, 0, 0}, -0.5 * twist));
@@ -389,10 +396,7 @@ TEST(BeamKernel, BendingPlanesStayRightAtLargeTwist)
 TEST(BeamKernel, SmallRotationsMeasureTheRotationVector)
 {
   const double L0 = 1.0;
-  const Quat id = {1.0, 0.0, 0.0, 0.0};
-  Bond b{{L0, 0.0, 0.0}, id, id, {}, {}};
-  b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, BeamTheory::euler);
-  ASSERT_TRUE(membrane::beam_reference(b.dx.data(), id.data(), id.data(), b.ref));
+  Bond b = rest_bond_along_x(L0, BeamTheory::euler);
   for (const double a : {1e-6, 1e-4, 1e-3, 2e-2}) {
     b.q1 = qaxis({0.3, 1.0, -0.6}, a);    // rotation with components on all three axes
     const BeamResult r = compute(b);
@@ -851,11 +855,8 @@ TEST(BeamKernel, PureMomentRollsTheChainIntoACircle)
 TEST(BeamKernel, EndRotationToOneSeventyDegreesIsMonotoneAndRestoring)
 {
   const double L0 = 1.0;
-  const Quat id = {1.0, 0.0, 0.0, 0.0};
   for (BeamTheory theory : kTheories) {
-    Bond b{{L0, 0.0, 0.0}, id, id, {}, {}};
-    b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, theory);
-    ASSERT_TRUE(membrane::beam_reference(b.dx.data(), id.data(), id.data(), b.ref));
+    Bond b = rest_bond_along_x(L0, theory);
     const double stiff[3] = {b.k.k_twist, b.k.kh_diag, b.k.kw_diag};
     for (int axis = 0; axis < 3; ++axis) {
       Vec3 n = {0.0, 0.0, 0.0};
@@ -883,11 +884,8 @@ TEST(BeamKernel, EndRotationToOneSeventyDegreesIsMonotoneAndRestoring)
 TEST(BeamKernel, TwistKeepsItsWindingPastPi)
 {
   const double L0 = 1.0;
-  const Quat id = {1.0, 0.0, 0.0, 0.0};
   for (BeamTheory theory : kTheories) {
-    Bond b{{L0, 0.0, 0.0}, id, id, {}, {}};
-    b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, theory);
-    ASSERT_TRUE(membrane::beam_reference(b.dx.data(), id.data(), id.data(), b.ref));
+    Bond b = rest_bond_along_x(L0, theory);
     double prev = 0.0, last_energy = 0.0;
     for (int deg = 5; deg <= 340; deg += 5) {
       const double a = deg * kPi / 180.0;
@@ -958,11 +956,8 @@ TEST(BeamKernel, TwistKeepsItsWindingPastPi)
 TEST(BeamKernel, TetherIsLinearAtSmallStrainAndDivergesAtLmax)
 {
   const double L0 = 1.0, Lmax = std::sqrt(3.0);
-  const Quat id = {1.0, 0.0, 0.0, 0.0};
   const BeamSection sec = membrane::beam_section(kE, kNu, kW, kH);
-  Bond b{{L0, 0.0, 0.0}, id, id, {}, {}};
-  ASSERT_TRUE(membrane::beam_reference(b.dx.data(), id.data(), id.data(), b.ref));
-  b.k = membrane::beam_stiffness(sec, L0, BeamTheory::euler, Lmax);
+  Bond b = rest_bond_along_x(L0, BeamTheory::euler, Lmax);
   EXPECT_NEAR(b.k.tether_range, Lmax - L0, 1e-15);
   const double EA_L0 = sec.EA / L0;
   double last_ratio = 1.0;
