@@ -35,12 +35,12 @@ run 0
 
 
 @pytest.mark.parametrize(
-    "name, h, lmax",
-    [("paper.membrane", 1.0, None), ("thin.membrane", 0.4, None),
-     ("paper-tethered.membrane", 1.0, 3.0 ** 0.5)],
+    "name, h, lmax, dt",
+    [("paper.membrane", 1.0, None, 1e-4), ("thin.membrane", 0.4, None, 1e-4),
+     ("paper-tethered.membrane", 1.0, 3.0 ** 0.5, 5e-5)],
 )
 @pytest.mark.parametrize("s", [1e-3, 0.5])
-def test_parameter_set(lmp, tmp_path, name, h, lmax, s):
+def test_parameter_set(lmp, tmp_path, name, h, lmax, dt, s):
     delta = 2e-3
     deck = DECK.format(potentials=POTENTIALS, name=name, s=s, touch=1.0 - delta)
     out = run_lmp([lmp, "-log", "none"], tmp_path, stdin=deck).stdout
@@ -57,4 +57,4 @@ def test_parameter_set(lmp, tmp_path, name, h, lmax, s):
     assert table["E_bond"][-1] == pytest.approx(expected, rel=1e-8)
     # contact: E = 1/2 Y_s delta^2 (Hooke, Y_s = 1e7)
     assert table["E_vdwl"][-1] == pytest.approx(0.5 * ys * delta * delta, rel=1e-8)
-    assert table["Dt"][-1] == pytest.approx(1e-4)
+    assert table["Dt"][-1] == pytest.approx(dt)

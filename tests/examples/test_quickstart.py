@@ -55,12 +55,13 @@ def run(lmp, tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def tethered(lmp, tmp_path_factory):
-    # to phi = 0.55: at this rate (4x the full quickstart's) the tethered sheet cannot go much
-    # further at dt = 1e-4 -- measured over 6 seeds to phi = 0.70: 4 stopped with a bond at its
-    # tether length at phi = 0.60-0.67, 1 with two contacts overlapping by more than a radius at
-    # 0.65, 1 reached 0.70; the untethered sheet gives way by stretching its beams instead
+    # potentials/paper-tethered.membrane halves the time step, so the steps double for the
+    # quick quickstart's compression rate; measured over 6 seeds at dt = 1e-4: 4 stopped with a
+    # bond at its tether length at phi = 0.60-0.67, 1 with a contact overlap beyond a radius;
+    # at 5e-5 all 6 reached phi = 0.70
     return quick_run(lmp, tmp_path_factory.mktemp("quickstart_tethered"),
-                     "-var", "membrane_potential", "paper-tethered", "-var", "phi_end", "0.55")
+                     "-var", "membrane_potential", "paper-tethered", "-var", "nsteps", "600000",
+                     "-var", "ndump", "60000")
 
 
 def test_no_atom_or_bond_lost(run):
