@@ -38,6 +38,7 @@ COMMON = ["-var", "mode", "straight", "-var", "N", str(NSTEPS // 2), "-var", "ns
 RTOL = 1e-8
 AGREE_AFTER_TOUCH = 200   # steps after the first wall contact (10100) compared to RTOL
 ROUNDOFF = 1e-12          # before the first wall contact (measured: <= 2e-14)
+ROUNDOFF_VALUE = 1e-20    # below this a column's value is round-off (see rel_diff)
 SEPARATE_BY = 14000       # measured: by here some column differs by more than 1e-3
 RUNS = {  # name: (ranks, px, py, pz)
     "np1": (1, "*", "*", "*"),
@@ -72,8 +73,11 @@ def table(log):
 def rel_diff(a, b):
     """Per row, the largest relative difference over the columns; the scale of a column at a
     row is the largest |value| of the column up to that row (so that the tiny energies of the
-    flat sheet before contact are compared with themselves, not with the crumpled sheet's)."""
-    scale = np.maximum(np.maximum.accumulate(np.abs(a), axis=0), 1e-300)
+    flat sheet before contact are compared with themselves, not with the crumpled sheet's),
+    with a floor of ROUNDOFF_VALUE: before contact the sheet moves rigidly and its beam energy
+    is round-off itself (1e-27: the beam kernel's FMA build contracts a.b + c.d, so e.u of a
+    flat sheet is not exactly 0), whose relative differences between rank counts say nothing."""
+    scale = np.maximum(np.maximum.accumulate(np.abs(a), axis=0), ROUNDOFF_VALUE)
     return (np.abs(a - b) / scale).max(axis=1)
 
 
