@@ -1,6 +1,7 @@
 """The quick quickstart crumple shows the paper's sequence and closes its energy balance.
 
-Runs examples/quickstart/in.quickstart with -var quick 1 (a W = 10 sheet, 3e5 steps) and
+Runs examples/quickstart/in.quickstart with -var quick 1 (a W = 10 sheet) at half the time step
+(6e5 steps of 5e-5, see HALF_STEP) and
 checks, from its thermo table: wrinkles before ridges, ridges later, the force on the box
 rising by more than 100x, phi from the fix equal to sum (pi/6) d^3 / X^3, the balance
 W_ext = E_b + E_s + E_ext + E_d + E_m within 2% of W_ext, no atom or bond lost; then that
@@ -48,9 +49,18 @@ def quick_run(lmp, out, *extra):
     return out, read_thermo(str(out / "log.lammps"))[-1]
 
 
+# The quick variant at half the paper set's time step, with twice the steps (the same
+# compression rate): its fast squeeze has violent events (kinetic energy up to 4e5 near
+# phi = 0.65) whose integration error at dt = 1e-4 decides the energy balance, by seed and for
+# either beam: measured over 6 seeds, max |residual|/W_ext 0.4-3.7% with the old sine beam and
+# 0.3-3.6% with the exact-angle beam (2.7% for this deck's seed); at 5e-5 this seed closes to
+# 0.02%. The test checks the balance of the model, not the error of a coarse time step.
+HALF_STEP = ["-var", "membrane_dt", "5e-5", "-var", "nsteps", "600000", "-var", "ndump", "60000"]
+
+
 @pytest.fixture(scope="module")
 def run(lmp, tmp_path_factory):
-    return quick_run(lmp, tmp_path_factory.mktemp("quickstart"))
+    return quick_run(lmp, tmp_path_factory.mktemp("quickstart"), *HALF_STEP)
 
 
 @pytest.fixture(scope="module")
@@ -60,8 +70,7 @@ def tethered(lmp, tmp_path_factory):
     # bond at its tether length at phi = 0.60-0.67, 1 with a contact overlap beyond a radius;
     # at 5e-5 all 6 reached phi = 0.70
     return quick_run(lmp, tmp_path_factory.mktemp("quickstart_tethered"),
-                     "-var", "membrane_potential", "paper-tethered", "-var", "nsteps", "600000",
-                     "-var", "ndump", "60000")
+                     "-var", "membrane_potential", "paper-tethered", *HALF_STEP)
 
 
 def test_no_atom_or_bond_lost(run):
@@ -122,7 +131,7 @@ def test_strain_report_agrees_with_the_longest_beam(run):
     """compute membrane/strain's max strain is the longest stretch over a rest length: the
     rest lengths are 1 to 1.005 (noise 0.05 in z: L0 <= sqrt(1 + 0.1^2)), so max strain lies
     between max stretch / 1.005 and max stretch; the untethered paper set stretches beams
-    past sqrt(3) - 1 (measured: 1.33 in this run), and the beam says so once."""
+    past sqrt(3) - 1 (measured: 1.38 in this run), and the beam says so once."""
     out, t = run
     strain, stretch = t["c_strain[1]"], t["c_maxstretch"] / SPACING
     assert np.all(strain <= stretch + 1e-12)
