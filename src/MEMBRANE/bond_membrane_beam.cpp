@@ -460,7 +460,7 @@ void BondMembraneBeam::check_tether(int i1, int i2, double L0, const BeamStiffne
                  update->ntimestep);
     return;
   }
-  local_max_strain = std::max(local_max_strain, result.stretch / L0);
+  local_max_strain = std::max(local_max_strain, membrane::axial_strain(result.stretch, L0));
 }
 
 /* ----------------------------------------------------------------------
@@ -559,7 +559,7 @@ double BondMembraneBeam::single(int type, double rsq, int i, int j, double &ffor
   svector[3] = result.theta_h[1];
   svector[4] = result.theta_w[0];
   svector[5] = result.theta_w[1];
-  svector[6] = result.stretch / history[kHistoryL0];
+  svector[6] = membrane::axial_strain(result.stretch, history[kHistoryL0]);
   return result.energy;
 }
 

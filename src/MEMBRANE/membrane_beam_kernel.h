@@ -33,6 +33,10 @@
         (log map: |psi_a| is the exact angle between t_a and the chord); its
         components in the element frame are, with p_a = t_a.m2, q_a = t_a.m3,
         theta_h,a = psi_a.m2 = -f_a q_a (about m2), theta_w,a = psi_a.m3 = f_a p_a.
+        Evaluated from dot products only: with x_a = e.u_a, y_a = e.v_a,
+        n_1.n_2 and e.(n_1 x n_2) follow from u1.u2, u1.t2, t1.u2, t1.t2, v1.u2,
+        v1.t2; psi_a.n_a = f_a y_a, psi_a.w_a = -f_a x_a (w_a = e x n_a), turned
+        by +-phi/2 onto m2, m3.
         To first order these are the sines e.v_a, -e.u_a of earlier versions, so
         the stiffness at rest is unchanged; they stay monotone and restoring up
         to a reversal of the chord (c_a -> -1); the twist at any angle.
@@ -239,13 +243,6 @@ namespace detail {
     return y < 0.0 ? -a : a;
   }
 
-  inline void add_scaled(double out[3], double s, const double v[3])
-  {
-    out[0] += s * v[0];
-    out[1] += s * v[1];
-    out[2] += s * v[2];
-  }
-
   // f = atan2(s, c)/s and g = (c - f)/s^2 of (B4) for s^2 + c^2 = 1 (unit t_a and e,
   // to round-off): df/dc = -1, df/ds = g s. Both are smooth at s = 0; below
   // kBendSeriesBelow (s/c) they come from their series in x = s/c (truncation below
@@ -278,15 +275,15 @@ namespace detail {
   }
 
   // Chord, end frames and the exact measures (B2)-(B4), as functions of twelve dot
-  // products of e, t_a, u_a, v_a (B3'), with the intermediates the gradient (B8) needs.
+  // products of e, t_a, u_a, v_a (B3), with the intermediates the gradient (B8) needs.
   struct BeamKinematics {
     double L, inv_L, e[3];
     double t[2][3], u[2][3], v[2][3];    // end frames (B2)
     double x[2], y[2], c[2];             // e.u_a, e.v_a, e.t_a
     double uu, ut, tu, tt, vu, vt;       // u1.u2, u1.t2, t1.u2, t1.t2, v1.u2, v1.t2
-    double ip[2], beta[2], gamma1;       // 1/(1 + c_a), beta_a, gamma_1 (B3')
+    double ip[2], beta[2], gamma1;       // 1/(1 + c_a), beta_a, gamma_1 (B3)
     double C, S, ch, sh, phi;            // twist: cos, sin (S^2 + C^2 = 1), cos and sin of phi/2
-    double f[2], g[2], a[2], b[2];       // bending (B4')
+    double f[2], g[2], a[2], b[2];       // bending (B4)
     double s, th[2], tw[2];
   };
 
@@ -320,7 +317,7 @@ namespace detail {
     k.vu = dot3(k.v[0], k.u[1]);
     k.vt = dot3(k.v[0], k.t[1]);
 
-    // (B3') twist: C = n_1.n_2, S = e.(n_1 x n_2) = w_1.n_2; half angle for the bisector
+    // (B3) twist: C = n_1.n_2, S = e.(n_1 x n_2) = w_1.n_2; half angle for the bisector
     const double tt1 = k.tt - 1.0;
     k.C = k.uu - k.beta[1] * k.ut - k.beta[0] * k.tu + k.beta[0] * k.beta[1] * tt1;
     k.S = k.vu - k.beta[1] * k.vt - k.gamma1 * k.tu + k.gamma1 * k.beta[1] * tt1;
@@ -342,7 +339,7 @@ namespace detail {
       k.sh = -k.sh;
     }
 
-    // (B4') own-frame components of psi_a, then turned by +-phi/2 onto the bisector
+    // (B4) own-frame components of psi_a, then turned by +-phi/2 onto the bisector
     for (int a = 0; a < 2; ++a) {
       const double sa = std::sqrt(k.x[a] * k.x[a] + k.y[a] * k.y[a]);
       bend_factor(sa, k.c[a], k.f[a], k.g[a]);
@@ -474,7 +471,7 @@ MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const Rotation &R1, c
     r.theta_w[a] = kin.tw[a];
   }
 
-  // (B8) adjoints (dU/d.) of the scalars, back through (B4'), (B3').
+  // (B8) adjoints (dU/d.) of the scalars, back through (B4), (B3).
   const double ch = kin.ch, sh = kin.sh;
   double a_b[2], b_b[2];
   a_b[0] = M.Mh[0] * ch - M.Mw[0] * sh;

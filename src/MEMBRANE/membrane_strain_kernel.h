@@ -22,6 +22,12 @@ constexpr double kSelfAvoidLength = 1.7320508075688772;        // sqrt(3), L/d o
 constexpr double kSelfAvoidStrain = kSelfAvoidLength - 1.0;    // (S2) for L0 = d
 constexpr double kDefaultStrainThreshold = 0.2;                // compute membrane/strain
 
+// (S1) from the stretch s = L - L0 of a beam of rest length L0 > 0.
+inline double axial_strain(double stretch, double L0)
+{
+  return stretch / L0;
+}
+
 // Running statistics of beam strains (S1), to be merged over processors.
 struct StrainSummary {
   double max_strain = 0.0;    // largest eps seen (0 if none)
@@ -34,7 +40,7 @@ struct StrainSummary {
   // distance d (sum of the radii).
   void add(double L, double L0, double d, double threshold)
   {
-    const double eps = (L - L0) / L0;    // (S1)
+    const double eps = axial_strain(L - L0, L0);    // (S1)
     max_strain = count > 0.0 ? std::max(max_strain, eps) : eps;
     sum_strain += eps;
     count += 1.0;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -117,6 +118,14 @@ std::string LammpsTest::error_of(const std::string &lines)
     return e.what();
   }
   return "";
+}
+
+std::string file_text(const std::string &path)
+{
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 double rel_diff(double a, double b, double floor)

@@ -74,4 +74,7 @@ class LammpsTest : public ::testing::Test {
 // Relative difference with an absolute floor, for comparisons of physical quantities.
 double rel_diff(double a, double b, double floor = 1e-300);
 
+// The whole text of a file (a LAMMPS log or data file a test wrote), "" if it cannot be read.
+std::string file_text(const std::string &path);
+
 }    // namespace membrane_test

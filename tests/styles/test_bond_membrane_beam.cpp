@@ -653,18 +653,6 @@ constexpr double kPi = 3.14159265358979323846;
 // The beam the issue measured the sine measures on: E = 1e4, nu = 0.3, w = 0.8, h = 0.4.
 constexpr double kE1 = 1.0e4, kNu1 = 0.3, kW1 = 0.8, kH1 = 0.4;
 
-std::string log_text(const std::string &file)
-{
-  std::FILE *fp = std::fopen(file.c_str(), "r");
-  if (!fp) return "";
-  std::string text;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
-  std::fclose(fp);
-  return text;
-}
-
 }    // namespace
 
 // One beam, both positions held, end 2 turned by 1..170 degrees about the chord (x) and
@@ -789,7 +777,7 @@ TEST_F(BeamTest, TetherEnergyDataFileAndErrors)
 
   const std::string data = ::testing::TempDir() + "membrane_beam_tether.data";
   command("write_data " + data);
-  EXPECT_NE(log_text(data).find(" tether 1.5"), std::string::npos);
+  EXPECT_NE(file_text(data).find(" tether 1.5"), std::string::npos);
   reopen();
   commands("atom_style bpm/sphere\nbond_style membrane/beam\nread_data " + data +
            "\ncomm_modify vel yes\n");
@@ -876,7 +864,7 @@ TEST_F(BeamTest, WarningsForSelfAvoidanceAndTiltedFrames)
            "change_box all x scale 1.9 y scale 1.9 remap\n"
            "run 0\nrun 0\n"
            "log none\n");
-  std::string text = log_text(log);
+  std::string text = file_text(log);
   size_t first = text.find("stretched by more than sqrt(3) - 1");
   EXPECT_NE(first, std::string::npos) << text;
   EXPECT_EQ(text.find("stretched by more than sqrt(3) - 1", first + 1), std::string::npos);
@@ -888,7 +876,7 @@ TEST_F(BeamTest, WarningsForSelfAvoidanceAndTiltedFrames)
            "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
            "set group all quat/random 4321\n"
            "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\nrun 0\nlog none\n");
-  text = log_text(log);
+  text = file_text(log);
   first = text.find("degrees from the beam's thickness direction");
   EXPECT_NE(first, std::string::npos) << text;
   EXPECT_EQ(text.find("degrees from the beam's thickness direction", first + 1), std::string::npos);

@@ -9,11 +9,11 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <utility>
 
+using membrane_test::file_text;
 using membrane_test::LammpsTest;
 using membrane_test::rel_diff;
 
@@ -412,10 +412,7 @@ TEST_F(LammpsTest, BoxFastWallsWarn)
   run(10);
   lmp->screen = nullptr;
   std::fclose(capture);
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string out = text.str();
+  const std::string out = file_text(file);
   const std::string warning = "in one timestep at step 11, more than 0.01 of the smallest radius "
                               "0.5: the wall motion is too fast for the timestep";
   EXPECT_NE(out.find(warning), std::string::npos) << out;

@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -20,6 +19,7 @@
 #include <vector>
 
 using membrane::SheetLattice;
+using membrane_test::file_text;
 using membrane_test::LammpsTest;
 
 namespace {
@@ -344,17 +344,14 @@ TEST_F(SheetTest, PrintsWhatItCreated)
   command("membrane/sheet 1 1 shape square 5");
   command("membrane/sheet 1 1 shape disc 2 center 0 0 5");
   command("log none");
-  std::ifstream in(logname);
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = file_text(logname);
   std::remove(logname.c_str());
-  EXPECT_NE(
-      text.str().find("Created 25 atoms and 56 bonds in a square membrane sheet (5 x 5 sites"),
-      std::string::npos)
-      << text.str();
-  EXPECT_NE(text.str().find("Created 19 atoms and 42 bonds in a disc membrane sheet (radius 2"),
+  EXPECT_NE(text.find("Created 25 atoms and 56 bonds in a square membrane sheet (5 x 5 sites"),
             std::string::npos)
-      << text.str();
+      << text;
+  EXPECT_NE(text.find("Created 19 atoms and 42 bonds in a disc membrane sheet (radius 2"),
+            std::string::npos)
+      << text;
 }
 
 TEST_F(SheetTest, FlatSheetHasNoBeamEnergy)
