@@ -1,0 +1,298 @@
+"""Calibration rows: when a crumple reaches the paper's stages (docs/CALIBRATION.md).
+
+Each run is a folder with the ``log.lammps`` of ``examples/fig1/in.fig1`` (its ``FIG1 PARAMS``
+line, its thermo table and its ``FIG1 STAGE`` lines) and, optionally, ``dump.shape``
+(``-var ndump N``). One row per run, lengths in d, times in the units of the deck (lj):
+
+- parameters: W, gamma_t, gamma_r, Y_b, w, h, beam theory, parameter set, noise, seed, dt and
+  the schedule length T = nsteps dt (X linear from X0 = W + 2 to X3 over T);
+- ``rate_damping`` = gamma_t * 700 / T: the damping that a run on the paper's schedule
+  (T = 700) with the same X(t/T) would need to be this run in the overdamped limit, where only
+  gamma_t / T matters (gamma xdot = F(x) is unchanged by t -> k t, gamma -> gamma / k);
+- cost: core-seconds, the sum over runs of LAMMPS's loop time times its ranks;
+- wrinkles: the first thermo output with A/lambda > 0.05 (compute membrane/wrinkle, 2D height
+  field; the issue's criterion, without the deck's min p > 0.9 of its snapshot): t, X, X/W and
+  lambda there;
+- ridge: the first output with min p < 0.6 (p of Eq. 1, compute membrane/bending): t, X, X/W;
+- at the fractions 400/700 and 500/700 of the schedule (the paper's t = 400 and t = 500 on its
+  own schedule, the same X): the fraction of sites with p < 0.6 and min p;
+- the longest beam, max over the outputs of 1 + (L - L0)/L0 (compute membrane/strain [1]),
+  in units of its rest length;
+- the last output reached: t, X/W.
+
+The ridge, if the run printed it with ``reached 1`` (``fix halt``, checked every ncheck steps),
+is taken from that line; otherwise, and for the wrinkles, from the thermo rows (every
+nsteps/100 steps).
+
+:func:`shape` reads ``dump.shape`` with MDAnalysis (:class:`membrane.heightfield.Wrinkles`,
+axis both): per frame the dominant wavelength and amplitude of the height field, and the number
+of spheres touching a wall (centre within one radius, 0.5 d, of a wall at +-X/2).
+
+Command line::
+
+    python3 -m membrane.calibration RUN_DIR [RUN_DIR ...] [--out DIR] [--shape]
+
+prints the table (markdown) and writes ``DIR/calibration.json`` and ``DIR/calibration.png/.svg``
+(stage X/W against rate_damping, the paper's X/W at t = 200 and t = 500 marked).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import sys
+from typing import Dict, List, Optional, Sequence
+
+import numpy as np
+
+from .common import plt, run_cli, save_figure, write_json
+from .thermo import read_series, run_info
+
+PAPER_T = 700.0          # the paper's schedule: (X - X_c)/X_c = 1.6 at t = 700 (Fig. 1)
+PAPER_STAGES = {"wrinkle": 200.0, "ridge": 500.0}   # Fig. 1: wrinkles at t = 200, ridges at 500
+WRINKLE_RATIO = 0.05     # A/lambda of the deck's wrinkle criterion
+RIDGE_P = 0.6            # the paper's Fig. 3A threshold
+SITE_RADIUS = 0.5        # sphere radius (d = 1): a centre this close to a wall touches it
+
+_PARAMS = re.compile(r"^FIG1 PARAMS (.*)$", re.M)
+_STAGE = re.compile(r"^FIG1 STAGE (\w+) step (\d+) X (\S+) .* reached (\d)", re.M)
+
+
+def parse_params(text: str) -> Dict[str, object]:
+    """The ``FIG1 PARAMS key value ...`` line as a dict (numbers as float)."""
+    match = _PARAMS.search(text)
+    if not match:
+        raise ValueError("no 'FIG1 PARAMS' line: not a log of examples/fig1/in.fig1 "
+                         "(or of a version before the calibration)")
+    words = match.group(1).split()
+    out: Dict[str, object] = {}
+    for key, value in zip(words[::2], words[1::2]):
+        try:
+            out[key] = float(value)
+        except ValueError:
+            out[key] = value
+    return out
+
+
+def first_crossing(t: np.ndarray, mask: np.ndarray) -> Optional[int]:
+    """Index of the first True of ``mask`` (None if none)."""
+    hits = np.flatnonzero(mask)
+    return int(hits[0]) if hits.size else None
+
+
+def at_fraction(table: Dict[str, np.ndarray], T: float, fraction: float, name: str):
+    """``table[name]`` at the output nearest t = fraction T, or None if the run ended before."""
+    t = table["Time"]
+    target = fraction * T
+    if t.size == 0 or t[-1] < target - 1e-9 * T:
+        return None
+    return float(table[name][int(np.argmin(np.abs(t - target)))])
+
+
+def row(folder: str) -> Dict[str, object]:
+    """The calibration row of one run folder (see the module docstring)."""
+    log = os.path.join(folder, "log.lammps")
+    with open(log, encoding="utf-8", errors="replace") as handle:
+        text = handle.read()
+    params = parse_params(text)
+    table = read_series(log, allow_incomplete=True)
+    W = float(params["W"])
+    T = float(params["nsteps"]) * float(params["dt"])
+    t, X = table["Time"], table["f_box[1]"]
+    out: Dict[str, object] = {"run": os.path.basename(os.path.normpath(folder)), **params,
+                              "T": T, "rate_damping": float(params["gamma_t"]) * PAPER_T / T}
+    out["cost_core_s"] = float(sum(i.get("loop_time", 0.0) * i.get("procs", 1)
+                                   for i in run_info(log)))
+    stages = {m.group(1): (int(m.group(2)), float(m.group(3)))
+              for m in _STAGE.finditer(text) if m.group(4) == "1"}
+    dt = float(params["dt"])
+    masks = {"wrinkle": table["c_wrinkle[3]"] > WRINKLE_RATIO,
+             "ridge": table["c_bend[2]"] < RIDGE_P}
+    for stage, mask in masks.items():
+        k = first_crossing(t, mask)
+        if stage == "ridge" and stage in stages:
+            step, x = stages[stage]
+            out[f"{stage}_t"], out[f"{stage}_X"] = step * dt, x
+        elif k is not None:
+            out[f"{stage}_t"], out[f"{stage}_X"] = float(t[k]), float(X[k])
+        else:
+            out[f"{stage}_t"] = out[f"{stage}_X"] = None
+        out[f"{stage}_X_W"] = out[f"{stage}_X"] / W if out[f"{stage}_X"] is not None else None
+        out[f"{stage}_t_paper"] = (out[f"{stage}_t"] * PAPER_T / T
+                                   if out[f"{stage}_t"] is not None else None)
+    k = first_crossing(t, masks["wrinkle"])
+    out["wrinkle_lambda"] = float(table["c_wrinkle[1]"][k]) if k is not None else None
+    for tp in (400, 500):
+        out[f"frac_p06_t{tp}"] = at_fraction(table, T, tp / PAPER_T, "c_bend[3]")
+        out[f"minp_t{tp}"] = at_fraction(table, T, tp / PAPER_T, "c_bend[2]")
+    out["longest_beam"] = float(1.0 + np.max(table["c_strain[1]"])) if t.size else None
+    out["last_t"] = float(t[-1]) if t.size else None
+    out["last_X_W"] = float(X[-1]) / W if t.size else None
+    out["min_p"] = float(np.min(table["c_bend[2]"])) if t.size else None
+    return out
+
+
+def shape(folder: str, grid: Optional[Sequence[int]] = None) -> Dict[str, List[float]]:
+    """Per frame of ``dump.shape``: t, X, dominant lambda and A of the height field
+    (MDAnalysis, :class:`membrane.heightfield.Wrinkles`, axis both) and the number of spheres
+    touching a wall (|x_k| > X/2 - 0.5 on any axis; the cube is centred on 0)."""
+    from .heightfield import Wrinkles
+    from .mda import universe
+
+    log = os.path.join(folder, "log.lammps")
+    with open(log, encoding="utf-8", errors="replace") as handle:
+        params = parse_params(handle.read())
+    table = read_series(log, allow_incomplete=True)
+    W, dt = float(params["W"]), float(params["dt"])
+    if grid is None:    # one site per cell (doc/compute_membrane_wrinkle.rst, axis both)
+        grid = (int(np.floor(W)), int(np.floor((W - 1.0) / (np.sqrt(3.0) / 2.0))) + 1)
+    u = universe(os.path.join(folder, "dump.shape"), diameter=1.0)
+    wr = Wrinkles(u.atoms, grid=grid, axis="both").run()
+    steps = np.asarray(wr.results.steps, float)
+    X = np.interp(steps * dt, table["Time"], table["f_box[1]"])
+    touching = []
+    for ts, x in zip(u.trajectory, X):
+        pos = u.atoms.positions
+        touching.append(int(np.sum(np.any(np.abs(pos) > 0.5 * x - SITE_RADIUS, axis=1))))
+    return {"t": (steps * dt).tolist(), "X": X.tolist(),
+            "wavelength": wr.results.wavelength.tolist(),
+            "amplitude": wr.results.amplitude.tolist(), "touching": touching}
+
+
+def first_wrinkle_stress(D: float, rho: float, damping: float, target: float) -> float:
+    """sigma* with int_0^sigma* s(sigma) dsigma = target, s of :func:`sheet_scales`
+    (growth rate of the fastest mode; ``damping`` = gamma' per unit area)."""
+    def integral(sig: float) -> float:
+        x = np.linspace(0.0, sig, 2001)
+        s = (np.sqrt(damping * damping + rho * x * x / D) - damping) / (2.0 * rho)
+        return float(np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(x)))
+    lo, hi = 0.0, 1.0
+    while integral(hi) < target:
+        hi *= 2.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if integral(mid) < target else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def sheet_scales(W: float, Yb: float = 5.0e3, nu: float = 1.0 / 3.0, w: float = 1.0,
+                 h: float = 1.0, gamma_t: float = 0.5, T: float = PAPER_T, X0: Optional[float] = None,
+                 X3: Optional[float] = None, efolds: float = 3.0) -> Dict[str, float]:
+    """Continuum scales of the beam lattice (spacing a = 1, sphere mass m = 1), estimates only.
+
+    - Plate bending rigidity of the triangular lattice of beams under a uniform curvature
+      (each beam at angle t to the bending direction bends by cos^2 t and twists by
+      sin t cos t; 2 sqrt(3) beams per unit area, averages over t = 0, 60, 120 deg 3/8 and 1/8):
+      D = 2 sqrt(3) (3/8 EI_h + 1/8 GJ), EI_h = Yb w h^3/12, GJ from (B9) of the beam kernel.
+    - In-plane stiffness of its central springs k = EA = Yb w h: Y2D = 2 k / sqrt(3),
+      Poisson ratio 1/3; the plate's effective thickness h_eff = sqrt(12 (1 - 1/9) D / Y2D) and
+      Foeppl-von Karman number Y2D W^2 / D.
+    - Ridge width (Lobkovsky) w_r = h_eff^(1/3) X^(2/3) for a ridge as long as the cube X.
+    - Bending mode of wavelength W: omega = k^2 sqrt(D / rho), rho = 2/sqrt(3) per unit area;
+      underdamped when gamma_t < 2 omega; relaxation time 2/gamma_t (underdamped) or
+      gamma_t / omega^2 (overdamped).
+    - First wrinkle wavelength under a compressive stress growing as sigma = Y2D edot t,
+      edot = (X0 - X3) / (T W): a mode k grows as exp(s t) with rho s^2 + gamma' s = sigma k^2
+      - D k^4 (gamma' = gamma_t rho), fastest at k^2 = sigma / (2 D), where
+      s(sigma) = (sqrt(gamma'^2 + rho sigma^2 / D) - gamma') / (2 rho) (inertial limit
+      sigma / (2 sqrt(D rho)), overdamped sigma^2 / (4 D gamma')). The first wrinkles appear
+      when that mode has grown by ``efolds`` e-foldings, int_0^t* s dt = N, i.e.
+      int_0^sigma* s dsigma = N Y2D edot; lambda* = 2 pi sqrt(2 D / sigma*) at that sigma*.
+    """
+    G = Yb / (2.0 * (1.0 + nu))
+    a_, b_ = max(w, h), min(w, h)
+    r = b_ / a_
+    J = a_ * b_ ** 3 * (1.0 / 3.0 - 0.21 * r * (1.0 - r ** 4 / 12.0))     # (B9), Roark
+    EI = Yb * w * h ** 3 / 12.0
+    D = 2.0 * np.sqrt(3.0) * (3.0 / 8.0 * EI + 1.0 / 8.0 * G * J)
+    Y2D = 2.0 * Yb * w * h / np.sqrt(3.0)
+    rho = 2.0 / np.sqrt(3.0)
+    h_eff = np.sqrt(12.0 * (1.0 - 1.0 / 9.0) * D / Y2D)
+    X0 = W + 2.0 if X0 is None else X0
+    X3 = 0.70 * W if X3 is None else X3
+    edot = (X0 - X3) / T / W
+    k = 2.0 * np.pi / W
+    omega = k * k * np.sqrt(D / rho)
+    sigma = first_wrinkle_stress(D, rho, gamma_t * rho, efolds * Y2D * edot)
+    X_ridge = X0 - (X0 - X3) * PAPER_STAGES["ridge"] / PAPER_T
+    return {"D": D, "Y2D": Y2D, "h_eff": h_eff, "fvk": Y2D * W * W / D,
+            "ridge_width": h_eff ** (1.0 / 3.0) * X_ridge ** (2.0 / 3.0),
+            "omega_W": omega, "underdamped_W": gamma_t < 2.0 * omega,
+            "relax_W": 2.0 / gamma_t if gamma_t < 2.0 * omega else gamma_t / omega ** 2,
+            "strain_rate": edot, "first_stress": sigma,
+            "first_wavelength": 2.0 * np.pi * np.sqrt(2.0 * D / sigma)}
+
+
+COLUMNS = [("run", "run", "{}"), ("W", "W", "{:g}"), ("gamma_t", "γ_t", "{:g}"),
+           ("gamma_r", "γ_r", "{:g}"), ("h", "h", "{:g}"), ("theory", "beam", "{}"),
+           ("T", "T", "{:g}"), ("rate_damping", "γ_t·700/T", "{:g}"),
+           ("cost_core_s", "core-s", "{:.0f}"),
+           ("wrinkle_t", "t wrinkles", "{:.1f}"), ("wrinkle_X_W", "X/W", "{:.3f}"),
+           ("wrinkle_lambda", "λ", "{:.1f}"),
+           ("ridge_t", "t ridge", "{:.1f}"), ("ridge_X_W", "X/W", "{:.3f}"),
+           ("frac_p06_t400", "p<0.6 at 4/7 T", "{:.4f}"), ("frac_p06_t500", "at 5/7 T", "{:.4f}"),
+           ("longest_beam", "longest beam", "{:.2f}"), ("last_X_W", "end X/W", "{:.3f}")]
+
+
+def markdown(rows: Sequence[Dict[str, object]]) -> str:
+    """The rows as a markdown table (— where a stage was not reached)."""
+    lines = ["| " + " | ".join(h for _, h, _ in COLUMNS) + " |",
+             "|" + "---|" * len(COLUMNS)]
+    for r in rows:
+        cells = [fmt.format(r[k]) if r.get(k) is not None else "—" for k, _, fmt in COLUMNS]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def figure(rows: Sequence[Dict[str, object]], out: str, name: str = "calibration") -> List[str]:
+    """Stage X/W against rate_damping, one marker per run and stage; the paper's stage X/W on
+    its W = 40 schedule (X linear from 42 to 28.1 over 700) drawn as lines."""
+    fig, ax = plt.subplots(figsize=(6, 4))
+    x0, x3 = 42.0, 28.1
+    for stage, tp in PAPER_STAGES.items():
+        ax.axhline((x0 - (x0 - x3) * tp / PAPER_T) / 40.0, ls=":", color="grey")
+        ax.text(1.02, (x0 - (x0 - x3) * tp / PAPER_T) / 40.0, f"paper {stage}s (t = {tp:g})",
+                transform=ax.get_yaxis_transform(), fontsize=7, va="center")
+    for stage, marker in (("wrinkle", "o"), ("ridge", "s")):
+        for r in rows:
+            if r.get(f"{stage}_X_W") is not None:
+                ax.scatter(r["rate_damping"], r[f"{stage}_X_W"], marker=marker,
+                           c="C0" if r["W"] == 40 else "C1", label=f"{stage}s, W = {r['W']:g}")
+            else:
+                ax.scatter(r["rate_damping"], r["last_X_W"], marker=marker, facecolors="none",
+                           edgecolors="C0" if r["W"] == 40 else "C1")
+    handles, labels = ax.get_legend_handles_labels()
+    seen = dict(zip(labels, handles))
+    ax.legend(seen.values(), seen.keys(), fontsize=7)
+    ax.set_xscale("log")
+    ax.set_xlabel(r"$\gamma_t \cdot 700/T$ (damping on the paper's schedule)")
+    ax.set_ylabel("X/W at the stage (open: not reached by the end shown)")
+    fig.tight_layout()
+    return save_figure(fig, out, name)
+
+
+def main(argv: List[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("runs", nargs="+", help="run folders (log.lammps of examples/fig1)")
+    parser.add_argument("--out", default=None, help="folder for calibration.json/.png/.svg")
+    parser.add_argument("--shape", action="store_true", help="also the dump.shape series")
+
+    def body():
+        rows = [row(folder) for folder in args.runs]
+        print(markdown(rows))
+        if args.out:
+            os.makedirs(args.out, exist_ok=True)
+            data = {"rows": rows}
+            if args.shape:
+                data["shape"] = {r["run"]: shape(f) for r, f in zip(rows, args.runs)
+                                 if os.path.isfile(os.path.join(f, "dump.shape"))}
+            write_json(data, args.out, "calibration")
+            figure(rows, args.out)
+
+    args = parser.parse_args(argv)
+    return run_cli(body)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
