@@ -12,6 +12,7 @@ endfunction()
 
 membrane_example_test(entry_points "examples;mpi" 600)
 membrane_example_test(potentials "examples" 600)
+membrane_example_test(calibration "examples" 900)
 membrane_example_test(quickstart "examples" 1200)
 foreach(_fig fig1 fig2 fig3 fig4 fig5 fig6)
   membrane_example_test(${_fig} "examples" 900)

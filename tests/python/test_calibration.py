@@ -56,6 +56,8 @@ def test_params():
     ("wrinkle_lambda", 20.0),
     ("ridge_t", 500.0),                    # first min p < 0.6
     ("ridge_X_W", 32.0 / 40.0),
+    ("lambda_t200", 20.0),
+    ("ratio_t200", 0.06),
     ("frac_p06_t400", 0.0),
     ("frac_p06_t500", 0.05),
     ("minp_t400", 0.7),
@@ -74,6 +76,15 @@ def test_halt_line_wins(tmp_path):
     r = row(str(tmp_path))
     assert r["ridge_t"] == pytest.approx(432.1)
     assert r["ridge_X"] == pytest.approx(33.36)
+
+
+def test_halt_line_out_of_order(tmp_path):
+    """A halt line later than the thermo rows' crossing (the deck looked for the ridge only after
+    its wrinkle stage) does not move the ridge."""
+    stage = ("FIG1 STAGE ridge step 7000 X 28.0 A/lambda 0.08 minp 0.3 frac 0.01 "
+             "F/(YsW) 1e-6 eps 1.0 reached 1")
+    (tmp_path / "log.lammps").write_text(make_log(MINP, RATIO, STRAIN, stages=[stage]))
+    assert row(str(tmp_path))["ridge_t"] == pytest.approx(500.0)
 
 
 def test_wrinkles_whatever_p(tmp_path):
@@ -121,3 +132,27 @@ def test_sheet_scales_paper_section():
     assert s["strain_rate"] == pytest.approx((42.0 - 28.0) / 700.0 / 40.0)
     # the lowest mode (lambda = W) is underdamped at gamma_t = 0.5 and overdamped at 50
     assert s["underdamped_W"] and not sheet_scales(40.0, gamma_t=50.0)["underdamped_W"]
+
+
+def test_shape(tmp_path):
+    """dump.shape of a square 16 x 16 grid: flat, then h = 0.5 cos(2 pi x / 8) with one row
+    pushed against the wall at +X/2 (X = 20 at t = 700 in make_log's schedule: 42 - 2 t/100)."""
+    from synthetic import atom_dump_text
+    from membrane.calibration import shape
+    n = 16
+    gx, gy = np.meshgrid(np.arange(n, dtype=float) - 7.5, np.arange(n, dtype=float) - 7.5)
+    x, y = gx.ravel(), gy.ravel()
+    ids = np.arange(1, n * n + 1)
+    flat = np.column_stack([ids, x, y, 0 * x, np.ones_like(x)])
+    z = 0.5 * np.cos(2 * np.pi * (x + 7.5) / 8.0)
+    bent = np.column_stack([ids, np.where(x > 7, 13.8, x), y, z, np.ones_like(x)])
+    (tmp_path / "dump.shape").write_text(atom_dump_text(
+        [(0, flat), (7000, bent)], columns=("id", "x", "y", "z", "c_bend")))
+    (tmp_path / "log.lammps").write_text(make_log(MINP, RATIO, STRAIN).replace(
+        "PARAMS W 40", "PARAMS W 16"))
+    sh = shape(str(tmp_path), grid=(16, 16))
+    assert sh["t"] == pytest.approx([0.0, 700.0])
+    assert sh["X"] == pytest.approx([42.0, 28.0])
+    assert sh["wavelength"][1] == pytest.approx(8.0)
+    assert sh["amplitude"][1] == pytest.approx(0.5, rel=1e-6)
+    assert sh["touching"] == [0, n]    # the row at x = 13.8 > 28/2 - 0.5

@@ -14,15 +14,16 @@ line, its thermo table and its ``FIG1 STAGE`` lines) and, optionally, ``dump.sha
   field; the issue's criterion, without the deck's min p > 0.9 of its snapshot): t, X, X/W and
   lambda there;
 - ridge: the first output with min p < 0.6 (p of Eq. 1, compute membrane/bending): t, X, X/W;
-- at the fractions 400/700 and 500/700 of the schedule (the paper's t = 400 and t = 500 on its
-  own schedule, the same X): the fraction of sites with p < 0.6 and min p;
+- at the fraction 200/700 of the schedule (the paper's t = 200 on its own schedule, the same
+  X): lambda and A/lambda of the dominant mode; at 400/700 and 500/700 (t = 400 and 500): the
+  fraction of sites with p < 0.6 and min p;
 - the longest beam, max over the outputs of 1 + (L - L0)/L0 (compute membrane/strain [1]),
   in units of its rest length;
 - the last output reached: t, X/W.
 
-The ridge, if the run printed it with ``reached 1`` (``fix halt``, checked every ncheck steps),
-is taken from that line; otherwise, and for the wrinkles, from the thermo rows (every
-nsteps/100 steps).
+Stages come from the thermo rows (every nsteps/100 steps); the ridge from the deck's
+``FIG1 STAGE ridge ... reached 1`` line (``fix halt``, checked every ncheck steps) where that is
+earlier (the deck looks for the ridge only after its wrinkle stage, so its line can be late).
 
 :func:`shape` reads ``dump.shape`` with MDAnalysis (:class:`membrane.heightfield.Wrinkles`,
 axis both): per frame the dominant wavelength and amplitude of the height field, and the number
@@ -33,7 +34,8 @@ Command line::
     python3 -m membrane.calibration RUN_DIR [RUN_DIR ...] [--out DIR] [--shape]
 
 prints the table (markdown) and writes ``DIR/calibration.json`` and ``DIR/calibration.png/.svg``
-(stage X/W against rate_damping, the paper's X/W at t = 200 and t = 500 marked).
+(stage X/W against rate_damping, the paper's X/W at t = 200 and t = 500 marked); with
+``--shape`` also ``DIR/calibration_shape.png/.svg`` (dominant lambda and A against t 700/T).
 """
 
 from __future__ import annotations
@@ -111,11 +113,11 @@ def row(folder: str) -> Dict[str, object]:
              "ridge": table["c_bend[2]"] < RIDGE_P}
     for stage, mask in masks.items():
         k = first_crossing(t, mask)
-        if stage == "ridge" and stage in stages:
-            step, x = stages[stage]
-            out[f"{stage}_t"], out[f"{stage}_X"] = step * dt, x
-        elif k is not None:
-            out[f"{stage}_t"], out[f"{stage}_X"] = float(t[k]), float(X[k])
+        found = [(float(t[k]), float(X[k]))] if k is not None else []
+        if stage == "ridge" and stage in stages:    # the deck's halt: finer, if it was in order
+            found.append((stages[stage][0] * dt, stages[stage][1]))
+        if found:
+            out[f"{stage}_t"], out[f"{stage}_X"] = min(found)
         else:
             out[f"{stage}_t"] = out[f"{stage}_X"] = None
         out[f"{stage}_X_W"] = out[f"{stage}_X"] / W if out[f"{stage}_X"] is not None else None
@@ -123,6 +125,8 @@ def row(folder: str) -> Dict[str, object]:
                                    if out[f"{stage}_t"] is not None else None)
     k = first_crossing(t, masks["wrinkle"])
     out["wrinkle_lambda"] = float(table["c_wrinkle[1]"][k]) if k is not None else None
+    for name, col in (("lambda", "c_wrinkle[1]"), ("ratio", "c_wrinkle[3]")):
+        out[f"{name}_t200"] = at_fraction(table, T, 200.0 / PAPER_T, col)
     for tp in (400, 500):
         out[f"frac_p06_t{tp}"] = at_fraction(table, T, tp / PAPER_T, "c_bend[3]")
         out[f"minp_t{tp}"] = at_fraction(table, T, tp / PAPER_T, "c_bend[2]")
@@ -228,11 +232,13 @@ COLUMNS = [("run", "run", "{}"), ("W", "W", "{:g}"), ("gamma_t", "γ_t", "{:g}")
            ("gamma_r", "γ_r", "{:g}"), ("h", "h", "{:g}"), ("theory", "beam", "{}"),
            ("T", "T", "{:g}"), ("rate_damping", "γ_t·700/T", "{:g}"),
            ("cost_core_s", "core-s", "{:.0f}"),
+           ("lambda_t200", "λ at 2/7 T", "{:.1f}"), ("ratio_t200", "A/λ", "{:.3f}"),
            ("wrinkle_t", "t wrinkles", "{:.1f}"), ("wrinkle_X_W", "X/W", "{:.3f}"),
            ("wrinkle_lambda", "λ", "{:.1f}"),
            ("ridge_t", "t ridge", "{:.1f}"), ("ridge_X_W", "X/W", "{:.3f}"),
            ("frac_p06_t400", "p<0.6 at 4/7 T", "{:.4f}"), ("frac_p06_t500", "at 5/7 T", "{:.4f}"),
-           ("longest_beam", "longest beam", "{:.2f}"), ("last_X_W", "end X/W", "{:.3f}")]
+           ("min_p", "lowest p", "{:.2f}"), ("longest_beam", "longest beam", "{:.2f}"),
+           ("last_X_W", "end X/W", "{:.3f}")]
 
 
 def markdown(rows: Sequence[Dict[str, object]]) -> str:
@@ -272,6 +278,28 @@ def figure(rows: Sequence[Dict[str, object]], out: str, name: str = "calibration
     return save_figure(fig, out, name)
 
 
+def shape_figure(rows: Sequence[Dict[str, object]], shapes: Dict[str, Dict[str, List[float]]],
+                 out: str, name: str = "calibration_shape") -> List[str]:
+    """The dominant wavelength and amplitude of each run's height field (``shape``) against the
+    paper-schedule time t 700/T, one line per run, labelled by its rate_damping."""
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6))
+    for k, r in enumerate(rows):
+        sh = shapes.get(r["run"])
+        if not sh:
+            continue
+        tp = np.asarray(sh["t"]) * PAPER_T / r["T"]
+        label = f"{r['run']} (γ_t·700/T = {r['rate_damping']:g})"
+        ax1.plot(tp, sh["wavelength"], "o-", ms=3, color=f"C{k}", label=label)
+        ax2.plot(tp, sh["amplitude"], "o-", ms=3, color=f"C{k}")
+    ax1.set_xlabel("t 700/T (paper-schedule time)")
+    ax1.set_ylabel("dominant λ [d]")
+    ax2.set_xlabel("t 700/T (paper-schedule time)")
+    ax2.set_ylabel("its amplitude A [d]")
+    ax1.legend(fontsize=6)
+    fig.tight_layout()
+    return save_figure(fig, out, name)
+
+
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("runs", nargs="+", help="run folders (log.lammps of examples/fig1)")
@@ -289,6 +317,8 @@ def main(argv: List[str] | None = None) -> int:
                                  if os.path.isfile(os.path.join(f, "dump.shape"))}
             write_json(data, args.out, "calibration")
             figure(rows, args.out)
+            if args.shape:
+                shape_figure(rows, data["shape"], args.out)
 
     args = parser.parse_args(argv)
     return run_cli(body)
