@@ -31,16 +31,20 @@ displace_atoms end move {s} 0 0
 thermo_style custom step ebond evdwl dt
 thermo_modify norm no format float %.15g
 run 0
+print "DAMPING ${{membrane_gamma_t}} ${{membrane_gamma_r}}"
 """
 
 
 @pytest.mark.parametrize(
-    "name, h, lmax, dt",
-    [("paper.membrane", 1.0, None, 1e-4), ("thin.membrane", 0.4, None, 1e-4),
-     ("paper-tethered.membrane", 1.0, 3.0 ** 0.5, 5e-5)],
+    "name, h, lmax, dt, gamma",
+    [("paper.membrane", 1.0, None, 1e-4, (0.5, 0.05)),
+     ("thin.membrane", 0.4, None, 1e-4, (0.5, 0.05)),
+     ("paper-tethered.membrane", 1.0, 3.0 ** 0.5, 5e-5, (0.5, 0.05)),
+     # docs/CALIBRATION.md; rotations relax as fast as translations: I/gamma_r = m/gamma_t
+     ("calibrated.membrane", 1.0, None, 1e-4, (500.0, 50.0))],
 )
 @pytest.mark.parametrize("s", [1e-3, 0.5])
-def test_parameter_set(lmp, tmp_path, name, h, lmax, dt, s):
+def test_parameter_set(lmp, tmp_path, name, h, lmax, dt, gamma, s):
     delta = 2e-3
     deck = DECK.format(potentials=POTENTIALS, name=name, s=s, touch=1.0 - delta)
     out = run_lmp([lmp, "-log", "none"], tmp_path, stdin=deck).stdout
@@ -58,3 +62,5 @@ def test_parameter_set(lmp, tmp_path, name, h, lmax, dt, s):
     # contact: E = 1/2 Y_s delta^2 (Hooke, Y_s = 1e7)
     assert table["E_vdwl"][-1] == pytest.approx(0.5 * ys * delta * delta, rel=1e-8)
     assert table["Dt"][-1] == pytest.approx(dt)
+    damping = [line.split()[1:] for line in out.splitlines() if line.startswith("DAMPING ")]
+    assert [float(v) for v in damping[-1]] == pytest.approx(gamma)

@@ -23,7 +23,8 @@ def make_log(minp, ratio, strain, stages=(), loops=((1.5, 2),)):
         frac = 0.01 * k if minp[k] < 0.6 else 0.0
         lines.append(f"{int(t[k] * 10)} {t[k]} {X[k]} 0 0.1 0 1 {minp[k]} {frac} 20 {ratio[k]} "
                      f"0 0 5349 {strain[k]} 0 0 0")
-    lines.append(f"Loop time of {loops[0][0]} on {loops[0][1]} procs for 7000 steps with 1840 atoms")
+    lines.append(f"Loop time of {loops[0][0]} on {loops[0][1]} procs for 7000 steps "
+                 "with 1840 atoms")
     lines.extend(stages)
     return "\n".join(lines) + "\n"
 
@@ -156,3 +157,22 @@ def test_shape(tmp_path):
     assert sh["wavelength"][1] == pytest.approx(8.0)
     assert sh["amplitude"][1] == pytest.approx(0.5, rel=1e-6)
     assert sh["touching"] == [0, n]    # the row at x = 13.8 > 28/2 - 0.5
+
+
+def test_continuation_joined(tmp_path):
+    """log.resume*.lammps (in.fig1 -var resume) continues log.lammps: its rows from the restart
+    step on replace the first log's, its loop time adds to the cost."""
+    first = make_log(MINP[:5] + [0.99] * 3, RATIO, STRAIN)
+    (tmp_path / "log.lammps").write_text(first)
+    lines = [PARAMS, HEADER]
+    for k, (t, p) in enumerate(((400.0, 0.7), (500.0, 0.5), (600.0, 0.45))):
+        # thermo's time restarts at 0 after read_restart: the row's time is step * dt
+        lines.append(f"{int(t * 10)} {t - 400.0} {42 - 2 * t / 100} 0 0.1 0 1 {p} 0.02 20 0.08 "
+                     "0 0 5349 0.3 0 0 0")
+    lines.append("Loop time of 2.0 on 2 procs for 2000 steps with 1840 atoms")
+    (tmp_path / "log.resume.lammps").write_text("\n".join(lines) + "\n")
+    r = row(str(tmp_path))
+    assert r["ridge_t"] == pytest.approx(500.0)
+    assert r["frac_p06_t500"] == pytest.approx(0.02)
+    assert r["cost_core_s"] == pytest.approx(3.0 + 4.0)
+    assert r["last_t"] == pytest.approx(600.0)

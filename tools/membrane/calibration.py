@@ -1,8 +1,9 @@
 """Calibration rows: when a crumple reaches the paper's stages (docs/CALIBRATION.md).
 
 Each run is a folder with the ``log.lammps`` of ``examples/fig1/in.fig1`` (its ``FIG1 PARAMS``
-line, its thermo table and its ``FIG1 STAGE`` lines) and, optionally, ``dump.shape``
-(``-var ndump N``). One row per run, lengths in d, times in the units of the deck (lj):
+line, its thermo table and its ``FIG1 STAGE`` lines), the logs ``log.resume*.lammps`` of its
+continuations (``-var resume a|b``), if any, and, optionally, ``dump.shape`` (``-var ndump N``).
+One row per run, lengths in d, times (step times dt) in the units of the deck (lj):
 
 - parameters: W, gamma_t, gamma_r, Y_b, w, h, beam theory, parameter set, noise, seed, dt and
   the schedule length T = nsteps dt (X linear from X0 = W + 2 to X3 over T);
@@ -41,6 +42,7 @@ prints the table (markdown) and writes ``DIR/calibration.json`` and ``DIR/calibr
 from __future__ import annotations
 
 import argparse
+import glob
 import os
 import re
 import sys
@@ -49,7 +51,7 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 
 from .common import plt, run_cli, save_figure, write_json
-from .thermo import read_series, run_info
+from .thermo import concat_runs, read_thermo, run_info
 
 PAPER_T = 700.0          # the paper's schedule: (X - X_c)/X_c = 1.6 at t = 700 (Fig. 1)
 PAPER_STAGES = {"wrinkle": 200.0, "ridge": 500.0}   # Fig. 1: wrinkles at t = 200, ridges at 500
@@ -92,23 +94,47 @@ def at_fraction(table: Dict[str, np.ndarray], T: float, fraction: float, name: s
     return float(table[name][int(np.argmin(np.abs(t - target)))])
 
 
+def logs(folder: str) -> List[str]:
+    """The logs of a run folder in order: log.lammps, then the continuations
+    log.resume*.lammps (examples/fig1/in.fig1 -var resume a|b), oldest first."""
+    first = os.path.join(folder, "log.lammps")
+    if not os.path.isfile(first):
+        raise FileNotFoundError(f"LAMMPS log not found: {first}")
+    rest = sorted(glob.glob(os.path.join(folder, "log.resume*.lammps")), key=os.path.getmtime)
+    return [first] + rest
+
+
+def folder_series(folder: str) -> Dict[str, np.ndarray]:
+    """The thermo rows of all logs of a run folder joined into one series (a continuation's
+    rows from its restart step on replace the earlier log's)."""
+    parts = [concat_runs(read_thermo(log, allow_incomplete=True), source=log)
+             for log in logs(folder)]
+    for k in range(len(parts) - 1):    # cut each log where the next one resumed
+        if parts[k + 1]["Step"].size:
+            keep = parts[k]["Step"] < parts[k + 1]["Step"][0]
+            parts[k] = {c: v[keep] for c, v in parts[k].items()}
+    return concat_runs(parts, source=folder)
+
+
 def row(folder: str) -> Dict[str, object]:
     """The calibration row of one run folder (see the module docstring)."""
-    log = os.path.join(folder, "log.lammps")
-    with open(log, encoding="utf-8", errors="replace") as handle:
-        text = handle.read()
+    text = ""
+    for log in logs(folder):
+        with open(log, encoding="utf-8", errors="replace") as handle:
+            text += handle.read()
     params = parse_params(text)
-    table = read_series(log, allow_incomplete=True)
+    table = folder_series(folder)
+    dt = float(params["dt"])
+    table["Time"] = table["Step"] * dt    # thermo's time starts again at 0 after read_restart
     W = float(params["W"])
     T = float(params["nsteps"]) * float(params["dt"])
     t, X = table["Time"], table["f_box[1]"]
     out: Dict[str, object] = {"run": os.path.basename(os.path.normpath(folder)), **params,
                               "T": T, "rate_damping": float(params["gamma_t"]) * PAPER_T / T}
     out["cost_core_s"] = float(sum(i.get("loop_time", 0.0) * i.get("procs", 1)
-                                   for i in run_info(log)))
+                                   for log in logs(folder) for i in run_info(log)))
     stages = {m.group(1): (int(m.group(2)), float(m.group(3)))
               for m in _STAGE.finditer(text) if m.group(4) == "1"}
-    dt = float(params["dt"])
     masks = {"wrinkle": table["c_wrinkle[3]"] > WRINKLE_RATIO,
              "ridge": table["c_bend[2]"] < RIDGE_P}
     for stage, mask in masks.items():
@@ -144,11 +170,11 @@ def shape(folder: str, grid: Optional[Sequence[int]] = None) -> Dict[str, List[f
     from .heightfield import Wrinkles
     from .mda import universe
 
-    log = os.path.join(folder, "log.lammps")
-    with open(log, encoding="utf-8", errors="replace") as handle:
+    with open(logs(folder)[0], encoding="utf-8", errors="replace") as handle:
         params = parse_params(handle.read())
-    table = read_series(log, allow_incomplete=True)
+    table = folder_series(folder)
     W, dt = float(params["W"]), float(params["dt"])
+    table["Time"] = table["Step"] * dt
     if grid is None:    # one site per cell (doc/compute_membrane_wrinkle.rst, axis both)
         grid = (int(np.floor(W)), int(np.floor((W - 1.0) / (np.sqrt(3.0) / 2.0))) + 1)
     u = universe(os.path.join(folder, "dump.shape"), diameter=1.0)
@@ -181,8 +207,9 @@ def first_wrinkle_stress(D: float, rho: float, damping: float, target: float) ->
 
 
 def sheet_scales(W: float, Yb: float = 5.0e3, nu: float = 1.0 / 3.0, w: float = 1.0,
-                 h: float = 1.0, gamma_t: float = 0.5, T: float = PAPER_T, X0: Optional[float] = None,
-                 X3: Optional[float] = None, efolds: float = 3.0) -> Dict[str, float]:
+                 h: float = 1.0, gamma_t: float = 0.5, T: float = PAPER_T,
+                 X0: Optional[float] = None, X3: Optional[float] = None,
+                 efolds: float = 3.0) -> Dict[str, float]:
     """Continuum scales of the beam lattice (spacing a = 1, sphere mass m = 1), estimates only.
 
     - Plate bending rigidity of the triangular lattice of beams under a uniform curvature
