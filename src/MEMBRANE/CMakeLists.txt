@@ -40,6 +40,12 @@ membrane_sanitize(membraneplugin)
 add_library(membrane_kernels INTERFACE)
 target_include_directories(membrane_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(membrane_kernels INTERFACE PkgConfig::FFTW3)    # membrane_wrinkle_kernel.h
+# The flags of every target that compiles the kernels (the plugin and the unit tests alike):
+# the beam's bonds-in-lanes loop (membrane_beam_kernel.h, BeamLanes) vectorises only when sqrt
+# need not set errno and the selects of the kernel may evaluate both sides; neither changes a
+# result.
+target_compile_options(membrane_kernels INTERFACE -fno-math-errno -fno-trapping-math)
+target_link_libraries(membraneplugin PRIVATE membrane_kernels)
 
 # build/lmp: the pinned lmp with the plugin on LAMMPS_PLUGIN_PATH (auto-loaded).
 set(MEMBRANE_PLUGIN_DIR "${CMAKE_BINARY_DIR}")

@@ -28,13 +28,18 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
-using membrane::BeamReference;
+using membrane::BeamHistory;
+using membrane::BeamLanes;
 using membrane::BeamResult;
 using membrane::BeamStiffness;
 using membrane::BeamTheory;
-using membrane::Rotation;
 
 namespace {
+
+// the per-bond row of fix BOND_HISTORY: membrane::BeamHistory
+constexpr int kHistoryL0 = membrane::kBeamHistoryL0;
+constexpr int kHistoryTwist = membrane::kBeamHistoryTwist;
+constexpr int kHistorySize = membrane::kBeamHistorySize;
 
 // single() extras: stretch, twist, theta_h1, theta_h2, theta_w1, theta_w2, strain
 constexpr int kNumSingleExtra = 7;
@@ -49,27 +54,6 @@ constexpr int kFrameFallback = 1, kFrameTilted = 2;
 // Steps between the reductions that decide the one-time strain warning.
 constexpr bigint kStrainCheckEvery = 100;
 
-void history_to_reference(const double *h, BeamReference &ref)
-{
-  ref.L0 = h[BondMembraneBeam::kHistoryL0];
-  for (int a = 0; a < 2; ++a)
-    for (int k = 0; k < 3; ++k) {
-      ref.b1[a][k] = h[BondMembraneBeam::kHistoryEnd1 + 3 * a + k];
-      ref.b2[a][k] = h[BondMembraneBeam::kHistoryEnd2 + 3 * a + k];
-    }
-}
-
-void reference_to_history(const BeamReference &ref, double *h)
-{
-  h[BondMembraneBeam::kHistoryL0] = ref.L0;
-  for (int a = 0; a < 2; ++a)
-    for (int k = 0; k < 3; ++k) {
-      h[BondMembraneBeam::kHistoryEnd1 + 3 * a + k] = ref.b1[a][k];
-      h[BondMembraneBeam::kHistoryEnd2 + 3 * a + k] = ref.b2[a][k];
-    }
-  h[BondMembraneBeam::kHistoryTwist] = 0.0;    // no twist at the reference
-}
-
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -80,7 +64,7 @@ BondMembraneBeam::BondMembraneBeam(LAMMPS *_lmp) :
     warned_strain(false), local_frame_flags(0), local_max_strain(0.0)
 {
   nhistory = kHistorySize;
-  update_flag = 1;    // the twist (kHistoryTwist) evolves; the reference does not
+  update_flag = 1;    // the twist (BeamHistory::twist) evolves; the reference does not
   id_fix_bond_history = utils::strdup("HISTORY_MEMBRANE_BEAM");
   break_flag = 0;             // beams do not break
   ignore_special_flag = 1;    // exclusions are the user's special_bonds setting
@@ -227,24 +211,32 @@ void BondMembraneBeam::init_style()
    end 1 of a beam is the atom with the smaller ID, on every processor
 ------------------------------------------------------------------------- */
 
-void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
+MEMBRANE_BEAM_INLINE void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
 {
   if (atom->tag[i2] < atom->tag[i1]) std::swap(i1, i2);
 }
 
 /* ----------------------------------------------------------------------
-   reference state of the bond i1-i2 (ordered by tag) from the kernel, or an
-   error that says which input is unusable
+   history row of the bond i1-i2 (ordered by tag) at its reference state:
+   the reference from the kernel (B1), no twist; or an error that says which
+   input is unusable
 ------------------------------------------------------------------------- */
 
-void BondMembraneBeam::take_reference(int i1, int i2, const double *dx, BeamReference &ref)
+BeamHistory BondMembraneBeam::fresh_history(int i1, int i2)
 {
+  double dx[3];
+  bond_vector(i1, i2, dx);
+  BeamHistory history{};    // no twist at the reference
   membrane::BeamReferenceInfo info{};
-  if (membrane::beam_reference(dx, atom->quat[i1], atom->quat[i2], ref, &info)) {
-    if (info.fallback) local_frame_flags |= kFrameFallback;
-    if (info.min_cos_z < kFrameWarnCos) local_frame_flags |= kFrameTilted;
-    return;
-  }
+  if (!membrane::beam_reference(dx, atom->quat[i1], atom->quat[i2], history.ref, &info))
+    reference_error(i1, i2, dx);
+  if (info.fallback) local_frame_flags |= kFrameFallback;
+  if (info.min_cos_z < kFrameWarnCos) local_frame_flags |= kFrameTilted;
+  return history;
+}
+
+void BondMembraneBeam::reference_error(int i1, int i2, const double *dx)
+{
   const double lensq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
   if (!(lensq > 0.0) || !std::isfinite(lensq))
     error->one(FLERR,
@@ -263,7 +255,6 @@ void BondMembraneBeam::take_reference(int i1, int i2, const double *dx, BeamRefe
 
 void BondMembraneBeam::store_data()
 {
-  double **x = atom->x;
   double history[kHistorySize];
 
   for (int i = 0; i < atom->nlocal; i++) {
@@ -276,10 +267,7 @@ void BondMembraneBeam::store_data()
       j = domain->closest_image(i, j);
       int i1 = i, i2 = j;
       order_by_tag(i1, i2);
-      double dx[3] = {x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i2][2] - x[i1][2]};
-      BeamReference ref;
-      take_reference(i1, i2, dx, ref);
-      reference_to_history(ref, history);
+      membrane::beam_history_store(fresh_history(i1, i2), history);
       for (int k = 0; k < kHistorySize; k++)
         fix_bond_history->update_atom_value(i, m, k, history[k]);
     }
@@ -294,12 +282,8 @@ void BondMembraneBeam::store_data()
 
 void BondMembraneBeam::store_bond(int n, int i1, int i2)
 {
-  double **x = atom->x;
-  const double dx[3] = {x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i2][2] - x[i1][2]};
-  BeamReference ref;
-  take_reference(i1, i2, dx, ref);
   double *history = fix_bond_history->bondstore[n];
-  reference_to_history(ref, history);
+  membrane::beam_history_store(fresh_history(i1, i2), history);
 
   tagint *tag = atom->tag;
   const int ends[2][2] = {{i1, i2}, {i2, i1}};
@@ -314,19 +298,14 @@ void BondMembraneBeam::store_bond(int n, int i1, int i2)
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   dx = x2 - x1 of the bond i1-i2 (the bond list holds the closest images)
+------------------------------------------------------------------------- */
 
-// inlined into both clones of compute_bonds()
-MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate(int i1, int i2, const double *history,
-                                                     const Rotation &R1, const Rotation &R2,
-                                                     const BeamStiffness &stiffness,
-                                                     BeamResult &result) const
+MEMBRANE_BEAM_INLINE void BondMembraneBeam::bond_vector(int i1, int i2, double *dx) const
 {
   double **x = atom->x;
-  const double dx[3] = {x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i2][2] - x[i1][2]};
-  BeamReference ref;
-  history_to_reference(history, ref);
-  membrane::beam_compute(dx, R1, R2, ref, stiffness, result, history[kHistoryTwist]);
+  for (int k = 0; k < 3; k++) dx[k] = x[i2][k] - x[i1][k];
 }
 
 /* ----------------------------------------------------------------------
@@ -335,33 +314,23 @@ MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate(int i1, int i2, const doubl
    a new bond_coeff takes effect at the next run
 ------------------------------------------------------------------------- */
 
-const BeamStiffness &BondMembraneBeam::stiffness_of(int n, int type, double L0)
+MEMBRANE_BEAM_INLINE const BeamStiffness &BondMembraneBeam::stiffness_of(int n, int type, double L0)
 {
   CachedStiffness &c = stiffness_cache[n];
-  if (c.type != type || c.L0 != L0) {
-    if (tether[type] > 0.0 && tether[type] <= L0)
-      error->one(FLERR,
-                 "Bond style membrane/beam: bond type {} has tether length {} but a bond of rest "
-                 "length {}: Lmax must exceed every rest length",
-                 type, tether[type], L0);
-    c.type = type;
-    c.L0 = L0;
-    c.k = membrane::beam_stiffness(section[type], L0, theory, tether[type]);
-  }
+  if (c.type != type || c.L0 != L0) refresh_stiffness(c, type, L0);
   return c.k;
 }
 
-/* ----------------------------------------------------------------------
-   R(q) of every owned and ghost atom, once per step: an atom is an end of
-   about six beams, each of which would otherwise rebuild it (B2)
-------------------------------------------------------------------------- */
-
-void BondMembraneBeam::update_rotations()
+void BondMembraneBeam::refresh_stiffness(CachedStiffness &c, int type, double L0)
 {
-  const int nall = atom->nlocal + atom->nghost;
-  if (static_cast<int>(rotations.size()) < nall) rotations.resize(nall);
-  double **quat = atom->quat;
-  for (int i = 0; i < nall; i++) rotations[i] = membrane::beam_rotation(quat[i]);
+  if (tether[type] > 0.0 && tether[type] <= L0)
+    error->one(FLERR,
+               "Bond style membrane/beam: bond type {} has tether length {} but a bond of rest "
+               "length {}: Lmax must exceed every rest length",
+               type, tether[type], L0);
+  c.type = type;
+  c.L0 = L0;
+  c.k = membrane::beam_stiffness(section[type], L0, theory, tether[type]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -376,7 +345,6 @@ void BondMembraneBeam::compute(int eflag, int vflag)
   if (hybrid_flag) fix_bond_history->compress_history();
 
   ev_init(eflag, vflag);
-  update_rotations();
   if (static_cast<int>(stiffness_cache.size()) < neighbor->nbondlist)
     stiffness_cache.resize(neighbor->nbondlist);
 
@@ -388,23 +356,22 @@ void BondMembraneBeam::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    the bond loop of compute(), compiled twice where the compiler can
-   (MEMBRANE_TARGET_CLONES): for x86-64-v3 (AVX2 and FMA: a third fewer
-   instructions in the beam kernel, counted with callgrind) and for the
-   baseline; the loader picks the first one the CPU runs
+   (MEMBRANE_TARGET_CLONES): for x86-64-v3 (AVX2 and FMA) and for the
+   baseline; the loader picks the first one the CPU runs. Bonds are gathered
+   kBeamLanes at a time into membrane::BeamLanes and evaluated together (the
+   kernel's vectorised loop), then applied one by one in bond-list order.
 ------------------------------------------------------------------------- */
 
 MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
 {
-  double **x = atom->x;
-  double **f = atom->f;
-  double **torque = atom->torque;
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
-  const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
   double **bondstore = fix_bond_history->bondstore;
+  double **quat = atom->quat;
 
-  BeamResult result;
+  BeamLanes lanes;
+  LaneBond bonds[membrane::kBeamLanes];
+  int count = 0;
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
     if (type <= 0) continue;
@@ -412,34 +379,68 @@ MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
     order_by_tag(i1, i2);
     if (bondstore[n][kHistoryL0] <= 0.0) store_bond(n, i1, i2);
 
-    const double L0 = bondstore[n][kHistoryL0];
-    const BeamStiffness &stiff = stiffness_of(n, type, L0);
-    evaluate(i1, i2, bondstore[n], rotations[i1], rotations[i2], stiff, result);
-    check_tether(i1, i2, L0, stiff, result);
-    if (!std::isfinite(result.energy))
-      error->one(FLERR,
-                 "Bond style membrane/beam: non-finite energy for the bond of atoms {} and {} at "
-                 "step {}: the run is unstable (reduce the time step), the atoms coincide, or an "
-                 "end turned by 180 degrees against the chord or the other end",
-                 atom->tag[i1], atom->tag[i2], update->ntimestep);
-    bondstore[n][kHistoryTwist] = result.twist;    // its winding, for the next step (B3)
-
-    if (newton_bond || i1 < nlocal)
-      for (int k = 0; k < 3; k++) {
-        f[i1][k] += result.f1[k];
-        torque[i1][k] += result.t1[k];
-      }
-    if (newton_bond || i2 < nlocal)
-      for (int k = 0; k < 3; k++) {
-        f[i2][k] += result.f2[k];
-        torque[i2][k] += result.t2[k];
-      }
-
-    // virial sum_i x_i f_i = (x1 - x2) f1 since f2 = -f1
-    if (evflag)
-      ev_tally_xyz(i1, i2, nlocal, newton_bond, result.energy, result.f1[0], result.f1[1],
-                   result.f1[2], x[i1][0] - x[i2][0], x[i1][1] - x[i2][1], x[i1][2] - x[i2][2]);
+    double dx[3];
+    bond_vector(i1, i2, dx);
+    lanes.set(count, dx, quat[i1], quat[i2], bondstore[n],
+              stiffness_of(n, type, bondstore[n][kHistoryL0]));
+    bonds[count++] = {n, i1, i2};
+    if (count == membrane::kBeamLanes) {
+      evaluate_lanes(lanes, bonds, count);
+      count = 0;
+    }
   }
+  if (count > 0) {
+    lanes.pad(count);
+    evaluate_lanes(lanes, bonds, count);
+  }
+}
+
+// the first count lanes of a block (inlined into both clones of compute_bonds())
+MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, const LaneBond *bonds,
+                                                           int count)
+{
+  membrane::beam_compute_lanes(lanes);
+  for (int l = 0; l < count; l++) apply(bonds[l], lanes.get(l));
+}
+
+/* ----------------------------------------------------------------------
+   one evaluated bond: checks, its twist for the next step (B3), forces and
+   torques on its ends, energy and virial
+------------------------------------------------------------------------- */
+
+MEMBRANE_BEAM_INLINE void BondMembraneBeam::apply(const LaneBond &bond, const BeamResult &result)
+{
+  const int i1 = bond.i1, i2 = bond.i2;
+  const CachedStiffness &stiff = stiffness_cache[bond.n];
+  check_tether(i1, i2, stiff.L0, stiff.k, result);
+  if (!std::isfinite(result.energy))
+    error->one(FLERR,
+               "Bond style membrane/beam: non-finite energy for the bond of atoms {} and {} at "
+               "step {}: the run is unstable (reduce the time step), the atoms coincide, or an "
+               "end turned by 180 degrees against the chord or the other end",
+               atom->tag[i1], atom->tag[i2], update->ntimestep);
+  fix_bond_history->bondstore[bond.n][kHistoryTwist] = result.twist;
+
+  double **x = atom->x;
+  double **f = atom->f;
+  double **torque = atom->torque;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  if (newton_bond || i1 < nlocal)
+    for (int k = 0; k < 3; k++) {
+      f[i1][k] += result.f1[k];
+      torque[i1][k] += result.t1[k];
+    }
+  if (newton_bond || i2 < nlocal)
+    for (int k = 0; k < 3; k++) {
+      f[i2][k] += result.f2[k];
+      torque[i2][k] += result.t2[k];
+    }
+
+  // virial sum_i x_i f_i = (x1 - x2) f1 since f2 = -f1
+  if (evflag)
+    ev_tally_xyz(i1, i2, nlocal, newton_bond, result.energy, result.f1[0], result.f1[1],
+                 result.f1[2], x[i1][0] - x[i2][0], x[i1][1] - x[i2][1], x[i1][2] - x[i2][2]);
 }
 
 /* ----------------------------------------------------------------------
@@ -447,8 +448,9 @@ MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
    for the self-avoidance strain
 ------------------------------------------------------------------------- */
 
-void BondMembraneBeam::check_tether(int i1, int i2, double L0, const BeamStiffness &k,
-                                    const BeamResult &result)
+MEMBRANE_BEAM_INLINE void BondMembraneBeam::check_tether(int i1, int i2, double L0,
+                                                         const BeamStiffness &k,
+                                                         const BeamResult &result)
 {
   if (k.tether_range > 0.0) {
     if (result.stretch >= k.tether_range)
@@ -541,11 +543,13 @@ double BondMembraneBeam::single(int type, double rsq, int i, int j, double &ffor
 
   int i1 = i, i2 = j;
   order_by_tag(i1, i2);
+  double dx[3];
+  bond_vector(i1, i2, dx);
+  const BeamHistory h = membrane::beam_history_load(history);
   BeamResult result;
-  evaluate(i1, i2, history, membrane::beam_rotation(atom->quat[i1]),
-           membrane::beam_rotation(atom->quat[i2]),
-           membrane::beam_stiffness(section[type], history[kHistoryL0], theory, tether[type]),
-           result);
+  membrane::beam_compute(dx, atom->quat[i1], atom->quat[i2], h.ref,
+                         membrane::beam_stiffness(section[type], h.ref.L0, theory, tether[type]),
+                         result, h.twist);
 
   double **x = atom->x;
   const double *fi = (i == i1) ? result.f1 : result.f2;
@@ -634,6 +638,5 @@ double BondMembraneBeam::memory_usage()
 {
   const double n = atom->nbondtypes + 1;
   return n * (5 * sizeof(double) + sizeof(int) + sizeof(membrane::BeamSection)) +
-      static_cast<double>(rotations.capacity()) * sizeof(Rotation) +
       static_cast<double>(stiffness_cache.capacity()) * sizeof(CachedStiffness);
 }

@@ -43,15 +43,6 @@ class BondMembraneBeam : public BondBPM {
   // Rest length of the m-th bond of local atom i (0 while its reference is not taken).
   double rest_length(int i, int m) const;
 
-  // Values kept per bond by fix BOND_HISTORY: L0, then e2 and e3 of the reference bond
-  // frame in the body frame of end 1 (smaller atom ID) and of end 2, and the twist of the
-  // last evaluation (it carries the twist's winding past pi from step to step, B3).
-  static constexpr int kHistoryL0 = 0;
-  static constexpr int kHistoryEnd1 = 1;
-  static constexpr int kHistoryEnd2 = 7;
-  static constexpr int kHistoryTwist = 13;
-  static constexpr int kHistorySize = 14;
-
  protected:
   membrane::BeamTheory theory;
   // Per bond type: the coefficients (the one source: bond_coeff, restart, data file,
@@ -62,26 +53,30 @@ class BondMembraneBeam : public BondBPM {
   bool warned_frame, warned_strain;    // one-time warnings (rank 0 decides after a reduction)
   int local_frame_flags;               // bit 0: fallback e3, bit 1: body z far from e3
   double local_max_strain;             // largest strain of an untethered beam since the last check
-  std::vector<membrane::Rotation> rotations;    // R(q) per owned + ghost atom, per step
-  struct CachedStiffness {                      // per bond-list entry
-    int type = 0;                               // 0: not yet computed
+  struct CachedStiffness {             // per bond-list entry
+    int type = 0;                      // 0: not yet computed
     double L0 = 0.0;
     membrane::BeamStiffness k{};
   };
   std::vector<CachedStiffness> stiffness_cache;
+  struct LaneBond {    // the bond in a lane of membrane::BeamLanes
+    int n, i1, i2;     // bond-list entry, ends ordered by tag
+  };
 
   void allocate();
   void store_data();
   void store_bond(int n, int i1, int i2);
-  void take_reference(int i1, int i2, const double *dx, membrane::BeamReference &ref);
+  // Values kept per bond by fix BOND_HISTORY: one membrane::BeamHistory (the kernel's layout)
+  membrane::BeamHistory fresh_history(int i1, int i2);
+  [[noreturn]] void reference_error(int i1, int i2, const double *dx);
   void check_tether(int i1, int i2, double L0, const membrane::BeamStiffness &,
                     const membrane::BeamResult &);
   void warn_once(bool now);
-  void evaluate(int i1, int i2, const double *history, const membrane::Rotation &R1,
-                const membrane::Rotation &R2, const membrane::BeamStiffness &,
-                membrane::BeamResult &) const;
+  void bond_vector(int i1, int i2, double *dx) const;
+  void evaluate_lanes(membrane::BeamLanes &, const LaneBond *, int count);
+  void apply(const LaneBond &, const membrane::BeamResult &);
   const membrane::BeamStiffness &stiffness_of(int n, int type, double L0);
-  void update_rotations();
+  void refresh_stiffness(CachedStiffness &, int type, double L0);
   void compute_bonds();
   bool reference_of(int i, int j, double *history) const;
   void order_by_tag(int &i1, int &i2) const;

@@ -63,7 +63,12 @@
 #define LMP_MEMBRANE_BEAM_KERNEL_H
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <type_traits>
+#include <utility>
 
 // Hot-path functions are forced inline: at -O2 g++ 12 otherwise keeps them out of
 // line, which costs ~10 % per bond (measured).
@@ -99,7 +104,8 @@ struct BeamStiffness {    // per bond, from section, L0, theory and tether
   // Bending about e2 (h) and e3 (w): energy 0.5 [t1 t2] K [t1 t2]^T, K = [[diag, off], [off, diag]]
   double kh_diag, kh_off;
   double kw_diag, kw_off;
-  double tether_range;    // R = Lmax - L0 of (B5); 0: linear axial law
+  double tether_range;           // R = Lmax - L0 of (B5); 0: linear axial law
+  double tether_inv_range_sq;    // 1/R^2, 0 without a tether (B5)
 };
 
 struct BeamReference {
@@ -160,6 +166,7 @@ inline BeamStiffness beam_stiffness(const BeamSection &sec, double L0, BeamTheor
   block(sec.EI_h, k.kh_diag, k.kh_off);
   block(sec.EI_w, k.kw_diag, k.kw_off);
   k.tether_range = Lmax > 0.0 ? Lmax - L0 : 0.0;
+  k.tether_inv_range_sq = Lmax > 0.0 ? 1.0 / (k.tether_range * k.tether_range) : 0.0;
   return k;
 }
 
@@ -233,7 +240,7 @@ namespace detail {
     const double mn = std::min(ax, ay), mx = std::max(ax, ay);
     const bool big = mn > kTanPiOver8 * mx;    // ratio past tan(pi/8): use (t - 1)/(t + 1)
     const double num = big ? mn - mx : mn, den = big ? mx + mn : mx;
-    const double r = den > 0.0 ? num / den : 0.0;
+    const double r = num / (den > 0.0 ? den : 1.0);    // 0/0 -> 0: num = 0 there
     const double z = r * r;
     const double pz = (((P0 * z + P1) * z + P2) * z + P3) * z + P4;
     const double qz = ((((z + Q0) * z + Q1) * z + Q2) * z + Q3) * z + Q4;
@@ -243,35 +250,45 @@ namespace detail {
     return y < 0.0 ? -a : a;
   }
 
+  // The integer nearest to x (ties to even) for |x| < 2^51, as std::nearbyint in the
+  // default rounding mode: adding and removing 1.5 * 2^52 drops the fraction. Plain
+  // arithmetic, so it vectorises on every x86-64 (nearbyint needs SSE4.1).
+  MEMBRANE_BEAM_INLINE double round_to_integer(double x)
+  {
+    constexpr double kShift = 6755399441055744.0;    // 1.5 * 2^52
+    return (x + kShift) - kShift;
+  }
+
   // f = atan2(s, c)/s and g = (c - f)/s^2 of (B4) for s^2 + c^2 = 1 (unit t_a and e,
   // to round-off): df/dc = -1, df/ds = g s. Both are smooth at s = 0; below
   // kBendSeriesBelow (s/c) they come from their series in x = s/c (truncation below
   // 1e-16 relative; written for s^2 + c^2 = 1 + x^2 c^2 exactly, the same to round-off).
+  // Both forms are evaluated and one is selected (no branch: beam_compute_lanes runs
+  // this on several bonds at once); one reciprocal serves both, 1/c or 1/s.
   MEMBRANE_BEAM_INLINE void bend_factor(double s, double c, double &f, double &g)
   {
-    if (c > 0.0 && s < kBendSeriesBelow * c) {
-      const double x2 = (s / c) * (s / c), ic = 1.0 / c;
-      f = ic * (1.0 + x2 * (-1.0 / 3.0 + x2 * (1.0 / 5.0 + x2 * (-1.0 / 7.0 + x2 / 9.0))));
-      g = ic * ic * ic * (-2.0 / 3.0 + x2 * (4.0 / 5.0 + x2 * (-6.0 / 7.0 + x2 * 8.0 / 9.0)));
-      return;
-    }
-    const double inv_s = 1.0 / s;
-    f = atan2_fast(s, c) * inv_s;
-    g = (c - f) * inv_s * inv_s;
+    const bool series = c > 0.0 && s < kBendSeriesBelow * c;
+    const double inv = 1.0 / (series ? c : s);    // 1/c (series) or 1/s
+    const double x = s * inv, x2 = x * x;
+    const double f_series =
+        inv * (1.0 + x2 * (-1.0 / 3.0 + x2 * (1.0 / 5.0 + x2 * (-1.0 / 7.0 + x2 / 9.0))));
+    const double g_series =
+        inv * inv * inv * (-2.0 / 3.0 + x2 * (4.0 / 5.0 + x2 * (-6.0 / 7.0 + x2 * 8.0 / 9.0)));
+    const double f_exact = atan2_fast(s, c) * inv;
+    const double g_exact = (c - f_exact) * inv * inv;
+    f = series ? f_series : f_exact;
+    g = series ? g_series : g_exact;
   }
 
-  // (B5): axial energy and N = dU/ds; requires s < tether_range when there is one.
+  // (B5): axial energy and N = dU/ds; requires s < tether_range when there is one. Without
+  // a tether (tether_inv_range_sq = 0) and in compression g = 1: the linear law, exactly.
   MEMBRANE_BEAM_INLINE void axial_law(double s, const BeamStiffness &k, double &U, double &N)
   {
-    const double R = k.tether_range;
-    if (R > 0.0 && s > 0.0) {
-      const double g = 1.0 / (1.0 - (s / R) * (s / R));
-      U = 0.5 * k.k_axial * s * s * g;
-      N = k.k_axial * s * g * g;
-    } else {
-      U = 0.5 * k.k_axial * s * s;
-      N = k.k_axial * s;
-    }
+    const double sp = std::max(s, 0.0);
+    const double y2 = sp * sp * k.tether_inv_range_sq;    // s^2/R^2 in tension
+    const double g = 1.0 / (1.0 - y2);
+    U = 0.5 * k.k_axial * s * s * g;
+    N = k.k_axial * s * g * g;
   }
 
   // Chord, end frames and the exact measures (B2)-(B4), as functions of twelve dot
@@ -322,22 +339,21 @@ namespace detail {
     k.C = k.uu - k.beta[1] * k.ut - k.beta[0] * k.tu + k.beta[0] * k.beta[1] * tt1;
     k.S = k.vu - k.beta[1] * k.vt - k.gamma1 * k.tu + k.gamma1 * k.beta[1] * tt1;
     // half angle of the principal value (n_a unit: S^2 + C^2 = 1), from the better
-    // conditioned of cos and sin, then the winding closest to the previous twist
-    if (k.C >= 0.0) {
-      k.ch = std::sqrt(0.5 * (1.0 + k.C));
-      k.sh = 0.5 * k.S / k.ch;
-    } else {
-      k.sh = std::copysign(std::sqrt(0.5 * (1.0 - k.C)), k.S);
-      k.ch = 0.5 * k.S / k.sh;
-    }
-    constexpr double kTwoPi = 6.28318530717958647692;
+    // conditioned of cos and sin: the larger of |cos(phi/2)|, |sin(phi/2)| is
+    // sqrt((1 + |C|)/2), the other follows from S = 2 sin cos
+    const bool cos_larger = k.C >= 0.0;
+    const double big = std::sqrt(0.5 * (1.0 + std::fabs(k.C))), small = 0.5 * k.S / big;
+    k.ch = cos_larger ? big : std::fabs(small);
+    k.sh = cos_larger ? small : std::copysign(big, k.S);
+    // then the winding closest to the previous twist; an odd one moves phi/2 by pi
+    constexpr double kTwoPi = 6.28318530717958647692, kInvTwoPi = 0.15915494309189533577;
     const double raw = atan2_fast(k.S, k.C);
-    const double turns = std::nearbyint((twist_prev - raw) / kTwoPi);
+    const double turns = round_to_integer((twist_prev - raw) * kInvTwoPi);
     k.phi = raw + kTwoPi * turns;
-    if (std::fmod(turns, 2.0) != 0.0) {    // odd winding: phi/2 moves by pi
-      k.ch = -k.ch;
-      k.sh = -k.sh;
-    }
+    const double half_turns = 0.5 * turns;    // exact: turns is an integer
+    const double sign = round_to_integer(half_turns) == half_turns ? 1.0 : -1.0;
+    k.ch *= sign;
+    k.sh *= sign;
 
     // (B4) own-frame components of psi_a, then turned by +-phi/2 onto the bisector
     for (int a = 0; a < 2; ++a) {
@@ -544,6 +560,153 @@ MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const double q1[4], c
                                        BeamResult &r, double twist_prev = 0.0)
 {
   beam_compute(dx, beam_rotation(q1), beam_rotation(q2), ref, k, r, twist_prev);
+}
+
+// What a bond keeps between steps, as one row of doubles (the style keeps it in fix
+// BOND_HISTORY, restart files store the row as it is): its reference (B1) and its twist
+// at the last evaluation, which carries the winding (B3). This struct is the layout; the
+// offsets are taken from it, and the asserts pin it to the rows of existing restart files
+// (L0, e2 and e3 in the body frame of end 1, the same for end 2, the twist).
+struct BeamHistory {
+  BeamReference ref;
+  double twist;
+};
+constexpr int kBeamHistorySize = sizeof(BeamHistory) / sizeof(double);
+constexpr int kBeamHistoryL0 = offsetof(BeamHistory, ref.L0) / sizeof(double);
+constexpr int kBeamHistoryTwist = offsetof(BeamHistory, twist) / sizeof(double);
+static_assert(std::is_standard_layout<BeamHistory>::value &&
+                  std::is_trivially_copyable<BeamHistory>::value,
+              "BeamHistory is copied to and from rows of doubles");
+static_assert(kBeamHistorySize == 14 && kBeamHistoryL0 == 0 &&
+                  offsetof(BeamHistory, ref.b1) == 1 * sizeof(double) &&
+                  offsetof(BeamHistory, ref.b2) == 7 * sizeof(double) && kBeamHistoryTwist == 13,
+              "the history row of restart files: L0, b1, b2, twist");
+
+inline BeamHistory beam_history_load(const double *row)
+{
+  BeamHistory h;
+  std::memcpy(&h, row, sizeof h);
+  return h;
+}
+inline void beam_history_store(const BeamHistory &h, double *row)
+{
+  std::memcpy(row, &h, sizeof h);
+}
+
+// Bonds in lanes: beam_compute on kBeamLanes bonds at once. Each bond's inputs and result
+// are one column (lane) of the arrays of BeamLanes (structure of arrays); beam_compute_lanes
+// runs the scalar beam_compute above on every lane in one loop, which the compiler
+// vectorises (every branch of the kernel is a select; it needs -fno-math-errno and
+// -fno-trapping-math, which src/MEMBRANE/CMakeLists.txt sets for the kernels' users). It is
+// the same code as the scalar kernel; the unit tests compare the two.
+constexpr int kBeamLanes = 8;
+
+namespace detail {
+  template <class T> constexpr int doubles_in()
+  {
+    static_assert(std::is_trivially_copyable<T>::value && sizeof(T) % sizeof(double) == 0,
+                  "a lane column holds a struct of doubles");
+    return sizeof(T) / sizeof(double);
+  }
+  template <class T> using LaneColumns = double[doubles_in<T>()][kBeamLanes];
+
+  // The copies into and out of a lane, written out double by double (a pack expansion of
+  // memcpy's, which the compiler turns into plain loads and stores), so that the loop over
+  // the lanes has no inner loop left and vectorises.
+  template <class T> using LaneIndex = std::make_index_sequence<doubles_in<T>()>;
+  template <class T, std::size_t... c>
+  MEMBRANE_BEAM_INLINE void put_lane(const T &v, LaneColumns<T> &cols, int l,
+                                     std::index_sequence<c...>)
+  {
+    const unsigned char *bytes = reinterpret_cast<const unsigned char *>(&v);
+    (std::memcpy(&cols[c][l], bytes + c * sizeof(double), sizeof(double)), ...);
+  }
+  template <class T, std::size_t... c>
+  MEMBRANE_BEAM_INLINE void take_lane(T &v, const LaneColumns<T> &cols, int l,
+                                      std::index_sequence<c...>)
+  {
+    unsigned char *bytes = reinterpret_cast<unsigned char *>(&v);
+    (std::memcpy(bytes + c * sizeof(double), &cols[c][l], sizeof(double)), ...);
+  }
+  template <class T> MEMBRANE_BEAM_INLINE void put_lane(const T &v, LaneColumns<T> &cols, int l)
+  {
+    put_lane(v, cols, l, LaneIndex<T>{});
+  }
+  // lane l of T's columns from a row of doubles laid out as T
+  template <class T, std::size_t... c>
+  MEMBRANE_BEAM_INLINE void put_row(const double *row, LaneColumns<T> &cols, int l,
+                                    std::index_sequence<c...>)
+  {
+    ((cols[c][l] = row[c]), ...);
+  }
+  template <class T>
+  MEMBRANE_BEAM_INLINE void put_row(const double *row, LaneColumns<T> &cols, int l)
+  {
+    put_row<T>(row, cols, l, LaneIndex<T>{});
+  }
+  template <class T> MEMBRANE_BEAM_INLINE T take_lane(const LaneColumns<T> &cols, int l)
+  {
+    T v;
+    take_lane(v, cols, l, LaneIndex<T>{});
+    return v;
+  }
+  template <class T> MEMBRANE_BEAM_INLINE void copy_lane(LaneColumns<T> &cols, int from, int to)
+  {
+    put_lane(take_lane<T>(cols, from), cols, to);
+  }
+}    // namespace detail
+
+struct BeamLanes {
+  using Vec3 = std::array<double, 3>;
+  using Quat = std::array<double, 4>;
+  detail::LaneColumns<Vec3> dx;
+  detail::LaneColumns<Quat> q1, q2;
+  detail::LaneColumns<BeamHistory> history;
+  detail::LaneColumns<BeamStiffness> k;
+  detail::LaneColumns<BeamResult> result;
+
+  // Lane l: the inputs of beam_compute (dx, the ends' quaternions, stiffness) and the bond's
+  // history row (kBeamHistorySize doubles: the reference and twist_prev).
+  MEMBRANE_BEAM_INLINE void set(int l, const double *d, const double *quat1, const double *quat2,
+                                const double *history_row, const BeamStiffness &stiffness)
+  {
+    detail::put_row<Vec3>(d, dx, l);
+    detail::put_row<Quat>(quat1, q1, l);
+    detail::put_row<Quat>(quat2, q2, l);
+    detail::put_row<BeamHistory>(history_row, history, l);
+    detail::put_lane(stiffness, k, l);
+  }
+  // Lanes count.. repeat lane 0 (a full block is evaluated; their results are not used).
+  MEMBRANE_BEAM_INLINE void pad(int count)
+  {
+    for (int l = count; l < kBeamLanes; ++l) {
+      detail::copy_lane<Vec3>(dx, 0, l);
+      detail::copy_lane<Quat>(q1, 0, l);
+      detail::copy_lane<Quat>(q2, 0, l);
+      detail::copy_lane<BeamHistory>(history, 0, l);
+      detail::copy_lane<BeamStiffness>(k, 0, l);
+    }
+  }
+  MEMBRANE_BEAM_INLINE BeamResult get(int l) const
+  {
+    return detail::take_lane<BeamResult>(result, l);
+  }
+};
+
+// beam_compute on every lane of b: result(l) is beam_compute of the inputs set(l, ...),
+// with the twist of the history row as twist_prev. Same preconditions per lane.
+MEMBRANE_BEAM_INLINE void beam_compute_lanes(BeamLanes &b)
+{
+  for (int l = 0; l < kBeamLanes; ++l) {
+    const BeamLanes::Vec3 dx = detail::take_lane<BeamLanes::Vec3>(b.dx, l);
+    const BeamLanes::Quat q1 = detail::take_lane<BeamLanes::Quat>(b.q1, l);
+    const BeamLanes::Quat q2 = detail::take_lane<BeamLanes::Quat>(b.q2, l);
+    const BeamHistory h = detail::take_lane<BeamHistory>(b.history, l);
+    BeamResult r;
+    beam_compute(dx.data(), q1.data(), q2.data(), h.ref, detail::take_lane<BeamStiffness>(b.k, l),
+                 r, h.twist);
+    detail::put_lane(r, b.result, l);
+  }
 }
 
 }    // namespace membrane

@@ -1042,4 +1042,124 @@ TEST(BeamKernel, DegenerateReferenceIsRejected)
   EXPECT_TRUE(membrane::beam_reference(ok.data(), id.data(), id.data(), ref));
 }
 
+// ------------------------------------------------------------ 10. bonds in lanes
+
+// The per-bond history row is the kernel's BeamHistory: stored and loaded exactly, with L0,
+// b1, b2 and the twist where the rows of restart files have them.
+TEST(BeamKernel, HistoryRowHoldsTheReferenceAndTheTwist)
+{
+  Rng rng(3);
+  const Bond b = random_bond(rng, BeamTheory::euler, 0.5);
+  const membrane::BeamHistory h{b.ref, 1.25};
+  double row[membrane::kBeamHistorySize];
+  membrane::beam_history_store(h, row);
+  EXPECT_EQ(row[membrane::kBeamHistoryL0], b.ref.L0);
+  for (int a = 0; a < 2; ++a)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(row[1 + 3 * a + c], b.ref.b1[a][c]);
+      EXPECT_EQ(row[7 + 3 * a + c], b.ref.b2[a][c]);
+    }
+  EXPECT_EQ(row[membrane::kBeamHistoryTwist], 1.25);
+  const membrane::BeamHistory back = membrane::beam_history_load(row);
+  EXPECT_EQ(back.ref.L0, b.ref.L0);
+  EXPECT_EQ(back.twist, 1.25);
+  for (int a = 0; a < 2; ++a)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(back.ref.b1[a][c], b.ref.b1[a][c]);
+      EXPECT_EQ(back.ref.b2[a][c], b.ref.b2[a][c]);
+    }
+}
+
+// A bond for the lanes, with the twist of its previous evaluation.
+struct LaneCase {
+  Bond b;
+  double twist_prev;
+};
+
+// Every regime of the kernel's selects: random bonds (end rotations to 143 degrees), one end
+// turned to 170 degrees about each axis, twists wound past pi (and back), tethers up to
+// 0.03 % below Lmax and in compression, and small rotations (the series of bend_factor).
+std::vector<LaneCase> lane_cases()
+{
+  Rng rng(2718);
+  std::vector<LaneCase> cases;
+  for (BeamTheory theory : kTheories)
+    for (int trial = 0; trial < 40; ++trial)
+      cases.push_back({random_bond(rng, theory, trial % 2 ? 0.5 : 2.5), 0.0});
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double deg : {30.0, 90.0, 150.0, 170.0}) {
+      Vec3 n = {0.0, 0.0, 0.0};
+      n[axis] = 1.0;
+      Bond b = rest_bond_along_x(1.0, BeamTheory::timoshenko);
+      b.q2 = qaxis(n, deg * kPi / 180.0);
+      cases.push_back({b, 0.0});
+    }
+  for (const double deg : {200.0, 360.0, 540.0, 700.0, -400.0, -190.0}) {
+    const double a = deg * kPi / 180.0;
+    Bond b = rest_bond_along_x(1.0, BeamTheory::euler);
+    b.q1 = rng.rotation(0.2);
+    b.q2 = qmul(rng.rotation(0.2), qaxis({1, 0, 0}, a));
+    b.dx = add(b.dx, rng.in_ball(0.1));
+    cases.push_back({b, a - std::copysign(5.0 * kPi / 180.0, a)});
+  }
+  for (const double strain : {-0.2, 0.01, 0.5, 0.73, 0.732}) {
+    Bond b = rest_bond_along_x(1.0, BeamTheory::euler, std::sqrt(3.0));
+    b.dx = {1.0 + strain, 0.0, 0.0};
+    b.q1 = rng.rotation(0.3);
+    cases.push_back({b, 0.0});
+  }
+  for (const double a : {1e-9, 1e-5, 1e-3}) {
+    Bond b = rest_bond_along_x(1.0, BeamTheory::euler);
+    b.q1 = qaxis({0.3, 1.0, -0.6}, a);
+    b.q2 = qaxis({-0.5, 0.2, 1.0}, a);
+    cases.push_back({b, 0.0});
+  }
+  return cases;
+}
+
+// beam_compute_lanes is the scalar beam_compute on every lane, to round-off, in full blocks
+// and in a last partial one (whose unused lanes repeat lane 0, as pad() says).
+TEST(BeamKernel, LanesAreTheScalarKernel)
+{
+  constexpr int kLanes = membrane::kBeamLanes;
+  const std::vector<LaneCase> cases = lane_cases();
+  ASSERT_NE(cases.size() % kLanes, 0u);    // a partial block is tested too
+  const double eps = std::numeric_limits<double>::epsilon();
+  membrane::BeamLanes lanes;
+  for (size_t start = 0; start < cases.size(); start += kLanes) {
+    const int count = static_cast<int>(std::min<size_t>(kLanes, cases.size() - start));
+    for (int l = 0; l < count; ++l) {
+      const LaneCase &c = cases[start + l];
+      double row[membrane::kBeamHistorySize];
+      membrane::beam_history_store({c.b.ref, c.twist_prev}, row);
+      lanes.set(l, c.b.dx.data(), c.b.q1.data(), c.b.q2.data(), row, c.b.k);
+    }
+    lanes.pad(count);
+    membrane::beam_compute_lanes(lanes);
+    for (int l = 0; l < kLanes; ++l) {
+      const LaneCase &c = cases[start + (l < count ? l : 0)];
+      BeamResult want;
+      membrane::beam_compute(c.b.dx.data(), c.b.q1.data(), c.b.q2.data(), c.b.ref, c.b.k, want,
+                             c.twist_prev);
+      const BeamResult got = lanes.get(l);
+      const double L0 = c.b.ref.L0;
+      // scales, as in UndeformedIsStressFree: force, torque and energy of a unit strain
+      const double F = c.b.k.k_axial * L0 + (c.b.k.kh_diag + c.b.k.kw_diag + c.b.k.k_twist) / L0;
+      const double tol_f = 1e2 * eps * std::max(F, norm(v3(want.f2))), tol_t = tol_f * L0;
+      ASSERT_TRUE(std::isfinite(want.energy)) << "case " << start + l;
+      EXPECT_NEAR(got.energy, want.energy, 1e2 * eps * std::max(F * L0, want.energy));
+      EXPECT_NEAR(got.stretch, want.stretch, 1e2 * eps * L0);
+      EXPECT_NEAR(got.twist, want.twist, 1e2 * eps * std::max(1.0, std::fabs(want.twist)));
+      for (int a = 0; a < 2; ++a) {
+        EXPECT_NEAR(got.theta_h[a], want.theta_h[a], 1e2 * eps);
+        EXPECT_NEAR(got.theta_w[a], want.theta_w[a], 1e2 * eps);
+      }
+      EXPECT_LT(norm(sub(v3(got.f1), v3(want.f1))), tol_f) << "case " << start + l;
+      EXPECT_LT(norm(sub(v3(got.f2), v3(want.f2))), tol_f) << "case " << start + l;
+      EXPECT_LT(norm(sub(v3(got.t1), v3(want.t1))), tol_t) << "case " << start + l;
+      EXPECT_LT(norm(sub(v3(got.t2), v3(want.t2))), tol_t) << "case " << start + l;
+    }
+  }
+}
+
 }    // namespace
