@@ -355,11 +355,12 @@ void BondMembraneBeam::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the bond loop of compute(), compiled twice where the compiler can
-   (MEMBRANE_TARGET_CLONES): for x86-64-v3 (AVX2 and FMA) and for the
-   baseline; the loader picks the first one the CPU runs. Bonds are gathered
-   kBeamLanes at a time into membrane::BeamLanes and evaluated together (the
-   kernel's vectorised loop), then applied one by one in bond-list order.
+   the bond loop of compute(), compiled three times where the compiler can
+   (MEMBRANE_TARGET_CLONES): for x86-64-v4 (AVX-512), x86-64-v3 (AVX2 and
+   FMA) and the baseline; the loader picks the first one the CPU runs. Bonds
+   are gathered kBeamLanes at a time into membrane::BeamLanes and evaluated
+   together (the kernel's vectorised loop), then applied one by one in
+   bond-list order.
 ------------------------------------------------------------------------- */
 
 MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()

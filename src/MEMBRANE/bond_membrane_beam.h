@@ -13,16 +13,6 @@
 
 #include <vector>
 
-// Function multiversioning of the hot loop (GCC on x86-64, glibc ifunc): a clone for
-// x86-64-v3 (AVX2, FMA) beside the baseline. Off with -DMEMBRANE_NO_TARGET_CLONES (the
-// sanitized build: ifunc resolvers run before the sanitizer runtime is ready).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
-    !defined(MEMBRANE_NO_TARGET_CLONES)
-#define MEMBRANE_TARGET_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define MEMBRANE_TARGET_CLONES
-#endif
-
 namespace LAMMPS_NS {
 
 class BondMembraneBeam : public BondBPM {

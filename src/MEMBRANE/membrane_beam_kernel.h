@@ -78,6 +78,18 @@
 #define MEMBRANE_BEAM_INLINE inline
 #endif
 
+// Function multiversioning of the bond loops (GCC on x86-64, glibc ifunc): clones for
+// x86-64-v4 (AVX-512: the lanes of membrane::BeamLanes in one vector) and x86-64-v3 (AVX2,
+// FMA) beside the baseline (SSE2). Off with -DMEMBRANE_NO_TARGET_CLONES (the sanitized
+// build: ifunc resolvers run before the sanitizer runtime is ready).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    !defined(MEMBRANE_NO_TARGET_CLONES)
+#define MEMBRANE_TARGET_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define MEMBRANE_TARGET_CLONES
+#endif
+
 namespace membrane {
 
 enum class BeamTheory { euler, timoshenko };

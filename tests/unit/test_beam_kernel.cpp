@@ -1117,6 +1117,13 @@ std::vector<LaneCase> lane_cases()
   return cases;
 }
 
+// The lanes as the style's bond loop runs them: compiled for each clone of
+// MEMBRANE_TARGET_CLONES, run in the one this CPU selects.
+MEMBRANE_TARGET_CLONES void compute_lanes(membrane::BeamLanes &lanes)
+{
+  membrane::beam_compute_lanes(lanes);
+}
+
 // beam_compute_lanes is the scalar beam_compute on every lane, to round-off, in full blocks
 // and in a last partial one (whose unused lanes repeat lane 0, as pad() says).
 TEST(BeamKernel, LanesAreTheScalarKernel)
@@ -1135,7 +1142,7 @@ TEST(BeamKernel, LanesAreTheScalarKernel)
       lanes.set(l, c.b.dx.data(), c.b.q1.data(), c.b.q2.data(), row, c.b.k);
     }
     lanes.pad(count);
-    membrane::beam_compute_lanes(lanes);
+    compute_lanes(lanes);
     for (int l = 0; l < kLanes; ++l) {
       const LaneCase &c = cases[start + (l < count ? l : 0)];
       BeamResult want;
@@ -1145,7 +1152,10 @@ TEST(BeamKernel, LanesAreTheScalarKernel)
       const double L0 = c.b.ref.L0;
       // scales, as in UndeformedIsStressFree: force, torque and energy of a unit strain
       const double F = c.b.k.k_axial * L0 + (c.b.k.kh_diag + c.b.k.kw_diag + c.b.k.k_twist) / L0;
-      const double tol_f = 1e2 * eps * std::max(F, norm(v3(want.f2))), tol_t = tol_f * L0;
+      // near Lmax the axial law amplifies the round-off of 1 - s^2/R^2 by 1/(1 - s^2/R^2) (B5)
+      const double R = c.b.k.tether_range, s = std::max(want.stretch, 0.0);
+      const double cond = R > 0.0 ? 1.0 / (1.0 - (s / R) * (s / R)) : 1.0;
+      const double tol_f = 1e2 * eps * cond * std::max(F, norm(v3(want.f2))), tol_t = tol_f * L0;
       ASSERT_TRUE(std::isfinite(want.energy)) << "case " << start + l;
       EXPECT_NEAR(got.energy, want.energy, 1e2 * eps * std::max(F * L0, want.energy));
       EXPECT_NEAR(got.stretch, want.stretch, 1e2 * eps * L0);
