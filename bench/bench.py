@@ -16,7 +16,7 @@ per atom-step or bond-step, min / median / max over the repeats, and the ratio).
             membrane/damping, nve/bpm/sphere) vs the closest stock set-up (bpm/rotational,
             granular hooke, fix wall/harmonic on six faces, fix viscous + viscous/sphere), both
             from the same moderately crumpled state (written once by the MEMBRANE set-up),
-            over the same compression window: loop time per atom-step (target ratio <= 0.6)
+            over the same compression window: loop time per atom-step (target ratio <= 0.5)
   scaling   the MEMBRANE step mix on W = 20, 40, 80, 160 sheets: loop time per atom-step
             (flat within 20 %) and peak RSS per atom
   parallel  the MEMBRANE step mix on W = 80, 160 with 1 and 2 MPI ranks: efficiency
@@ -60,7 +60,7 @@ TINY = {
     "scaling": {"sizes": [6, 8], "steps": 20},
     "parallel": {"sizes": [6, 8], "ranks": 2},
 }
-TARGETS = {"beam": 0.5, "contact": 0.8, "crumple": 0.6, "scaling": 0.2, "parallel": 0.85}
+TARGETS = {"beam": 0.5, "contact": 0.8, "crumple": 0.5, "scaling": 0.2, "parallel": 0.85}
 
 
 class RunError(RuntimeError):

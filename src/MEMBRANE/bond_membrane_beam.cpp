@@ -213,7 +213,10 @@ void BondMembraneBeam::init_style()
 
 MEMBRANE_BEAM_INLINE void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
 {
-  if (atom->tag[i2] < atom->tag[i1]) std::swap(i1, i2);
+  const bool swap = atom->tag[i2] < atom->tag[i1];    // a select, not a branch: no mispredicts
+  const int a = swap ? i2 : i1, b = swap ? i1 : i2;
+  i1 = a;
+  i2 = b;
 }
 
 /* ----------------------------------------------------------------------
@@ -401,19 +404,22 @@ MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, con
                                                            int count)
 {
   membrane::beam_compute_lanes(lanes);
-  for (int l = 0; l < count; l++) apply(bonds[l], lanes.get(l));
+  double max_strain = local_max_strain;    // in a register, not through memory per bond
+  for (int l = 0; l < count; l++) max_strain = std::max(max_strain, apply(bonds[l], lanes.get(l)));
+  local_max_strain = max_strain;
 }
 
 /* ----------------------------------------------------------------------
    one evaluated bond: checks, its twist for the next step (B3), forces and
-   torques on its ends, energy and virial
+   torques on its ends, energy and virial; returns the strain of an
+   untethered beam (0 for a tethered one) for the self-avoidance warning
 ------------------------------------------------------------------------- */
 
-MEMBRANE_BEAM_INLINE void BondMembraneBeam::apply(const LaneBond &bond, const BeamResult &result)
+MEMBRANE_BEAM_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamResult &result)
 {
   const int i1 = bond.i1, i2 = bond.i2;
   const CachedStiffness &stiff = stiffness_cache[bond.n];
-  check_tether(i1, i2, stiff.L0, stiff.k, result);
+  const double strain = check_tether(i1, i2, stiff.L0, stiff.k, result);
   if (!std::isfinite(result.energy))
     error->one(FLERR,
                "Bond style membrane/beam: non-finite energy for the bond of atoms {} and {} at "
@@ -442,16 +448,17 @@ MEMBRANE_BEAM_INLINE void BondMembraneBeam::apply(const LaneBond &bond, const Be
   if (evflag)
     ev_tally_xyz(i1, i2, nlocal, newton_bond, result.energy, result.f1[0], result.f1[1],
                  result.f1[2], x[i1][0] - x[i2][0], x[i1][1] - x[i2][1], x[i1][2] - x[i2][2]);
+  return strain;
 }
 
 /* ----------------------------------------------------------------------
-   a tethered bond at Lmax stops the run (B5); an untethered one is watched
-   for the self-avoidance strain
+   a tethered bond at Lmax stops the run (B5); an untethered one returns its
+   strain, which is watched for self-avoidance
 ------------------------------------------------------------------------- */
 
-MEMBRANE_BEAM_INLINE void BondMembraneBeam::check_tether(int i1, int i2, double L0,
-                                                         const BeamStiffness &k,
-                                                         const BeamResult &result)
+MEMBRANE_BEAM_INLINE double BondMembraneBeam::check_tether(int i1, int i2, double L0,
+                                                           const BeamStiffness &k,
+                                                           const BeamResult &result)
 {
   if (k.tether_range > 0.0) {
     if (result.stretch >= k.tether_range)
@@ -461,9 +468,9 @@ MEMBRANE_BEAM_INLINE void BondMembraneBeam::check_tether(int i1, int i2, double 
                  "this time step (reduce the time step or the loading rate, or raise Lmax)",
                  atom->tag[i1], atom->tag[i2], L0 + k.tether_range, L0 + result.stretch,
                  update->ntimestep);
-    return;
+    return 0.0;
   }
-  local_max_strain = std::max(local_max_strain, membrane::axial_strain(result.stretch, L0));
+  return membrane::axial_strain(result.stretch, L0);
 }
 
 /* ----------------------------------------------------------------------

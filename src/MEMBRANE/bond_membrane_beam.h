@@ -59,12 +59,12 @@ class BondMembraneBeam : public BondBPM {
   // Values kept per bond by fix BOND_HISTORY: one membrane::BeamHistory (the kernel's layout)
   membrane::BeamHistory fresh_history(int i1, int i2);
   [[noreturn]] void reference_error(int i1, int i2, const double *dx);
-  void check_tether(int i1, int i2, double L0, const membrane::BeamStiffness &,
-                    const membrane::BeamResult &);
+  double check_tether(int i1, int i2, double L0, const membrane::BeamStiffness &,
+                      const membrane::BeamResult &);
   void warn_once(bool now);
   void bond_vector(int i1, int i2, double *dx) const;
   void evaluate_lanes(membrane::BeamLanes &, const LaneBond *, int count);
-  void apply(const LaneBond &, const membrane::BeamResult &);
+  double apply(const LaneBond &, const membrane::BeamResult &);
   const membrane::BeamStiffness &stiffness_of(int n, int type, double L0);
   void refresh_stiffness(CachedStiffness &, int type, double L0);
   void compute_bonds();
