@@ -378,9 +378,10 @@ void FixMembraneBox::apply(Stage stage)
   membrane::WallResult res;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    membrane::cube_walls(law, Yw, center, X, x[i], radius[i], res);
     const double d = 2.0 * radius[i];
     local[kSumD3] += d * d * d;
+    if (membrane::cube_interior(center, X, x[i], radius[i])) continue;    // no wall, most atoms
+    membrane::cube_walls(law, Yw, center, X, x[i], radius[i], res);
     if (res.escaped) {
       local[kSumEscaped] += 1.0;
       if (tag[i] < escaped_tag) escaped_tag = tag[i];

@@ -89,34 +89,37 @@ void FixMembraneDamping::apply(bool tally)
 {
   double **v = atom->v;
   double **f = atom->f;
-  int *mask = atom->mask;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const bool rotation = gamma_r > 0.0;
   const double dt = update->dt;
-  constexpr double zero[3] = {0.0, 0.0, 0.0};
-  double no_torque[3] = {0.0, 0.0, 0.0};
 
+  // this step's increments, summed in registers (not through the members per atom)
+  double step_dissipated[2] = {0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    const double *omega = rotation ? atom->omega[i] : zero;
-    double *torque = rotation ? atom->torque[i] : no_torque;
-    const double inertia =
-        rotation ? membrane::sphere_inertia(m, atom->radius[i], inertia_prefactor) : 1.0;
-
-    double fd[3], td[3];
-    membrane::damping_force(gamma_t, v[i], fd);      // f_d = -gamma_t v
-    membrane::damping_torque(gamma_r, omega, td);    // t_d = -gamma_r omega
-    for (int k = 0; k < 3; k++) {
-      f[i][k] += fd[k];
-      torque[k] += td[k];
-    }
-    if (!tally) continue;
-    local_dissipated[kTranslation] += membrane::dissipation_increment(gamma_t, v[i], f[i], m, dt);
-    if (rotation)
-      local_dissipated[kRotation] +=
-          membrane::dissipation_increment(gamma_r, omega, torque, inertia, dt);
+    const double m = rmass ? rmass[i] : mass[type[i]];
+    double fd[3];
+    membrane::damping_force(gamma_t, v[i], fd);    // f_d = -gamma_t v
+    for (int k = 0; k < 3; k++) f[i][k] += fd[k];
+    if (tally)
+      step_dissipated[kTranslation] += membrane::dissipation_increment(gamma_t, v[i], f[i], m, dt);
+    if (!rotation) continue;
+    double td[3];
+    membrane::damping_torque(gamma_r, omega[i], td);    // t_d = -gamma_r omega
+    for (int k = 0; k < 3; k++) torque[i][k] += td[k];
+    if (tally)
+      step_dissipated[kRotation] += membrane::dissipation_increment(
+          gamma_r, omega[i], torque[i], membrane::sphere_inertia(m, radius[i], inertia_prefactor),
+          dt);
   }
+  for (int k = 0; k < 2; k++) local_dissipated[k] += step_dissipated[k];
 }
 
 /* ---------------------------------------------------------------------- */

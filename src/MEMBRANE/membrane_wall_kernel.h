@@ -35,6 +35,29 @@ struct WallResult {
   bool escaped;                        // centre on or outside a wall plane (some d <= 0)
 };
 
+// (W1) distances from the centre x of a sphere to the two walls of axis k
+inline void wall_distances(const double c[3], double X, const double x[3], int k, double &d_lo,
+                           double &d_hi)
+{
+  const double halfX = kCubeHalfSide * X;
+  d_lo = x[k] - (c[k] - halfX);    // d = x_k - (c_k - X/2)
+  d_hi = (c[k] + halfX) - x[k];    // d = (c_k + X/2) - x_k
+}
+
+// Whether the sphere is farther than r from all six walls (d > r): then cube_walls() gives
+// no force, energy or contact and no escape (delta = r - d < 0), so the caller may skip it.
+// Most atoms of a crumpling sheet are such; three comparisons per axis.
+inline bool cube_interior(const double c[3], double X, const double x[3], double r)
+{
+  bool interior = true;
+  for (int k = 0; k < 3; ++k) {
+    double d_lo, d_hi;
+    wall_distances(c, X, x, k, d_lo, d_hi);
+    interior = interior && d_lo > r && d_hi > r;
+  }
+  return interior;
+}
+
 // Forces of the six walls of the cube (centre c, side X) on one sphere
 // (centre x, radius r).  Yw = wall stiffness (hooke) or modulus (hertz).
 inline void cube_walls(ContactLaw law, double Yw, const double c[3], double X, const double x[3],
@@ -43,11 +66,10 @@ inline void cube_walls(ContactLaw law, double Yw, const double c[3], double X, c
   res.energy = 0.0;
   res.ncontact = 0;
   res.escaped = false;
-  const double halfX = kCubeHalfSide * X;
   for (int k = 0; k < 3; ++k) {
     res.f[k] = 0.0;
-    const double d_lo = x[k] - (c[k] - halfX);    // d = x_k - (c_k - X/2)
-    const double d_hi = (c[k] + halfX) - x[k];    // d = (c_k + X/2) - x_k
+    double d_lo, d_hi;
+    wall_distances(c, X, x, k, d_lo, d_hi);
     if (d_lo <= 0.0 || d_hi <= 0.0) res.escaped = true;
     // delta_w = r - d; the wall is flat, so R* = r (doc/design.rst, "Cube")
     const ContactResult lo = contact_law(law, Yw, r, r - d_lo);
@@ -92,10 +114,9 @@ inline double packing_fraction(double sum_d3, double X)
 inline void cube_wall_virial(const double c[3], double X, const double x[3], const WallResult &res,
                              double vir[3])
 {
-  const double halfX = kCubeHalfSide * X;
   for (int k = 0; k < 3; ++k) {
-    const double d_lo = x[k] - (c[k] - halfX);
-    const double d_hi = (c[k] + halfX) - x[k];
+    double d_lo, d_hi;
+    wall_distances(c, X, x, k, d_lo, d_hi);
     vir[k] = res.wall_force[2 * k] * d_lo + res.wall_force[2 * k + 1] * d_hi;
   }
 }
