@@ -31,7 +31,6 @@ using namespace LAMMPS_NS;
 using membrane::BeamHistory;
 using membrane::BeamLanes;
 using membrane::BeamResult;
-using membrane::BeamStiffness;
 using membrane::BeamTheory;
 
 namespace {
@@ -190,7 +189,6 @@ void BondMembraneBeam::init_style()
   for (int i = 1; i <= atom->nbondtypes; i++)
     if (setflag[i])
       section[i] = membrane::beam_section(youngs[i], poisson[i], width[i], thickness[i]);
-  stiffness_cache.clear();    // coefficients or theory may have changed since the last run
 
   if (!atom->quat_flag || !atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR,
@@ -311,31 +309,6 @@ MEMBRANE_BEAM_INLINE void BondMembraneBeam::bond_vector(int i1, int i2, double *
   for (int k = 0; k < 3; k++) dx[k] = x[i2][k] - x[i1][k];
 }
 
-/* ----------------------------------------------------------------------
-   stiffness of bond-list entry n (B5)-(B7), kept while its type and L0 stay:
-   six divisions per bond and step saved; init_style() empties the cache, so
-   a new bond_coeff takes effect at the next run
-------------------------------------------------------------------------- */
-
-MEMBRANE_BEAM_INLINE const BeamStiffness &BondMembraneBeam::stiffness_of(int n, int type, double L0)
-{
-  CachedStiffness &c = stiffness_cache[n];
-  if (c.type != type || c.L0 != L0) refresh_stiffness(c, type, L0);
-  return c.k;
-}
-
-void BondMembraneBeam::refresh_stiffness(CachedStiffness &c, int type, double L0)
-{
-  if (tether[type] > 0.0 && tether[type] <= L0)
-    error->one(FLERR,
-               "Bond style membrane/beam: bond type {} has tether length {} but a bond of rest "
-               "length {}: Lmax must exceed every rest length",
-               type, tether[type], L0);
-  c.type = type;
-  c.L0 = L0;
-  c.k = membrane::beam_stiffness(section[type], L0, theory, tether[type]);
-}
-
 /* ---------------------------------------------------------------------- */
 
 void BondMembraneBeam::compute(int eflag, int vflag)
@@ -348,8 +321,6 @@ void BondMembraneBeam::compute(int eflag, int vflag)
   if (hybrid_flag) fix_bond_history->compress_history();
 
   ev_init(eflag, vflag);
-  if (static_cast<int>(stiffness_cache.size()) < neighbor->nbondlist)
-    stiffness_cache.resize(neighbor->nbondlist);
 
   compute_bonds();
 
@@ -385,9 +356,8 @@ MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
 
     double dx[3];
     bond_vector(i1, i2, dx);
-    lanes.set(count, dx, quat[i1], quat[i2], bondstore[n],
-              stiffness_of(n, type, bondstore[n][kHistoryL0]));
-    bonds[count++] = {n, i1, i2};
+    lanes.set(count, dx, quat[i1], quat[i2], bondstore[n], {section[type], tether[type]});
+    bonds[count++] = {n, type, i1, i2};
     if (count == membrane::kBeamLanes) {
       evaluate_lanes(lanes, bonds, count);
       count = 0;
@@ -403,7 +373,7 @@ MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
 MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, const LaneBond *bonds,
                                                            int count)
 {
-  membrane::beam_compute_lanes(lanes);
+  membrane::beam_compute_lanes(lanes, theory);
   double max_strain = local_max_strain;    // in a register, not through memory per bond
   for (int l = 0; l < count; l++) max_strain = std::max(max_strain, apply(bonds[l], lanes.get(l)));
   local_max_strain = max_strain;
@@ -418,15 +388,15 @@ MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, con
 MEMBRANE_BEAM_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamResult &result)
 {
   const int i1 = bond.i1, i2 = bond.i2;
-  const CachedStiffness &stiff = stiffness_cache[bond.n];
-  const double strain = check_tether(i1, i2, stiff.L0, stiff.k, result);
+  double *history = fix_bond_history->bondstore[bond.n];
+  const double strain = check_tether(i1, i2, bond.type, history[kHistoryL0], result);
   if (!std::isfinite(result.energy))
     error->one(FLERR,
                "Bond style membrane/beam: non-finite energy for the bond of atoms {} and {} at "
                "step {}: the run is unstable (reduce the time step), the atoms coincide, or an "
                "end turned by 180 degrees against the chord or the other end",
                atom->tag[i1], atom->tag[i2], update->ntimestep);
-  fix_bond_history->bondstore[bond.n][kHistoryTwist] = result.twist;
+  history[kHistoryTwist] = result.twist;
 
   double **x = atom->x;
   double **f = atom->f;
@@ -452,25 +422,28 @@ MEMBRANE_BEAM_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const 
 }
 
 /* ----------------------------------------------------------------------
-   a tethered bond at Lmax stops the run (B5); an untethered one returns its
-   strain, which is watched for self-avoidance
+   a tethered bond at Lmax stops the run (B5), as does a tether no longer
+   than the rest length; an untethered bond returns its strain, which is
+   watched for self-avoidance
 ------------------------------------------------------------------------- */
 
-MEMBRANE_BEAM_INLINE double BondMembraneBeam::check_tether(int i1, int i2, double L0,
-                                                           const BeamStiffness &k,
+MEMBRANE_BEAM_INLINE double BondMembraneBeam::check_tether(int i1, int i2, int type, double L0,
                                                            const BeamResult &result)
 {
-  if (k.tether_range > 0.0) {
-    if (result.stretch >= k.tether_range)
-      error->one(FLERR,
-                 "Bond style membrane/beam: the bond of atoms {} and {} reached its tether length "
-                 "{:.6g} (length {:.6g}) at step {}: the load is more than the tether can hold at "
-                 "this time step (reduce the time step or the loading rate, or raise Lmax)",
-                 atom->tag[i1], atom->tag[i2], L0 + k.tether_range, L0 + result.stretch,
-                 update->ntimestep);
-    return 0.0;
-  }
-  return membrane::axial_strain(result.stretch, L0);
+  const double Lmax = tether[type];
+  if (!(Lmax > 0.0)) return membrane::axial_strain(result.stretch, L0);
+  if (Lmax <= L0)
+    error->one(FLERR,
+               "Bond style membrane/beam: bond type {} has tether length {} but a bond of rest "
+               "length {}: Lmax must exceed every rest length",
+               type, Lmax, L0);
+  if (result.stretch >= Lmax - L0)
+    error->one(FLERR,
+               "Bond style membrane/beam: the bond of atoms {} and {} reached its tether length "
+               "{:.6g} (length {:.6g}) at step {}: the load is more than the tether can hold at "
+               "this time step (reduce the time step or the loading rate, or raise Lmax)",
+               atom->tag[i1], atom->tag[i2], Lmax, L0 + result.stretch, update->ntimestep);
+  return 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -645,6 +618,5 @@ double BondMembraneBeam::rest_length(int i, int m) const
 double BondMembraneBeam::memory_usage()
 {
   const double n = atom->nbondtypes + 1;
-  return n * (5 * sizeof(double) + sizeof(int) + sizeof(membrane::BeamSection)) +
-      static_cast<double>(stiffness_cache.capacity()) * sizeof(CachedStiffness);
+  return n * (5 * sizeof(double) + sizeof(int) + sizeof(membrane::BeamSection));
 }

@@ -11,8 +11,6 @@
 
 #include "membrane_beam_kernel.h"
 
-#include <vector>
-
 namespace LAMMPS_NS {
 
 class BondMembraneBeam : public BondBPM {
@@ -43,14 +41,8 @@ class BondMembraneBeam : public BondBPM {
   bool warned_frame, warned_strain;    // one-time warnings (rank 0 decides after a reduction)
   int local_frame_flags;               // bit 0: fallback e3, bit 1: body z far from e3
   double local_max_strain;             // largest strain of an untethered beam since the last check
-  struct CachedStiffness {             // per bond-list entry
-    int type = 0;                      // 0: not yet computed
-    double L0 = 0.0;
-    membrane::BeamStiffness k{};
-  };
-  std::vector<CachedStiffness> stiffness_cache;
-  struct LaneBond {    // the bond in a lane of membrane::BeamLanes
-    int n, i1, i2;     // bond-list entry, ends ordered by tag
+  struct LaneBond {                    // the bond in a lane of membrane::BeamLanes
+    int n, type, i1, i2;               // bond-list entry, bond type, ends ordered by tag
   };
 
   void allocate();
@@ -59,14 +51,11 @@ class BondMembraneBeam : public BondBPM {
   // Values kept per bond by fix BOND_HISTORY: one membrane::BeamHistory (the kernel's layout)
   membrane::BeamHistory fresh_history(int i1, int i2);
   [[noreturn]] void reference_error(int i1, int i2, const double *dx);
-  double check_tether(int i1, int i2, double L0, const membrane::BeamStiffness &,
-                      const membrane::BeamResult &);
+  double check_tether(int i1, int i2, int type, double L0, const membrane::BeamResult &);
   void warn_once(bool now);
   void bond_vector(int i1, int i2, double *dx) const;
   void evaluate_lanes(membrane::BeamLanes &, const LaneBond *, int count);
   double apply(const LaneBond &, const membrane::BeamResult &);
-  const membrane::BeamStiffness &stiffness_of(int n, int type, double L0);
-  void refresh_stiffness(CachedStiffness &, int type, double L0);
   void compute_bonds();
   bool reference_of(int i, int j, double *history) const;
   void order_by_tag(int &i1, int &i2) const;

@@ -164,16 +164,14 @@ inline BeamStiffness beam_stiffness(const BeamSection &sec, double L0, BeamTheor
   BeamStiffness k;
   k.k_axial = sec.EA / L0;
   k.k_twist = sec.GJ / L0;
+  // (B7), and (B6) as its Phi = 0 (the same numbers: 4 and 2 scale exactly); a select, not a
+  // branch, as beam_compute_lanes evaluates this per lane
   auto block = [&](double EI, double &diag, double &off) {
-    if (theory == BeamTheory::euler) {    // (B6)
-      diag = kBendingDiagEuler * EI / L0;
-      off = kBendingOffEuler * EI / L0;
-    } else {    // (B7)
-      const double Phi = kTimoshenkoPhiCoeff * EI / (sec.kappaGA * L0 * L0);
-      const double c = EI / (L0 * (1.0 + Phi));
-      diag = c * (kBendingDiagEuler + Phi);
-      off = c * (kBendingOffEuler - Phi);
-    }
+    const double Phi =
+        theory == BeamTheory::timoshenko ? kTimoshenkoPhiCoeff * EI / (sec.kappaGA * L0 * L0) : 0.0;
+    const double c = EI / (L0 * (1.0 + Phi));
+    diag = c * (kBendingDiagEuler + Phi);
+    off = c * (kBendingOffEuler - Phi);
   };
   block(sec.EI_h, k.kh_diag, k.kh_off);
   block(sec.EI_w, k.kw_diag, k.kw_off);
@@ -613,6 +611,13 @@ inline void beam_history_store(const BeamHistory &h, double *row)
 // the same code as the scalar kernel; the unit tests compare the two.
 constexpr int kBeamLanes = 8;
 
+// What a bond's stiffness is made from (B5)-(B9): its type's section and tether length
+// (0: no tether).
+struct BeamCoefficients {
+  BeamSection section;
+  double Lmax;
+};
+
 namespace detail {
   template <class T> constexpr int doubles_in()
   {
@@ -674,19 +679,20 @@ struct BeamLanes {
   detail::LaneColumns<Vec3> dx;
   detail::LaneColumns<Quat> q1, q2;
   detail::LaneColumns<BeamHistory> history;
-  detail::LaneColumns<BeamStiffness> k;
+  detail::LaneColumns<BeamCoefficients> coefficients;
   detail::LaneColumns<BeamResult> result;
 
-  // Lane l: the inputs of beam_compute (dx, the ends' quaternions, stiffness) and the bond's
-  // history row (kBeamHistorySize doubles: the reference and twist_prev).
+  // Lane l: the inputs of beam_compute (dx, the ends' quaternions), the bond's history row
+  // (kBeamHistorySize doubles: the reference and twist_prev) and its type's coefficients
+  // (beam_stiffness() runs in the lane, B5-B7).
   MEMBRANE_BEAM_INLINE void set(int l, const double *d, const double *quat1, const double *quat2,
-                                const double *history_row, const BeamStiffness &stiffness)
+                                const double *history_row, const BeamCoefficients &c)
   {
     detail::put_row<Vec3>(d, dx, l);
     detail::put_row<Quat>(quat1, q1, l);
     detail::put_row<Quat>(quat2, q2, l);
     detail::put_row<BeamHistory>(history_row, history, l);
-    detail::put_lane(stiffness, k, l);
+    detail::put_lane(c, coefficients, l);
   }
   // Lanes count.. repeat lane 0 (a full block is evaluated; their results are not used).
   MEMBRANE_BEAM_INLINE void pad(int count)
@@ -696,7 +702,7 @@ struct BeamLanes {
       detail::copy_lane<Quat>(q1, 0, l);
       detail::copy_lane<Quat>(q2, 0, l);
       detail::copy_lane<BeamHistory>(history, 0, l);
-      detail::copy_lane<BeamStiffness>(k, 0, l);
+      detail::copy_lane<BeamCoefficients>(coefficients, 0, l);
     }
   }
   MEMBRANE_BEAM_INLINE BeamResult get(int l) const
@@ -705,18 +711,20 @@ struct BeamLanes {
   }
 };
 
-// beam_compute on every lane of b: result(l) is beam_compute of the inputs set(l, ...),
-// with the twist of the history row as twist_prev. Same preconditions per lane.
-MEMBRANE_BEAM_INLINE void beam_compute_lanes(BeamLanes &b)
+// beam_compute on every lane of b: result(l) is beam_compute of the inputs set(l, ...), with
+// the stiffness beam_stiffness(section, L0, theory, Lmax) and the twist of the history row as
+// twist_prev. Same preconditions per lane (and Lmax > L0 where there is a tether).
+MEMBRANE_BEAM_INLINE void beam_compute_lanes(BeamLanes &b, BeamTheory theory)
 {
   for (int l = 0; l < kBeamLanes; ++l) {
     const BeamLanes::Vec3 dx = detail::take_lane<BeamLanes::Vec3>(b.dx, l);
     const BeamLanes::Quat q1 = detail::take_lane<BeamLanes::Quat>(b.q1, l);
     const BeamLanes::Quat q2 = detail::take_lane<BeamLanes::Quat>(b.q2, l);
     const BeamHistory h = detail::take_lane<BeamHistory>(b.history, l);
+    const BeamCoefficients c = detail::take_lane<BeamCoefficients>(b.coefficients, l);
+    const BeamStiffness k = beam_stiffness(c.section, h.ref.L0, theory, c.Lmax);
     BeamResult r;
-    beam_compute(dx.data(), q1.data(), q2.data(), h.ref, detail::take_lane<BeamStiffness>(b.k, l),
-                 r, h.twist);
+    beam_compute(dx.data(), q1.data(), q2.data(), h.ref, k, r, h.twist);
     detail::put_lane(r, b.result, l);
   }
 }

@@ -1070,104 +1070,112 @@ TEST(BeamKernel, HistoryRowHoldsTheReferenceAndTheTwist)
     }
 }
 
-// A bond for the lanes, with the twist of its previous evaluation.
+// A bond for the lanes, with the twist of its previous evaluation and the tether length its
+// stiffness was made with (the section is the tests' kE, kNu, kW, kH).
 struct LaneCase {
   Bond b;
   double twist_prev;
+  double Lmax;
 };
 
-// Every regime of the kernel's selects: random bonds (end rotations to 143 degrees), one end
-// turned to 170 degrees about each axis, twists wound past pi (and back), tethers up to
-// 0.03 % below Lmax and in compression, and small rotations (the series of bend_factor).
-std::vector<LaneCase> lane_cases()
+// Every regime of the kernel's selects, for one theory: random bonds (end rotations to 143
+// degrees), one end turned to 170 degrees about each axis, twists wound past pi (and back),
+// tethers up to 0.03 % below Lmax and in compression, and small rotations (the series of
+// bend_factor).
+std::vector<LaneCase> lane_cases(BeamTheory theory)
 {
   Rng rng(2718);
   std::vector<LaneCase> cases;
-  for (BeamTheory theory : kTheories)
-    for (int trial = 0; trial < 40; ++trial)
-      cases.push_back({random_bond(rng, theory, trial % 2 ? 0.5 : 2.5), 0.0});
+  for (int trial = 0; trial < 40; ++trial)
+    cases.push_back({random_bond(rng, theory, trial % 2 ? 0.5 : 2.5), 0.0, 0.0});
   for (int axis = 0; axis < 3; ++axis)
     for (const double deg : {30.0, 90.0, 150.0, 170.0}) {
       Vec3 n = {0.0, 0.0, 0.0};
       n[axis] = 1.0;
-      Bond b = rest_bond_along_x(1.0, BeamTheory::timoshenko);
+      Bond b = rest_bond_along_x(1.0, theory);
       b.q2 = qaxis(n, deg * kPi / 180.0);
-      cases.push_back({b, 0.0});
+      cases.push_back({b, 0.0, 0.0});
     }
   for (const double deg : {200.0, 360.0, 540.0, 700.0, -400.0, -190.0}) {
     const double a = deg * kPi / 180.0;
-    Bond b = rest_bond_along_x(1.0, BeamTheory::euler);
+    Bond b = rest_bond_along_x(1.0, theory);
     b.q1 = rng.rotation(0.2);
     b.q2 = qmul(rng.rotation(0.2), qaxis({1, 0, 0}, a));
     b.dx = add(b.dx, rng.in_ball(0.1));
-    cases.push_back({b, a - std::copysign(5.0 * kPi / 180.0, a)});
+    cases.push_back({b, a - std::copysign(5.0 * kPi / 180.0, a), 0.0});
   }
+  const double Lmax = std::sqrt(3.0);
   for (const double strain : {-0.2, 0.01, 0.5, 0.73, 0.732}) {
-    Bond b = rest_bond_along_x(1.0, BeamTheory::euler, std::sqrt(3.0));
+    Bond b = rest_bond_along_x(1.0, theory, Lmax);
     b.dx = {1.0 + strain, 0.0, 0.0};
     b.q1 = rng.rotation(0.3);
-    cases.push_back({b, 0.0});
+    cases.push_back({b, 0.0, Lmax});
   }
   for (const double a : {1e-9, 1e-5, 1e-3}) {
-    Bond b = rest_bond_along_x(1.0, BeamTheory::euler);
+    Bond b = rest_bond_along_x(1.0, theory);
     b.q1 = qaxis({0.3, 1.0, -0.6}, a);
     b.q2 = qaxis({-0.5, 0.2, 1.0}, a);
-    cases.push_back({b, 0.0});
+    cases.push_back({b, 0.0, 0.0});
   }
   return cases;
 }
 
 // The lanes as the style's bond loop runs them: compiled for each clone of
 // MEMBRANE_TARGET_CLONES, run in the one this CPU selects.
-MEMBRANE_TARGET_CLONES void compute_lanes(membrane::BeamLanes &lanes)
+MEMBRANE_TARGET_CLONES void compute_lanes(membrane::BeamLanes &lanes, BeamTheory theory)
 {
-  membrane::beam_compute_lanes(lanes);
+  membrane::beam_compute_lanes(lanes, theory);
 }
 
-// beam_compute_lanes is the scalar beam_compute on every lane, to round-off, in full blocks
-// and in a last partial one (whose unused lanes repeat lane 0, as pad() says).
+// beam_compute_lanes is the scalar beam_compute on every lane, with the stiffness of
+// beam_stiffness, to round-off, in full blocks and in a last partial one (whose unused lanes
+// repeat lane 0, as pad() says).
 TEST(BeamKernel, LanesAreTheScalarKernel)
 {
   constexpr int kLanes = membrane::kBeamLanes;
-  const std::vector<LaneCase> cases = lane_cases();
-  ASSERT_NE(cases.size() % kLanes, 0u);    // a partial block is tested too
   const double eps = std::numeric_limits<double>::epsilon();
-  membrane::BeamLanes lanes;
-  for (size_t start = 0; start < cases.size(); start += kLanes) {
-    const int count = static_cast<int>(std::min<size_t>(kLanes, cases.size() - start));
-    for (int l = 0; l < count; ++l) {
-      const LaneCase &c = cases[start + l];
-      double row[membrane::kBeamHistorySize];
-      membrane::beam_history_store({c.b.ref, c.twist_prev}, row);
-      lanes.set(l, c.b.dx.data(), c.b.q1.data(), c.b.q2.data(), row, c.b.k);
-    }
-    lanes.pad(count);
-    compute_lanes(lanes);
-    for (int l = 0; l < kLanes; ++l) {
-      const LaneCase &c = cases[start + (l < count ? l : 0)];
-      BeamResult want;
-      membrane::beam_compute(c.b.dx.data(), c.b.q1.data(), c.b.q2.data(), c.b.ref, c.b.k, want,
-                             c.twist_prev);
-      const BeamResult got = lanes.get(l);
-      const double L0 = c.b.ref.L0;
-      // scales, as in UndeformedIsStressFree: force, torque and energy of a unit strain
-      const double F = c.b.k.k_axial * L0 + (c.b.k.kh_diag + c.b.k.kw_diag + c.b.k.k_twist) / L0;
-      // near Lmax the axial law amplifies the round-off of 1 - s^2/R^2 by 1/(1 - s^2/R^2) (B5)
-      const double R = c.b.k.tether_range, s = std::max(want.stretch, 0.0);
-      const double cond = R > 0.0 ? 1.0 / (1.0 - (s / R) * (s / R)) : 1.0;
-      const double tol_f = 1e2 * eps * cond * std::max(F, norm(v3(want.f2))), tol_t = tol_f * L0;
-      ASSERT_TRUE(std::isfinite(want.energy)) << "case " << start + l;
-      EXPECT_NEAR(got.energy, want.energy, 1e2 * eps * std::max(F * L0, want.energy));
-      EXPECT_NEAR(got.stretch, want.stretch, 1e2 * eps * L0);
-      EXPECT_NEAR(got.twist, want.twist, 1e2 * eps * std::max(1.0, std::fabs(want.twist)));
-      for (int a = 0; a < 2; ++a) {
-        EXPECT_NEAR(got.theta_h[a], want.theta_h[a], 1e2 * eps);
-        EXPECT_NEAR(got.theta_w[a], want.theta_w[a], 1e2 * eps);
+  const BeamSection sec = membrane::beam_section(kE, kNu, kW, kH);
+  for (BeamTheory theory : kTheories) {
+    const std::vector<LaneCase> cases = lane_cases(theory);
+    ASSERT_NE(cases.size() % kLanes, 0u);    // a partial block is tested too
+    membrane::BeamLanes lanes;
+    for (size_t start = 0; start < cases.size(); start += kLanes) {
+      const int count = static_cast<int>(std::min<size_t>(kLanes, cases.size() - start));
+      for (int l = 0; l < count; ++l) {
+        const LaneCase &c = cases[start + l];
+        double row[membrane::kBeamHistorySize];
+        membrane::beam_history_store({c.b.ref, c.twist_prev}, row);
+        lanes.set(l, c.b.dx.data(), c.b.q1.data(), c.b.q2.data(), row, {sec, c.Lmax});
       }
-      EXPECT_LT(norm(sub(v3(got.f1), v3(want.f1))), tol_f) << "case " << start + l;
-      EXPECT_LT(norm(sub(v3(got.f2), v3(want.f2))), tol_f) << "case " << start + l;
-      EXPECT_LT(norm(sub(v3(got.t1), v3(want.t1))), tol_t) << "case " << start + l;
-      EXPECT_LT(norm(sub(v3(got.t2), v3(want.t2))), tol_t) << "case " << start + l;
+      lanes.pad(count);
+      compute_lanes(lanes, theory);
+      for (int l = 0; l < kLanes; ++l) {
+        const LaneCase &c = cases[start + (l < count ? l : 0)];
+        BeamResult want;
+        membrane::beam_compute(c.b.dx.data(), c.b.q1.data(), c.b.q2.data(), c.b.ref, c.b.k, want,
+                               c.twist_prev);
+        const BeamResult got = lanes.get(l);
+        const double L0 = c.b.ref.L0;
+        // scales, as in UndeformedIsStressFree: force, torque and energy of a unit strain
+        const double F = c.b.k.k_axial * L0 + (c.b.k.kh_diag + c.b.k.kw_diag + c.b.k.k_twist) / L0;
+        // near Lmax the axial law amplifies the round-off of 1 - s^2/R^2 by 1/(1 - s^2/R^2) (B5)
+        const double R = c.b.k.tether_range, s = std::max(want.stretch, 0.0);
+        const double cond = R > 0.0 ? 1.0 / (1.0 - (s / R) * (s / R)) : 1.0;
+        const double tol_f = 1e2 * eps * cond * std::max(F, norm(v3(want.f2)));
+        const double tol_t = tol_f * L0;
+        ASSERT_TRUE(std::isfinite(want.energy)) << "case " << start + l;
+        EXPECT_NEAR(got.energy, want.energy, 1e2 * eps * std::max(F * L0, want.energy));
+        EXPECT_NEAR(got.stretch, want.stretch, 1e2 * eps * L0);
+        EXPECT_NEAR(got.twist, want.twist, 1e2 * eps * std::max(1.0, std::fabs(want.twist)));
+        for (int a = 0; a < 2; ++a) {
+          EXPECT_NEAR(got.theta_h[a], want.theta_h[a], 1e2 * eps);
+          EXPECT_NEAR(got.theta_w[a], want.theta_w[a], 1e2 * eps);
+        }
+        EXPECT_LT(norm(sub(v3(got.f1), v3(want.f1))), tol_f) << "case " << start + l;
+        EXPECT_LT(norm(sub(v3(got.f2), v3(want.f2))), tol_f) << "case " << start + l;
+        EXPECT_LT(norm(sub(v3(got.t1), v3(want.t1))), tol_t) << "case " << start + l;
+        EXPECT_LT(norm(sub(v3(got.t2), v3(want.t2))), tol_t) << "case " << start + l;
+      }
     }
   }
 }
