@@ -91,7 +91,7 @@ RECOMMENDING = ["README.md", "doc/*.rst", "doc/README.md", "docs/*", "potentials
 def test_recommended_special_bonds_match_potentials(pattern):
     want = potentials_special_lj()
     bad = []
-    for path in sorted(SOURCE.glob(pattern)):
+    for path in sorted(p for p in SOURCE.glob(pattern) if p.is_file()):
         for n, line in enumerate(path.read_text().splitlines(), 1):
             for m in list(SPECIAL_LJ.finditer(line)) + list(PROSE_LJ.finditer(line)):
                 if tuple(float(v) for v in m.groups()) != want:

@@ -285,22 +285,25 @@ def figure(rows: Sequence[Dict[str, object]], out: str, name: str = "calibration
     x0, x3 = 42.0, 28.1
     for stage, tp in PAPER_STAGES.items():
         ax.axhline((x0 - (x0 - x3) * tp / PAPER_T) / 40.0, ls=":", color="grey")
-        ax.text(1.02, (x0 - (x0 - x3) * tp / PAPER_T) / 40.0, f"paper {stage}s (t = {tp:g})",
+        ax.text(1.02, (x0 - (x0 - x3) * tp / PAPER_T) / 40.0, f"paper: {stage}s\nby t = {tp:g}",
                 transform=ax.get_yaxis_transform(), fontsize=7, va="center")
+    colours: Dict[tuple, str] = {}
     for stage, marker in (("wrinkle", "o"), ("ridge", "s")):
         for r in rows:
+            key = (r["W"], r["T"])
+            colour = colours.setdefault(key, f"C{len(colours)}")
             if r.get(f"{stage}_X_W") is not None:
-                ax.scatter(r["rate_damping"], r[f"{stage}_X_W"], marker=marker,
-                           c="C0" if r["W"] == 40 else "C1", label=f"{stage}s, W = {r['W']:g}")
+                ax.scatter(r["rate_damping"], r[f"{stage}_X_W"], marker=marker, c=colour,
+                           label=f"{stage}s, W = {r['W']:g}, T = {r['T']:g}")
             else:
                 ax.scatter(r["rate_damping"], r["last_X_W"], marker=marker, facecolors="none",
-                           edgecolors="C0" if r["W"] == 40 else "C1")
+                           edgecolors=colour)
     handles, labels = ax.get_legend_handles_labels()
     seen = dict(zip(labels, handles))
     ax.legend(seen.values(), seen.keys(), fontsize=7)
     ax.set_xscale("log")
     ax.set_xlabel(r"$\gamma_t \cdot 700/T$ (damping on the paper's schedule)")
-    ax.set_ylabel("X/W at the stage (open: not reached by the end shown)")
+    ax.set_ylabel("X/W at the stage (open: none by this X/W)")
     fig.tight_layout()
     return save_figure(fig, out, name)
 
