@@ -360,7 +360,7 @@ def test_bad_input_stops_with_a_message(lmp, tmp_path, style, name, replace, exp
     out = proc.stdout + proc.stderr
     assert proc.returncode >= 0, f"killed by signal {-proc.returncode}\n{out[-3000:]}\n{text}"
     assert proc.returncode != 0, f"exit 0: the bad input was accepted\n{out[-3000:]}\n{text}"
-    errors = [l for l in out.splitlines() if "ERROR" in l]
+    errors = lammps_errors(out)
     assert errors, f"exit {proc.returncode} without an ERROR line\n{out[-3000:]}\n{text}"
     assert any(expected in l for l in errors), \
         f"ERROR does not name the problem (expected {expected!r}):\n" + "\n".join(errors)
@@ -372,6 +372,13 @@ def test_bad_input_stops_with_a_message(lmp, tmp_path, style, name, replace, exp
 # trap may then lead to])
 # Renumbering the turned sheet swaps the ends of every beam: each end then gets the other's
 # reference frame, turned by 180 degrees, which the exact-angle beam cannot measure
+def lammps_errors(out):
+    """LAMMPS's ERROR lines ("ERROR: ..." or "ERROR on proc N: ..."); not the lines Open MPI's
+    runtime adds after MPI_Abort, such as "[host:pid] ... ORTE_ERROR_LOG: Data unpack would
+    read past end of buffer" (seen once in CI after error->one)."""
+    return [line for line in out.splitlines() if line.lstrip().startswith("ERROR")]
+
+
 SWAPPED_ENDS = "non-finite energy for the bond"
 WARNING_CASES = [
     # the beams' reference state is the current shape (membrane_checks.cpp)
@@ -442,7 +449,7 @@ def test_probably_wrong_input_warns_once(lmp, tmp_path, case):
     then = case[4] if len(case) > 4 else None
     text = deck(**replace)
     proc, out = run_deck(lmp, tmp_path, text)
-    errors = [l for l in out.splitlines() if "ERROR" in l]
+    errors = lammps_errors(out)
     if proc.returncode != 0:    # only the ERROR the trap leads to, after the warning
         assert then and errors and all(then in l for l in errors), \
             f"{style}/{name}: exit {proc.returncode}\n{out[-3000:]}\n{text}"
@@ -458,6 +465,6 @@ def test_probably_wrong_input_warns_once(lmp, tmp_path, case):
 def test_legal_input_runs(lmp, tmp_path, style, name, replace):
     text = deck(**replace)
     proc, out = run_deck(lmp, tmp_path, text)
-    errors = [l for l in out.splitlines() if "ERROR" in l]
+    errors = lammps_errors(out)
     assert proc.returncode == 0 and not errors, f"{style}/{name}: exit {proc.returncode}\n" \
                                                 + "\n".join(errors or out.splitlines()[-20:])
