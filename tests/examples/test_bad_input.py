@@ -346,6 +346,13 @@ CRASH = re.compile(r"Segmentation fault|Aborted|core dumped|Backtrace|signal \d+
                    r"terminate called|free\(\)|double free|stack smashing", re.I)
 
 
+def lammps_errors(out):
+    """LAMMPS's ERROR lines ("ERROR: ..." or "ERROR on proc N: ..."); not the lines Open MPI's
+    runtime adds after MPI_Abort, such as "[host:pid] ... ORTE_ERROR_LOG: Data unpack would
+    read past end of buffer" (seen once in CI after error->one)."""
+    return [line for line in out.splitlines() if line.lstrip().startswith("ERROR")]
+
+
 @pytest.mark.parametrize("style,name,replace,expected", CASES,
                          ids=[f"{c[0]}-{c[1]}" if isinstance(c, tuple) else
                               f"{c.values[0]}-{c.values[1]}" for c in CASES])
@@ -372,13 +379,6 @@ def test_bad_input_stops_with_a_message(lmp, tmp_path, style, name, replace, exp
 # trap may then lead to])
 # Renumbering the turned sheet swaps the ends of every beam: each end then gets the other's
 # reference frame, turned by 180 degrees, which the exact-angle beam cannot measure
-def lammps_errors(out):
-    """LAMMPS's ERROR lines ("ERROR: ..." or "ERROR on proc N: ..."); not the lines Open MPI's
-    runtime adds after MPI_Abort, such as "[host:pid] ... ORTE_ERROR_LOG: Data unpack would
-    read past end of buffer" (seen once in CI after error->one)."""
-    return [line for line in out.splitlines() if line.lstrip().startswith("ERROR")]
-
-
 SWAPPED_ENDS = "non-finite energy for the bond"
 WARNING_CASES = [
     # the beams' reference state is the current shape (membrane_checks.cpp)

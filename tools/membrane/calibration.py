@@ -51,7 +51,7 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 
 from .common import plt, run_cli, save_figure, write_json
-from .thermo import concat_runs, read_thermo, run_info
+from .thermo import concat_runs, read_thermo
 
 PAPER_T = 700.0          # the paper's schedule: (X - X_c)/X_c = 1.6 at t = 700 (Fig. 1)
 PAPER_STAGES = {"wrinkle": 200.0, "ridge": 500.0}   # Fig. 1: wrinkles at t = 200, ridges at 500
@@ -104,10 +104,11 @@ def logs(folder: str) -> List[str]:
     return [first] + rest
 
 
-def folder_series(folder: str) -> Dict[str, np.ndarray]:
+def folder_series(folder: str, info: Optional[List[dict]] = None) -> Dict[str, np.ndarray]:
     """The thermo rows of all logs of a run folder joined into one series (a continuation's
-    rows from its restart step on replace the earlier log's)."""
-    parts = [concat_runs(read_thermo(log, allow_incomplete=True), source=log)
+    rows from its restart step on replace the earlier log's); ``info`` as for
+    :func:`membrane.thermo.parse_thermo`, one dict per run of every log."""
+    parts = [concat_runs(read_thermo(log, allow_incomplete=True, info=info), source=log)
              for log in logs(folder)]
     for k in range(len(parts) - 1):    # cut each log where the next one resumed
         if parts[k + 1]["Step"].size:
@@ -123,7 +124,8 @@ def row(folder: str) -> Dict[str, object]:
         with open(log, encoding="utf-8", errors="replace") as handle:
             text += handle.read()
     params = parse_params(text)
-    table = folder_series(folder)
+    runs: List[dict] = []
+    table = folder_series(folder, runs)
     dt = float(params["dt"])
     table["Time"] = table["Step"] * dt    # thermo's time starts again at 0 after read_restart
     W = float(params["W"])
@@ -131,8 +133,7 @@ def row(folder: str) -> Dict[str, object]:
     t, X = table["Time"], table["f_box[1]"]
     out: Dict[str, object] = {"run": os.path.basename(os.path.normpath(folder)), **params,
                               "T": T, "rate_damping": float(params["gamma_t"]) * PAPER_T / T}
-    out["cost_core_s"] = float(sum(i.get("loop_time", 0.0) * i.get("procs", 1)
-                                   for log in logs(folder) for i in run_info(log)))
+    out["cost_core_s"] = float(sum(i.get("loop_time", 0.0) * i.get("procs", 1) for i in runs))
     stages = {m.group(1): (int(m.group(2)), float(m.group(3)))
               for m in _STAGE.finditer(text) if m.group(4) == "1"}
     masks = {"wrinkle": table["c_wrinkle[3]"] > WRINKLE_RATIO,
