@@ -1,19 +1,61 @@
 #!/bin/sh
-# Run the deck of one figure into examples/<fig>/results and make the figure there.
-#   examples/run_figure.sh fig2             quick variant, 1 rank
-#   examples/run_figure.sh fig4 full 8      full variant on 8 ranks (mpirun)
+# Run the deck of one figure and make the figure.
+#   examples/run_figure.sh fig2                    quick variant, 1 rank, in examples/fig2/results
+#   examples/run_figure.sh fig4 full 8             full variant on 8 ranks (mpirun), as a long run
+#   examples/run_figure.sh fig6 full 2 --resume    go on from the newest checkpoint of that run
+# Options (after figN [mode] [ranks]):
+#   --resume          continue the run of these arguments from its newest checkpoint (a run that
+#                     finished is not run again: only its figures are made)
+#   --checkpoint N    restart files every N steps (default: about 10 minutes of wall time, from
+#                     the measured cost below; long runs only)
+#   --figures "A B"   the figures to make from this run (default: figN; fig6's run also makes
+#                     fig4's W = 40 curve and fig5, the same schedule)
+#   --out DIR         long runs: the figures go to DIR/<fig>/ (default examples/<fig>/results/<mode>)
+#   -var NAME VALUE   passed to lmp (part of the run folder's name)
+# Long runs (mode full, or --resume, or --checkpoint) run in a folder outside the work tree,
+#   ${MEMBRANE_RUNS:-${XDG_CACHE_HOME:-~/.cache}/membrane/runs}/figN-<mode>[-NAME-VALUE...],
+# with checkpoints (the deck's -var checkpoint: restart.a/restart.b, restart.end at the end), a
+# log per continuation (log.resume<K>.lammps) and cmd.txt (every command, where it resumed, wall
+# times); the figures are made from the stitched logs and dumps (python3 -m membrane.runs) into
+# examples/figN/results/<mode>/ with the stitched log (log.lammps.gz) and cmd.txt beside them.
 # Each examples/figN/run.sh calls this with its own name.
 # Environment (for a copy of examples/ outside the repository, set the first three):
 #   LMP                  the lmp with the MEMBRANE styles (default: build/lmp of the repository)
 #   MEMBRANE_TOOLS       the folder that holds the Python package membrane (default: tools/)
 #   MEMBRANE_POTENTIALS  the folder of the parameter files, paper.membrane (default: potentials/)
-#   PYTHON (default /usr/bin/python3), MPIRUN (default mpirun)
+#   PYTHON (default /usr/bin/python3), MPIRUN (default mpirun), MEMBRANE_RUNS (see above)
 set -e
 examples=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$examples/.." && pwd)
-fig=${1:?usage: run_figure.sh figN [quick|full] [ranks]}
-mode=${2:-quick}
-np=${3:-1}
+usage="usage: run_figure.sh figN [quick|full] [ranks] [--resume] [--checkpoint N] [--figures \"figA figB\"] [--out DIR] [-var NAME VALUE]..."
+fig=${1:?$usage}
+shift
+mode=quick
+np=1
+case "${1:-}" in quick | full) mode=$1; shift ;; esac
+case "${1:-}" in [0-9]*) np=$1; shift ;; esac
+resume=0
+checkpoint=
+figures=$fig
+outroot=
+vars=
+tag=
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --resume) resume=1 ;;
+    --checkpoint) checkpoint=${2:?--checkpoint needs a number of steps}; shift ;;
+    --figures) figures=${2:?--figures needs a list of figures}; shift ;;
+    --out) outroot=${2:?--out needs a folder}; shift ;;
+    -var)
+      [ $# -ge 3 ] || { echo "run_figure.sh: -var needs a name and a value" >&2; exit 1; }
+      vars="$vars -var $2 $3"
+      tag="$tag-$2-$(echo "$3" | tr -c 'A-Za-z0-9.\n' '_')"
+      shift 2 ;;
+    *) echo "run_figure.sh: unknown argument '$1'. $usage" >&2; exit 1 ;;
+  esac
+  shift
+done
+case "$outroot" in "" | /*) ;; *) outroot="$PWD/$outroot" ;; esac
 here="$examples/$fig"
 say() { echo "run_figure.sh $fig $mode: $*" >&2; }
 [ -f "$here/in.$fig" ] || { echo "run_figure.sh: no deck $here/in.$fig" >&2; exit 1; }
@@ -21,6 +63,7 @@ LMP=${LMP:-$root/build/lmp}
 tools=${MEMBRANE_TOOLS:-$root/tools}
 potentials=${MEMBRANE_POTENTIALS:-$root/potentials}
 PYTHON=${PYTHON:-/usr/bin/python3}
+py() { PYTHONPATH="$tools${PYTHONPATH:+:$PYTHONPATH}" "$PYTHON" "$@"; }
 command -v "$LMP" >/dev/null 2>&1 || {
   say "no lmp at $LMP: set LMP to the lmp with the MEMBRANE styles (build/lmp of the repository)"
   exit 1
@@ -33,17 +76,82 @@ command -v "$LMP" >/dev/null 2>&1 || {
   say "no paper.membrane in $potentials: set MEMBRANE_POTENTIALS to the repository's potentials/"
   exit 1
 }
-mkdir -p "$here/results"
-cd "$here/results"
-say "stage 1 of 2: running in.$fig on $np rank(s) into $here/results (thermo: cpuremain = time left)"
-set -- "$LMP" -in "$here/in.$fig" -var mode "$mode" -var membrane_dir "$potentials" \
-  -log log.lammps
-if [ "$np" -gt 1 ]; then
-  ${MPIRUN:-mpirun} --allow-run-as-root --oversubscribe -np "$np" "$@"
-else
-  "$@"
+lmp_run() { # lmp_run LOG ARGS...: the deck in the current folder, on np ranks
+  log=$1; shift
+  # shellcheck disable=SC2086 # vars is a list of words
+  set -- "$LMP" -in "$here/in.$fig" -var mode "$mode" -var membrane_dir "$potentials" \
+    -log "$log" $vars "$@"
+  echo "$(date -Is) ${np} rank(s): $*" >>cmd.txt
+  start=$(date +%s)
+  if [ "$np" -gt 1 ]; then
+    ${MPIRUN:-mpirun} --allow-run-as-root --oversubscribe -np "$np" "$@"
+  else
+    "$@"
+  fi
+  echo "$(date -Is) ended, wall $(($(date +%s) - start)) s on $np rank(s)" >>cmd.txt
+}
+
+if [ "$mode" = quick ] && [ "$resume" = 0 ] && [ -z "$checkpoint" ]; then
+  mkdir -p "$here/results"
+  cd "$here/results"
+  say "stage 1 of 2: running in.$fig on $np rank(s) into $here/results (thermo: cpuremain = time left)"
+  # shellcheck disable=SC2086 # vars is a list of words
+  set -- "$LMP" -in "$here/in.$fig" -var mode "$mode" -var membrane_dir "$potentials" \
+    -log log.lammps $vars
+  if [ "$np" -gt 1 ]; then
+    ${MPIRUN:-mpirun} --allow-run-as-root --oversubscribe -np "$np" "$@"
+  else
+    "$@"
+  fi
+  say "stage 2 of 2: making the figure ($PYTHON -m membrane.figures)"
+  py -m membrane.figures "$examples" --only "$fig" --variant "$mode"
+  say "done: $here/results"
+  exit 0
 fi
-say "stage 2 of 2: making the figure ($PYTHON -m membrane.figures)"
-PYTHONPATH="$tools${PYTHONPATH:+:$PYTHONPATH}" "$PYTHON" -m membrane.figures "$examples" \
-  --only "$fig" --variant "$mode"
-say "done: $here/results"
+
+# ---- a long run in its folder
+runs=${MEMBRANE_RUNS:-${XDG_CACHE_HOME:-$HOME/.cache}/membrane/runs}
+folder="$runs/$fig-$mode$tag"
+mkdir -p "$folder"
+cd "$folder"
+if [ -z "$checkpoint" ]; then
+  # about 10 minutes of wall time: 600 s x ranks / (cost per atom-step x atoms), the cost
+  # 4.8e-7 core-s per atom-step measured late in a W = 40 crumple (examples/README.md); W from
+  # -var W, else the full decks' W = 40
+  W=$(echo "$vars" | awk '{for (i = 1; i < NF; i++) if ($i == "-var" && $(i+1) == "W") w = $(i+2)} END {print w ? w : 40}')
+  checkpoint=$(awk -v W="$W" -v np="$np" 'BEGIN {n = W * (int((W - 1) / 0.8660254) + 1);
+    s = 600 * np / (4.8e-7 * n); printf "%d", (s > 10000 ? int(s / 10000) * 10000 : 10000)}')
+fi
+if [ -f finished ]; then
+  say "the run in $folder has finished: making its figures only"
+elif [ "$resume" = 1 ] && [ -f log.lammps ]; then
+  facts=$(py -m membrane.runs prepare .) || {
+    say "cannot go on in $folder (see above)"
+    exit 1
+  }
+  eval "$facts" # resume=a|b step=S log=log.resumeK.lammps stage_from=K
+  say "resuming in $folder from restart.$resume at step $step, log $log"
+  echo "$(date -Is) resuming from restart.$resume at step $step (the dumps cut before it)" >>cmd.txt
+  lmp_run "$log" -var checkpoint "$checkpoint" -var resume "$resume" -var stage_from "$stage_from"
+  touch finished
+else
+  if [ -f log.lammps ]; then
+    say "$folder has a run already: add --resume to go on from its newest checkpoint, or remove the folder to start again"
+    exit 1
+  fi
+  say "running in.$fig on $np rank(s) in $folder, checkpoints every $checkpoint steps"
+  lmp_run log.lammps -var checkpoint "$checkpoint"
+  touch finished
+fi
+
+say "making the figures ($figures) from the stitched logs and dumps"
+py -m membrane.runs stitch . stitched >/dev/null
+for f in $figures; do
+  out=${outroot:+$outroot/$f}
+  out=${out:-$examples/$f/results/$mode}
+  mkdir -p "$out"
+  py -m membrane.runs figure "$f" . "$examples/$f" "$out" --variant "$mode"
+  gzip -9 -n -c stitched/log.lammps >"$out/log.lammps.gz"
+  cp cmd.txt "$out/cmd.txt"
+done
+say "done: $folder (figures in ${outroot:-examples/<fig>/results/$mode})"

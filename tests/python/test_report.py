@@ -16,6 +16,10 @@ def test_report_references_figures_and_numbers(tmp_path):
                           str(root / "fig2" / "results")]) == 0
     assert energy.main([str(root / "fig5" / "log.lammps"), "--out",
                         str(root / "fig5" / "results")]) == 0
+    # a full-size run of fig5 beside the quick one (results/full/, run_figure.sh full)
+    (root / "fig5" / "full.lammps").write_text(energy_log(residual=0.02))
+    assert energy.main([str(root / "fig5" / "full.lammps"), "--out",
+                        str(root / "fig5" / "results" / "full")]) == 0
     (root / "fig6" / "results").mkdir(parents=True)
     (root / "fig6" / "results" / "fig6.json").write_text("{broken")
     out = tmp_path / "docs" / "REPRODUCTION.md"
@@ -28,7 +32,9 @@ def test_report_references_figures_and_numbers(tmp_path):
     slope = json.loads((root / "fig2" / "results" / "fig2.json").read_text())[
         "numbers"]["slope s of A/λ = s√Δ"]
     assert f"| slope s of A/λ = s√Δ | {slope['value']:.4g} [" in text
-    assert "| max \\|residual\\|/W_ext | 0.01 | 0 |" in text
+    assert "| max \\|residual\\|/W_ext | 0.01 | 0.02 | 0 |" in text   # quick | full | paper
+    assert "![fig5 full](../examples/fig5/results/full/fig5.png)" in text
+    assert "![fig2 full]" not in text
     assert "600 atoms" in text and "1800 atoms" in text
     assert "*Not yet produced*" in text  # fig1, fig3, fig4
     assert "*Unreadable results*" in text  # fig6

@@ -42,7 +42,6 @@ prints the table (markdown) and writes ``DIR/calibration.json`` and ``DIR/calibr
 from __future__ import annotations
 
 import argparse
-import glob
 import os
 import re
 import sys
@@ -51,7 +50,7 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 
 from .common import plt, run_cli, save_figure, write_json
-from .thermo import concat_runs, read_thermo
+from .runs import folder_series, logs
 
 PAPER_T = 700.0          # the paper's schedule: (X - X_c)/X_c = 1.6 at t = 700 (Fig. 1)
 PAPER_STAGES = {"wrinkle": 200.0, "ridge": 500.0}   # Fig. 1: wrinkles at t = 200, ridges at 500
@@ -92,29 +91,6 @@ def at_fraction(table: Dict[str, np.ndarray], T: float, fraction: float, name: s
     if t.size == 0 or t[-1] < target - 1e-9 * T:
         return None
     return float(table[name][int(np.argmin(np.abs(t - target)))])
-
-
-def logs(folder: str) -> List[str]:
-    """The logs of a run folder in order: log.lammps, then the continuations
-    log.resume*.lammps (examples/fig1/in.fig1 -var resume a|b), oldest first."""
-    first = os.path.join(folder, "log.lammps")
-    if not os.path.isfile(first):
-        raise FileNotFoundError(f"LAMMPS log not found: {first}")
-    rest = sorted(glob.glob(os.path.join(folder, "log.resume*.lammps")), key=os.path.getmtime)
-    return [first] + rest
-
-
-def folder_series(folder: str, info: Optional[List[dict]] = None) -> Dict[str, np.ndarray]:
-    """The thermo rows of all logs of a run folder joined into one series (a continuation's
-    rows from its restart step on replace the earlier log's); ``info`` as for
-    :func:`membrane.thermo.parse_thermo`, one dict per run of every log."""
-    parts = [concat_runs(read_thermo(log, allow_incomplete=True, info=info), source=log)
-             for log in logs(folder)]
-    for k in range(len(parts) - 1):    # cut each log where the next one resumed
-        if parts[k + 1]["Step"].size:
-            keep = parts[k]["Step"] < parts[k + 1]["Step"][0]
-            parts[k] = {c: v[keep] for c, v in parts[k].items()}
-    return concat_runs(parts, source=folder)
 
 
 def row(folder: str) -> Dict[str, object]:

@@ -92,34 +92,55 @@ def _remarks(path: Optional[str]) -> List[str]:
             "(run size, parameters, fit windows), and why._", ""]
 
 
-def section(fig: str, folder: str, output_dir: str,
-            remarks: Optional[str] = None) -> List[str]:
-    title, paper = FIGS[fig]
-    lines = [f"## {fig[:3].capitalize()}. {fig[3:]}: {title}", "", f"Paper: {paper}.", ""]
-    path = os.path.join(folder, f"{fig}.json")
+def _load(path: str, output_dir: str):
+    """(data, None) of a figure JSON, or (None, the report line that says why not)."""
     if not os.path.isfile(path):
-        return lines + [f"*Not yet produced* (no `{os.path.relpath(path, output_dir)}`).", ""]
+        return None, f"*Not yet produced* (no `{os.path.relpath(path, output_dir)}`)."
     try:
         with open(path, encoding="utf-8") as handle:
-            data = json.load(handle)
+            return json.load(handle), None
     except (OSError, json.JSONDecodeError) as err:
-        return lines + [f"*Unreadable results* (`{os.path.relpath(path, output_dir)}`: {err}).",
-                        ""]
-    png = os.path.join(folder, f"{fig}.png")
-    if os.path.isfile(png):
-        rel = os.path.relpath(png, output_dir).replace(os.sep, "/")
-        lines += [f"![{fig}]({rel})", ""]
-    lines += [f"Run size: {_size(data.get('inputs', {}))}.", ""]
+        return None, f"*Unreadable results* (`{os.path.relpath(path, output_dir)}`: {err})."
+
+
+def _ours(n: Optional[dict]) -> str:
+    if not n:
+        return ""
+    ci = n.get("ci")
+    ours = _fmt(n.get("value"))
+    if ci and len(ci) == 2 and ci[0] != ci[1]:
+        ours += f" [{_fmt(ci[0])}, {_fmt(ci[1])}]"
+    return ours
+
+
+def section(fig: str, folder: str, output_dir: str,
+            remarks: Optional[str] = None) -> List[str]:
+    """One figure: the quick run's results (``folder/figN.json``) and, where there is one, the
+    full-size run's (``folder/full/figN.json``), side by side with the paper's numbers."""
+    title, paper = FIGS[fig]
+    lines = [f"## {fig[:3].capitalize()}. {fig[3:]}: {title}", "", f"Paper: {paper}.", ""]
+    data, why = _load(os.path.join(folder, f"{fig}.json"), output_dir)
+    if data is None:
+        return lines + [why, ""]
+    full, _ = _load(os.path.join(folder, "full", f"{fig}.json"), output_dir)
+    for label, sub, d in (("", "", data), (" full", "full", full)):
+        png = os.path.join(folder, sub, f"{fig}.png")
+        if d is not None and os.path.isfile(png):
+            rel = os.path.relpath(png, output_dir).replace(os.sep, "/")
+            lines += [f"![{fig}{label}]({rel})", ""]
+    lines += [f"Run size: quick {_size(data.get('inputs', {}))}" +
+              (f"; full {_size(full.get('inputs', {}))}" if full else "") + ".", ""]
     numbers = data.get("numbers") or {}
-    if numbers:
-        lines += ["| quantity | ours (95% CI) | paper | unit / note |", "|---|---|---|---|"]
-        for name, n in numbers.items():
-            ci = n.get("ci")
-            ours = _fmt(n.get("value"))
-            if ci and len(ci) == 2 and ci[0] != ci[1]:
-                ours += f" [{_fmt(ci[0])}, {_fmt(ci[1])}]"
+    fnumbers = (full or {}).get("numbers") or {}
+    names = list(numbers) + [k for k in fnumbers if k not in numbers]
+    if names:
+        lines += ["| quantity | quick (95% CI) | full | paper | unit / note |",
+                  "|---|---|---|---|---|"]
+        for name in names:
+            n = numbers.get(name) or fnumbers.get(name)
             note = " ".join(x for x in (n.get("unit", ""), n.get("note", "")) if x)
-            lines.append(f"| {_fmt(name)} | {ours} | {_fmt(n.get('paper'))} | {_fmt(note)} |")
+            lines.append(f"| {_fmt(name)} | {_ours(numbers.get(name))} | "
+                         f"{_ours(fnumbers.get(name))} | {_fmt(n.get('paper'))} | {_fmt(note)} |")
         lines.append("")
     for note in data.get("notes") or []:
         lines.append(f"- {note}")

@@ -1,0 +1,148 @@
+"""membrane.runs: restart headers, checkpoint choice, dump cuts, log stitching.
+
+The restart header is built here byte by byte after LAMMPS's WriteRestart::header (4 Feb
+2025); tests/examples/test_run_figure.py reads files that LAMMPS wrote.
+"""
+
+import struct
+
+import numpy as np
+import pytest
+
+from membrane.runs import (RestartFormatError, newest_checkpoint, next_log, prepare,
+                           restart_step, stages_done, stitch, stitch_logs, truncate_dump)
+from membrane.thermo import read_series
+
+
+def restart_bytes(step, size=200, version="4 Feb 2025", units="lj"):
+    """A restart file's start as WriteRestart writes it, padded to ``size`` bytes."""
+    def string(flag, text):
+        raw = text.encode() + b"\0"
+        return struct.pack("<ii", flag, len(raw)) + raw
+    head = b"LammpS RestartT\0" + struct.pack("<ii", 0x0001, 3)
+    head += string(0, version)
+    for flag, value in ((1, 4), (2, 8), (3, 4), (4, 8)):
+        head += struct.pack("<ii", flag, value)
+    head += string(5, units) + struct.pack("<iq", 6, step) + struct.pack("<ii", 7, 3)
+    return head + b"\0" * max(0, size - len(head))
+
+
+@pytest.mark.parametrize("step", [0, 1500, 4_000_000, 2**40 + 7])
+def test_restart_step_reads_the_header(tmp_path, step):
+    path = tmp_path / "restart.a"
+    path.write_bytes(restart_bytes(step, version="a version string of another length"))
+    assert restart_step(str(path)) == step
+
+
+@pytest.mark.parametrize("data, why", [(b"not a restart file", "magic"),
+                                       (b"LammpS RestartT\0" + struct.pack("<ii", 0x1000, 3),
+                                        "byte order"),
+                                       (b"LammpS RestartT\0" + struct.pack("<ii", 1, 3) + b"\0",
+                                        "cut short")])
+def test_restart_step_refuses_other_files(tmp_path, data, why):
+    path = tmp_path / "restart.a"
+    path.write_bytes(data)
+    with pytest.raises(RestartFormatError, match=why):
+        restart_step(str(path))
+
+
+@pytest.mark.parametrize("a, b, expect", [
+    ((30000, 500), (60000, 500), ("b", 60000)),      # the larger step
+    ((90000, 500), (60000, 500), ("a", 90000)),
+    ((90000, 120), (60000, 500), ("b", 60000)),      # a (newer) cut off while being written
+    ((30000, 500), None, ("a", 30000)),              # only one yet
+    (None, None, None),
+])
+def test_newest_checkpoint(tmp_path, a, b, expect):
+    for name, spec in (("a", a), ("b", b)):
+        if spec:
+            (tmp_path / f"restart.{name}").write_bytes(restart_bytes(*spec))
+    assert newest_checkpoint(str(tmp_path)) == expect
+
+
+def dump_text(steps, natoms=2):
+    out = []
+    for s in steps:
+        out.append(f"ITEM: TIMESTEP\n{s}\nITEM: NUMBER OF ATOMS\n{natoms}\n"
+                   "ITEM: BOX BOUNDS ss ss ss\n0 1\n0 1\n0 1\nITEM: ATOMS id x y z\n")
+        out.extend(f"{i + 1} {s} 0 0\n" for i in range(natoms))
+    return "".join(out)
+
+
+@pytest.mark.parametrize("cut, kept", [(3000, 2), (1500, 1), (4000, 3), (0, 0), (10**9, 5)])
+def test_truncate_dump_keeps_the_frames_before_the_step(tmp_path, cut, kept):
+    steps = [0, 1500, 3000, 4500, 6000]
+    path = tmp_path / "dump.atoms"
+    path.write_text(dump_text(steps))
+    assert truncate_dump(str(path), cut) == kept
+    assert path.read_text() == dump_text(steps[:kept])
+    assert truncate_dump(str(path), cut) == kept             # a second cut changes nothing
+
+
+def log_text(rows, header="Step v_a v_b", loop=True, extra=""):
+    body = "".join(" ".join(str(v) for v in r) + "\n" for r in rows)
+    end = f"Loop time of 1.0 on 1 procs for {rows[-1][0] - rows[0][0]} steps with 4 atoms\n" \
+        if loop else ""
+    return f"LAMMPS (4 Feb 2025)\n{extra}{header}\n{body}{end}"
+
+
+def test_stitched_log_reads_as_one_run(tmp_path):
+    # the first run wrote rows to 700 and was killed; the continuation resumed at 400
+    first = log_text([(s, s, 1.0) for s in range(0, 800, 100)], loop=False,
+                     extra="FIG1 STAGE wrinkle step 300 X 1 reached 1\n")
+    second = log_text([(s, s, 2.0) for s in range(400, 1100, 100)])
+    (tmp_path / "log.lammps").write_text(first)
+    (tmp_path / "log.resume1.lammps").write_text(second)
+    text = stitch_logs([str(tmp_path / "log.lammps"), str(tmp_path / "log.resume1.lammps")])
+    assert "cut before step 400" in text
+    (tmp_path / "stitched.lammps").write_text(text)
+    series = read_series(str(tmp_path / "stitched.lammps"))
+    assert list(series["Step"]) == list(range(0, 1100, 100))
+    assert list(series["v_b"]) == [1.0] * 4 + [2.0] * 7     # rows from 400 on: the continuation
+
+
+def test_stitch_links_the_other_outputs(tmp_path):
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "log.lammps").write_text(log_text([(0, 0, 1), (100, 1, 1)]))
+    (run / "dump.atoms").write_text(dump_text([0]))
+    (run / "restart.a").write_bytes(restart_bytes(100))
+    log = stitch(str(run), str(tmp_path / "out"))
+    names = sorted(p.name for p in (tmp_path / "out").iterdir())
+    assert names == ["dump.atoms", "log.lammps"]             # no restart files
+    assert (tmp_path / "out" / "dump.atoms").is_symlink()
+    np.testing.assert_array_equal(read_series(log)["Step"], [0, 100])
+
+
+def test_next_log_counts_the_continuations(tmp_path):
+    (tmp_path / "log.lammps").write_text("")
+    assert next_log(str(tmp_path)) == "log.resume1.lammps"
+    (tmp_path / "log.resume.lammps").write_text("")          # the name older runs wrote
+    assert next_log(str(tmp_path)) == "log.resume2.lammps"
+    (tmp_path / "log.resume7.lammps").write_text("")
+    assert next_log(str(tmp_path)) == "log.resume8.lammps"
+
+
+@pytest.mark.parametrize("step, done", [(100, 0), (200, 1), (250, 1), (500, 2), (10**6, 2)])
+def test_stages_done_counts_the_reached_stages_before_the_checkpoint(step, done):
+    text = ("FIG1 STAGE wrinkle step 200 X 1 A/lambda 0.1 reached 1\n"
+            "FIG1 STAGE ridge step 500 X 1 A/lambda 0.1 reached 1\n"
+            "FIG1 STAGE divergence step 700 X 1 A/lambda 0.1 reached 0\n")
+    assert stages_done([text], step) == done
+
+
+def test_prepare_cuts_the_dumps_and_names_the_continuation(tmp_path):
+    (tmp_path / "log.lammps").write_text(log_text([(0, 0, 1)], loop=False))
+    (tmp_path / "restart.a").write_bytes(restart_bytes(3000))
+    (tmp_path / "restart.b").write_bytes(restart_bytes(1500))
+    (tmp_path / "dump.atoms").write_text(dump_text([0, 1500, 3000, 4500]))
+    facts = prepare(str(tmp_path))
+    assert (facts["resume"], facts["step"], facts["log"]) == ("a", 3000, "log.resume1.lammps")
+    assert facts["frames"] == {"dump.atoms": 2}
+    assert (tmp_path / "dump.atoms").read_text() == dump_text([0, 1500])
+
+
+def test_prepare_without_checkpoint_says_what_to_do(tmp_path):
+    (tmp_path / "log.lammps").write_text("")
+    with pytest.raises(FileNotFoundError, match="without --resume"):
+        prepare(str(tmp_path))
