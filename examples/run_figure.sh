@@ -11,6 +11,10 @@
 #   --figures "A B"   the figures to make from this run (default: figN; fig6's run also makes
 #                     fig4's W = 40 curve and fig5, the same schedule)
 #   --out DIR         long runs: the figures go to DIR/<fig>/ (default examples/<fig>/results/<mode>)
+#   --seeds "S1 S2.." an ensemble: one run per seed (-var seed S, each in its own folder, no
+#                     checkpoints), each member's figure in OUT/seeds/seed-S/<fig>/, and the
+#                     ensemble's numbers (mean, 95% CI; python3 -m membrane.ensemble) in OUT/
+#                     (OUT = --out DIR/<fig>, default examples/<fig>/results/ensemble)
 #   -var NAME VALUE   passed to lmp (part of the run folder's name)
 # Long runs (mode full, or --resume, or --checkpoint) run in a folder outside the work tree,
 #   ${MEMBRANE_RUNS:-${XDG_CACHE_HOME:-~/.cache}/membrane/runs}/figN-<mode>[-NAME-VALUE...],
@@ -27,7 +31,7 @@
 set -e
 examples=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$examples/.." && pwd)
-usage="usage: run_figure.sh figN [quick|full] [ranks] [--resume] [--checkpoint N] [--figures \"figA figB\"] [--out DIR] [-var NAME VALUE]..."
+usage="usage: run_figure.sh figN [quick|full] [ranks] [--resume] [--checkpoint N] [--figures \"figA figB\"] [--out DIR] [--seeds \"S1 S2 ...\"] [-var NAME VALUE]..."
 fig=${1:?$usage}
 shift
 mode=quick
@@ -38,6 +42,7 @@ resume=0
 checkpoint=
 figures=$fig
 outroot=
+seeds=
 vars=
 tag=
 while [ $# -gt 0 ]; do
@@ -46,6 +51,7 @@ while [ $# -gt 0 ]; do
     --checkpoint) checkpoint=${2:?--checkpoint needs a number of steps}; shift ;;
     --figures) figures=${2:?--figures needs a list of figures}; shift ;;
     --out) outroot=${2:?--out needs a folder}; shift ;;
+    --seeds) seeds=${2:?--seeds needs a list of seeds}; shift ;;
     -var)
       [ $# -ge 3 ] || { echo "run_figure.sh: -var needs a name and a value" >&2; exit 1; }
       vars="$vars -var $2 $3"
@@ -90,6 +96,25 @@ lmp_run() { # lmp_run LOG ARGS...: the deck in the current folder, on np ranks
   fi
   echo "$(date -Is) ended, wall $(($(date +%s) - start)) s on $np rank(s)" >>cmd.txt
 }
+
+if [ -n "$seeds" ]; then
+  ens=${outroot:+$outroot/$fig}
+  ens=${ens:-$here/results/ensemble}
+  members=
+  again=
+  [ "$resume" = 1 ] && again=--resume
+  for s in $seeds; do
+    # shellcheck disable=SC2086 # vars is a list of words
+    sh "$examples/run_figure.sh" "$fig" "$mode" "$np" --checkpoint 0 \
+      --out "$ens/seeds/seed-$s" $vars -var seed "$s" $again
+    rm -f "$ens/seeds/seed-$s/$fig/$fig.png" "$ens/seeds/seed-$s/$fig/$fig.svg"
+    members="$members $ens/seeds/seed-$s/$fig/$fig.json"
+  done
+  say "the ensemble of $(echo "$seeds" | wc -w) runs: $ens"
+  # shellcheck disable=SC2086 # members is a list of paths
+  py -m membrane.ensemble "$fig" $members --out "$ens"
+  exit 0
+fi
 
 if [ "$mode" = quick ] && [ "$resume" = 0 ] && [ -z "$checkpoint" ]; then
   mkdir -p "$here/results"
