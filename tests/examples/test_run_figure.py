@@ -163,3 +163,25 @@ def test_a_second_start_without_resume_is_refused(lmp, runs):
         (runs["resumed"] / "finished.kept").rename(runs["resumed"] / "finished")
     assert proc.returncode == 1
     assert "has a run already: add --resume" in proc.stderr
+
+
+def test_seeds_make_an_ensemble_of_the_members_figures(lmp, tmp_path):
+    seeds = ["4928459", "11", "22"]
+    env = dict(os.environ, LMP=lmp, MEMBRANE_RUNS=str(tmp_path / "runs"),
+               PYTHON="/usr/bin/python3")
+    cmd = ["sh", str(RUNNER), "fig5", "--seeds", " ".join(seeds), "--out", str(tmp_path / "out")]
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    ens = json.loads((tmp_path / "out" / "fig5" / "fig5.json").read_text())
+    members = [json.loads((tmp_path / "out" / "fig5" / "seeds" / f"seed-{s}" / "fig5" /
+                           "fig5.json").read_text()) for s in seeds]
+    assert ens["ensemble"] == {"n": 3, "members": [f"seed-{s}" for s in seeds]}
+    for name, n in ens["numbers"].items():
+        values = [m["numbers"][name]["value"] for m in members]
+        assert n["values"] == values
+        assert n["value"] == pytest.approx(np.mean(values), rel=1e-12)
+        assert n["ci"][0] <= n["value"] <= n["ci"][1]
+    # the seeds are different runs: their sheets' energies differ
+    assert len(set(ens["numbers"]["final W_ext"]["values"])) == 3
+    for s in seeds:
+        assert (tmp_path / "runs" / f"fig5-quick-seed-{s}" / "finished").is_file()
