@@ -333,7 +333,7 @@ def figure(fig: str, folder: str, deck_folder: str, out: str,
 
 
 def _name_inputs(path: str, tmp_root: str, run: str) -> None:
-    """Rewrite the input paths of a figure JSON made in a temporary root as ``<run>/<file>``
+    """Rewrite the paths of a figure JSON made in a temporary root as ``<run>/<file>``
     (the run folder's name under the runs folder, which is on another machine for a reader)."""
     if not os.path.isfile(path):
         return
@@ -349,7 +349,7 @@ def _name_inputs(path: str, tmp_root: str, run: str) -> None:
             return f"{run}/{os.path.basename(value)}"
         return value
 
-    data["inputs"] = rename(data.get("inputs", {}))
+    data = rename(data)
     with open(path, "w", encoding="utf-8") as handle:
         json.dump(data, handle, indent=2)
         handle.write("\n")
