@@ -209,7 +209,7 @@ void BondMembraneBeam::init_style()
    end 1 of a beam is the atom with the smaller ID, on every processor
 ------------------------------------------------------------------------- */
 
-MEMBRANE_BEAM_INLINE void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
+MEMBRANE_INLINE void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
 {
   const bool swap = atom->tag[i2] < atom->tag[i1];    // a select, not a branch: no mispredicts
   const int a = swap ? i2 : i1, b = swap ? i1 : i2;
@@ -303,7 +303,7 @@ void BondMembraneBeam::store_bond(int n, int i1, int i2)
    dx = x2 - x1 of the bond i1-i2 (the bond list holds the closest images)
 ------------------------------------------------------------------------- */
 
-MEMBRANE_BEAM_INLINE void BondMembraneBeam::bond_vector(int i1, int i2, double *dx) const
+MEMBRANE_INLINE void BondMembraneBeam::bond_vector(int i1, int i2, double *dx) const
 {
   double **x = atom->x;
   for (int k = 0; k < 3; k++) dx[k] = x[i2][k] - x[i1][k];
@@ -370,8 +370,8 @@ MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
 }
 
 // the first count lanes of a block (inlined into both clones of compute_bonds())
-MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, const LaneBond *bonds,
-                                                           int count)
+MEMBRANE_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, const LaneBond *bonds,
+                                                      int count)
 {
   membrane::beam_compute_lanes(lanes, theory);
   double max_strain = local_max_strain;    // in a register, not through memory per bond
@@ -385,7 +385,7 @@ MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, con
    untethered beam (0 for a tethered one) for the self-avoidance warning
 ------------------------------------------------------------------------- */
 
-MEMBRANE_BEAM_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamResult &result)
+MEMBRANE_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamResult &result)
 {
   const int i1 = bond.i1, i2 = bond.i2;
   double *history = fix_bond_history->bondstore[bond.n];
@@ -427,8 +427,8 @@ MEMBRANE_BEAM_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const 
    watched for self-avoidance
 ------------------------------------------------------------------------- */
 
-MEMBRANE_BEAM_INLINE double BondMembraneBeam::check_tether(int i1, int i2, int type, double L0,
-                                                           const BeamResult &result)
+MEMBRANE_INLINE double BondMembraneBeam::check_tether(int i1, int i2, int type, double L0,
+                                                      const BeamResult &result)
 {
   const double Lmax = tether[type];
   if (!(Lmax > 0.0)) return membrane::axial_strain(result.stretch, L0);

@@ -327,8 +327,8 @@ void FixMembraneBox::check_cube()
                update->ntimestep);
   const char axes[3] = {'x', 'y', 'z'};
   for (int k = 0; k < 3; k++) {
-    const double lo = center[k] - membrane::kCubeHalfSide * X;
-    const double hi = center[k] + membrane::kCubeHalfSide * X;
+    const double lo = center[k] - 0.5 * X;    // (W1) walls at c_k -/+ X/2
+    const double hi = center[k] + 0.5 * X;
     const bool lo_out = !is_shrink_wrapped(domain->boundary[k][0]) && lo < domain->boxlo[k];
     const bool hi_out = !is_shrink_wrapped(domain->boundary[k][1]) && hi > domain->boxhi[k];
     if (lo_out || hi_out)
@@ -354,7 +354,7 @@ void FixMembraneBox::apply(Stage stage)
   check_cube();
 
   if (stage == Stage::step && have_side && !speed_warned) {
-    const double wall_step = membrane::kCubeHalfSide * std::fabs(X - X_prev);
+    const double wall_step = 0.5 * std::fabs(X - X_prev);    // (W1) each wall moves dX/2
     if (wall_step > kMaxWallStepFraction * rmin) {
       speed_warned = true;
       if (comm->me == 0)

@@ -30,7 +30,7 @@ constexpr int kRotation = 1;
 
 FixMembraneDamping::FixMembraneDamping(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gamma_t(0.0), gamma_r(0.0),
-    inertia_prefactor(membrane::kSphereInertiaFactor), local_dissipated{0.0, 0.0},
+    inertia_prefactor(membrane::kSolidSphereInertia), local_dissipated{0.0, 0.0},
     restart_dissipated{0.0, 0.0}, dissipated{0.0, 0.0}, dissipated_step(-1)
 {
   if (narg != 5)
@@ -105,19 +105,12 @@ void FixMembraneDamping::apply(bool tally)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double m = rmass ? rmass[i] : mass[type[i]];
-    double fd[3];
-    membrane::damping_force(gamma_t, v[i], fd);    // f_d = -gamma_t v
-    for (int k = 0; k < 3; k++) f[i][k] += fd[k];
-    if (tally)
-      step_dissipated[kTranslation] += membrane::dissipation_increment(gamma_t, v[i], f[i], m, dt);
+    const double dE_t = membrane::apply_damping(gamma_t, m, dt, v[i], f[i]);    // (D1), (D2)
+    if (tally) step_dissipated[kTranslation] += dE_t;
     if (!rotation) continue;
-    double td[3];
-    membrane::damping_torque(gamma_r, omega[i], td);    // t_d = -gamma_r omega
-    for (int k = 0; k < 3; k++) torque[i][k] += td[k];
-    if (tally)
-      step_dissipated[kRotation] += membrane::dissipation_increment(
-          gamma_r, omega[i], torque[i], membrane::sphere_inertia(m, radius[i], inertia_prefactor),
-          dt);
+    const double I = membrane::sphere_inertia(m, radius[i], inertia_prefactor);
+    const double dE_r = membrane::apply_damping(gamma_r, I, dt, omega[i], torque[i]);
+    if (tally) step_dissipated[kRotation] += dE_r;
   }
   for (int k = 0; k < 2; k++) local_dissipated[k] += step_dissipated[k];
 }

@@ -59,8 +59,10 @@
         b = min(w,h) (Roark).
 ------------------------------------------------------------------------- */
 
-#ifndef LMP_MEMBRANE_BEAM_KERNEL_H
-#define LMP_MEMBRANE_BEAM_KERNEL_H
+#ifndef MEMBRANE_BEAM_KERNEL_H
+#define MEMBRANE_BEAM_KERNEL_H
+
+#include "membrane_kernel_defs.h"
 
 #include <algorithm>
 #include <array>
@@ -69,26 +71,6 @@
 #include <cstring>
 #include <type_traits>
 #include <utility>
-
-// Hot-path functions are forced inline: at -O2 g++ 12 otherwise keeps them out of
-// line, which costs ~10 % per bond (measured).
-#if defined(__GNUC__)
-#define MEMBRANE_BEAM_INLINE inline __attribute__((always_inline))
-#else
-#define MEMBRANE_BEAM_INLINE inline
-#endif
-
-// Function multiversioning of the bond loops (GCC on x86-64, glibc ifunc): clones for
-// x86-64-v4 (AVX-512: the lanes of membrane::BeamLanes in one vector) and x86-64-v3 (AVX2,
-// FMA) beside the baseline (SSE2). Off with -DMEMBRANE_NO_TARGET_CLONES (the sanitized
-// build: ifunc resolvers run before the sanitizer runtime is ready).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
-    !defined(MEMBRANE_NO_TARGET_CLONES)
-#define MEMBRANE_TARGET_CLONES \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define MEMBRANE_TARGET_CLONES
-#endif
 
 namespace membrane {
 
@@ -116,8 +98,7 @@ struct BeamStiffness {    // per bond, from section, L0, theory and tether
   // Bending about e2 (h) and e3 (w): energy 0.5 [t1 t2] K [t1 t2]^T, K = [[diag, off], [off, diag]]
   double kh_diag, kh_off;
   double kw_diag, kw_off;
-  double tether_range;           // R = Lmax - L0 of (B5); 0: linear axial law
-  double tether_inv_range_sq;    // 1/R^2, 0 without a tether (B5)
+  double tether_inv_range_sq;    // 1/R^2, R = Lmax - L0 of (B5); 0: no tether, the linear law
 };
 
 struct BeamReference {
@@ -175,8 +156,8 @@ inline BeamStiffness beam_stiffness(const BeamSection &sec, double L0, BeamTheor
   };
   block(sec.EI_h, k.kh_diag, k.kh_off);
   block(sec.EI_w, k.kw_diag, k.kw_off);
-  k.tether_range = Lmax > 0.0 ? Lmax - L0 : 0.0;
-  k.tether_inv_range_sq = Lmax > 0.0 ? 1.0 / (k.tether_range * k.tether_range) : 0.0;
+  const double R = Lmax - L0;    // (B5)
+  k.tether_inv_range_sq = Lmax > 0.0 ? 1.0 / (R * R) : 0.0;
   return k;
 }
 
@@ -187,17 +168,6 @@ struct Rotation {
 };
 
 namespace detail {
-  inline double dot3(const double a[3], const double b[3])
-  {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  }
-  inline void cross3(const double a[3], const double b[3], double c[3])
-  {
-    c[0] = a[1] * b[2] - a[2] * b[1];
-    c[1] = a[2] * b[0] - a[0] * b[2];
-    c[2] = a[0] * b[1] - a[1] * b[0];
-  }
-
   // R(q), body to space; s = 2/|q|^2 keeps R orthogonal for non-unit q.
   inline void quat_to_mat(const double q[4], double R[3][3])
   {
@@ -235,10 +205,8 @@ namespace detail {
   // the larger of |x|, |y| is reduced to |r| <= tan(pi/8) by one division, then the
   // (4,5) rational approximation of Cephes atan.c (S. L. Moshier), valid to 1e-16
   // for |r| <= 0.66; checked against std::atan2 in the unit tests.
-  MEMBRANE_BEAM_INLINE double atan2_fast(double y, double x)
+  MEMBRANE_INLINE double atan2_fast(double y, double x)
   {
-    constexpr double kPi = 3.14159265358979323846, kPiOver2 = 1.57079632679489661923;
-    constexpr double kPiOver4 = 0.785398163397448309616;
     constexpr double kTanPiOver8 = 0.41421356237309504880;
     constexpr double P0 = -8.750608600031904122785e-1, P1 = -1.615753718733365076637e1,
                      P2 = -7.500855792314704667340e1, P3 = -1.228866684490136173410e2,
@@ -254,8 +222,8 @@ namespace detail {
     const double z = r * r;
     const double pz = (((P0 * z + P1) * z + P2) * z + P3) * z + P4;
     const double qz = ((((z + Q0) * z + Q1) * z + Q2) * z + Q3) * z + Q4;
-    double a = (big ? kPiOver4 : 0.0) + (r * (z * pz / qz) + r);    // atan(mn/mx)
-    a = ay > ax ? kPiOver2 - a : a;
+    double a = (big ? kPi / 4 : 0.0) + (r * (z * pz / qz) + r);    // atan(mn/mx)
+    a = ay > ax ? kPi / 2 - a : a;
     a = x < 0.0 ? kPi - a : a;
     return y < 0.0 ? -a : a;
   }
@@ -263,7 +231,7 @@ namespace detail {
   // The integer nearest to x (ties to even) for |x| < 2^51, as std::nearbyint in the
   // default rounding mode: adding and removing 1.5 * 2^52 drops the fraction. Plain
   // arithmetic, so it vectorises on every x86-64 (nearbyint needs SSE4.1).
-  MEMBRANE_BEAM_INLINE double round_to_integer(double x)
+  MEMBRANE_INLINE double round_to_integer(double x)
   {
     constexpr double kShift = 6755399441055744.0;    // 1.5 * 2^52
     return (x + kShift) - kShift;
@@ -275,7 +243,7 @@ namespace detail {
   // 1e-16 relative; written for s^2 + c^2 = 1 + x^2 c^2 exactly, the same to round-off).
   // Both forms are evaluated and one is selected (no branch: beam_compute_lanes runs
   // this on several bonds at once); one reciprocal serves both, 1/c or 1/s.
-  MEMBRANE_BEAM_INLINE void bend_factor(double s, double c, double &f, double &g)
+  MEMBRANE_INLINE void bend_factor(double s, double c, double &f, double &g)
   {
     const bool series = c > 0.0 && s < kBendSeriesBelow * c;
     const double inv = 1.0 / (series ? c : s);    // 1/c (series) or 1/s
@@ -290,9 +258,9 @@ namespace detail {
     g = series ? g_series : g_exact;
   }
 
-  // (B5): axial energy and N = dU/ds; requires s < tether_range when there is one. Without
+  // (B5): axial energy and N = dU/ds; requires s < R = Lmax - L0 when there is a tether. Without
   // a tether (tether_inv_range_sq = 0) and in compression g = 1: the linear law, exactly.
-  MEMBRANE_BEAM_INLINE void axial_law(double s, const BeamStiffness &k, double &U, double &N)
+  MEMBRANE_INLINE void axial_law(double s, const BeamStiffness &k, double &U, double &N)
   {
     const double sp = std::max(s, 0.0);
     const double y2 = sp * sp * k.tether_inv_range_sq;    // s^2/R^2 in tension
@@ -314,9 +282,9 @@ namespace detail {
     double s, th[2], tw[2];
   };
 
-  MEMBRANE_BEAM_INLINE void beam_kinematics(const double dx[3], const Rotation &R1,
-                                            const Rotation &R2, const BeamReference &ref,
-                                            double twist_prev, BeamKinematics &k)
+  MEMBRANE_INLINE void beam_kinematics(const double dx[3], const Rotation &R1, const Rotation &R2,
+                                       const BeamReference &ref, double twist_prev,
+                                       BeamKinematics &k)
   {
     mat_vec(R1.m, ref.b1[0], k.u[0]);
     mat_vec(R1.m, ref.b1[1], k.v[0]);
@@ -356,10 +324,9 @@ namespace detail {
     k.ch = cos_larger ? big : std::fabs(small);
     k.sh = cos_larger ? small : std::copysign(big, k.S);
     // then the winding closest to the previous twist; an odd one moves phi/2 by pi
-    constexpr double kTwoPi = 6.28318530717958647692, kInvTwoPi = 0.15915494309189533577;
     const double raw = atan2_fast(k.S, k.C);
-    const double turns = round_to_integer((twist_prev - raw) * kInvTwoPi);
-    k.phi = raw + kTwoPi * turns;
+    const double turns = round_to_integer((twist_prev - raw) * (1 / (2 * kPi)));
+    k.phi = raw + 2 * kPi * turns;
     const double half_turns = 0.5 * turns;    // exact: turns is an integer
     const double sign = round_to_integer(half_turns) == half_turns ? 1.0 : -1.0;
     k.ch *= sign;
@@ -382,8 +349,8 @@ namespace detail {
   struct BeamMoments {
     double Mt, Mh[2], Mw[2];
   };
-  MEMBRANE_BEAM_INLINE double elastic_moments(const BeamKinematics &kin, const BeamStiffness &k,
-                                              BeamMoments &M)
+  MEMBRANE_INLINE double elastic_moments(const BeamKinematics &kin, const BeamStiffness &k,
+                                         BeamMoments &M)
   {
     M.Mt = k.k_twist * kin.phi;
     M.Mh[0] = k.kh_diag * kin.th[0] + k.kh_off * kin.th[1];
@@ -397,7 +364,7 @@ namespace detail {
 }    // namespace detail
 
 // R(q) of an end (B2); q must be non-zero.
-MEMBRANE_BEAM_INLINE Rotation beam_rotation(const double q[4])
+MEMBRANE_INLINE Rotation beam_rotation(const double q[4])
 {
   Rotation R;
   detail::quat_to_mat(q, R.m);
@@ -454,9 +421,9 @@ inline bool beam_reference(const double dx[3], const double q1[4], const double 
 }
 
 // Energy only (B5); same inputs and preconditions as beam_compute.
-MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const Rotation &R1, const Rotation &R2,
-                                        const BeamReference &ref, const BeamStiffness &k,
-                                        double twist_prev = 0.0)
+MEMBRANE_INLINE double beam_energy(const double dx[3], const Rotation &R1, const Rotation &R2,
+                                   const BeamReference &ref, const BeamStiffness &k,
+                                   double twist_prev = 0.0)
 {
   detail::BeamKinematics kin;
   detail::beam_kinematics(dx, R1, R2, ref, twist_prev, kin);
@@ -466,22 +433,22 @@ MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const Rotation &R1, 
   return U_axial + detail::elastic_moments(kin, k, M);
 }
 
-MEMBRANE_BEAM_INLINE double beam_energy(const double dx[3], const double q1[4], const double q2[4],
-                                        const BeamReference &ref, const BeamStiffness &k,
-                                        double twist_prev = 0.0)
+MEMBRANE_INLINE double beam_energy(const double dx[3], const double q1[4], const double q2[4],
+                                   const BeamReference &ref, const BeamStiffness &k,
+                                   double twist_prev = 0.0)
 {
   return beam_energy(dx, beam_rotation(q1), beam_rotation(q2), ref, k, twist_prev);
 }
 
 // Energy, forces and torques: the exact gradient of (B5) by (B8).
 // Preconditions (the result is not finite otherwise; the caller checks): |dx| > 0,
-// no end turned by pi against the chord (c_a > -1), and s < tether_range when there is
+// no end turned by pi against the chord (c_a > -1), and s < Lmax - L0 when there is
 // a tether. R1, R2 are beam_rotation() of the ends' quaternions; twist_prev is the
 // bond's twist at its previous evaluation (0 at the reference), which picks the winding
 // (B3): the caller keeps r.twist for the next call.
-MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const Rotation &R1, const Rotation &R2,
-                                       const BeamReference &ref, const BeamStiffness &k,
-                                       BeamResult &r, double twist_prev = 0.0)
+MEMBRANE_INLINE void beam_compute(const double dx[3], const Rotation &R1, const Rotation &R2,
+                                  const BeamReference &ref, const BeamStiffness &k, BeamResult &r,
+                                  double twist_prev = 0.0)
 {
   using namespace detail;
   BeamKinematics kin;
@@ -565,9 +532,9 @@ MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const Rotation &R1, c
   }
 }
 
-MEMBRANE_BEAM_INLINE void beam_compute(const double dx[3], const double q1[4], const double q2[4],
-                                       const BeamReference &ref, const BeamStiffness &k,
-                                       BeamResult &r, double twist_prev = 0.0)
+MEMBRANE_INLINE void beam_compute(const double dx[3], const double q1[4], const double q2[4],
+                                  const BeamReference &ref, const BeamStiffness &k, BeamResult &r,
+                                  double twist_prev = 0.0)
 {
   beam_compute(dx, beam_rotation(q1), beam_rotation(q2), ref, k, r, twist_prev);
 }
@@ -632,42 +599,39 @@ namespace detail {
   // the lanes has no inner loop left and vectorises.
   template <class T> using LaneIndex = std::make_index_sequence<doubles_in<T>()>;
   template <class T, std::size_t... c>
-  MEMBRANE_BEAM_INLINE void put_lane(const T &v, LaneColumns<T> &cols, int l,
-                                     std::index_sequence<c...>)
+  MEMBRANE_INLINE void put_lane(const T &v, LaneColumns<T> &cols, int l, std::index_sequence<c...>)
   {
     const unsigned char *bytes = reinterpret_cast<const unsigned char *>(&v);
     (std::memcpy(&cols[c][l], bytes + c * sizeof(double), sizeof(double)), ...);
   }
   template <class T, std::size_t... c>
-  MEMBRANE_BEAM_INLINE void take_lane(T &v, const LaneColumns<T> &cols, int l,
-                                      std::index_sequence<c...>)
+  MEMBRANE_INLINE void take_lane(T &v, const LaneColumns<T> &cols, int l, std::index_sequence<c...>)
   {
     unsigned char *bytes = reinterpret_cast<unsigned char *>(&v);
     (std::memcpy(bytes + c * sizeof(double), &cols[c][l], sizeof(double)), ...);
   }
-  template <class T> MEMBRANE_BEAM_INLINE void put_lane(const T &v, LaneColumns<T> &cols, int l)
+  template <class T> MEMBRANE_INLINE void put_lane(const T &v, LaneColumns<T> &cols, int l)
   {
     put_lane(v, cols, l, LaneIndex<T>{});
   }
   // lane l of T's columns from a row of doubles laid out as T
   template <class T, std::size_t... c>
-  MEMBRANE_BEAM_INLINE void put_row(const double *row, LaneColumns<T> &cols, int l,
-                                    std::index_sequence<c...>)
+  MEMBRANE_INLINE void put_row(const double *row, LaneColumns<T> &cols, int l,
+                               std::index_sequence<c...>)
   {
     ((cols[c][l] = row[c]), ...);
   }
-  template <class T>
-  MEMBRANE_BEAM_INLINE void put_row(const double *row, LaneColumns<T> &cols, int l)
+  template <class T> MEMBRANE_INLINE void put_row(const double *row, LaneColumns<T> &cols, int l)
   {
     put_row<T>(row, cols, l, LaneIndex<T>{});
   }
-  template <class T> MEMBRANE_BEAM_INLINE T take_lane(const LaneColumns<T> &cols, int l)
+  template <class T> MEMBRANE_INLINE T take_lane(const LaneColumns<T> &cols, int l)
   {
     T v;
     take_lane(v, cols, l, LaneIndex<T>{});
     return v;
   }
-  template <class T> MEMBRANE_BEAM_INLINE void copy_lane(LaneColumns<T> &cols, int from, int to)
+  template <class T> MEMBRANE_INLINE void copy_lane(LaneColumns<T> &cols, int from, int to)
   {
     put_lane(take_lane<T>(cols, from), cols, to);
   }
@@ -685,8 +649,8 @@ struct BeamLanes {
   // Lane l: the inputs of beam_compute (dx, the ends' quaternions), the bond's history row
   // (kBeamHistorySize doubles: the reference and twist_prev) and its type's coefficients
   // (beam_stiffness() runs in the lane, B5-B7).
-  MEMBRANE_BEAM_INLINE void set(int l, const double *d, const double *quat1, const double *quat2,
-                                const double *history_row, const BeamCoefficients &c)
+  MEMBRANE_INLINE void set(int l, const double *d, const double *quat1, const double *quat2,
+                           const double *history_row, const BeamCoefficients &c)
   {
     detail::put_row<Vec3>(d, dx, l);
     detail::put_row<Quat>(quat1, q1, l);
@@ -695,7 +659,7 @@ struct BeamLanes {
     detail::put_lane(c, coefficients, l);
   }
   // Lanes count.. repeat lane 0 (a full block is evaluated; their results are not used).
-  MEMBRANE_BEAM_INLINE void pad(int count)
+  MEMBRANE_INLINE void pad(int count)
   {
     for (int l = count; l < kBeamLanes; ++l) {
       detail::copy_lane<Vec3>(dx, 0, l);
@@ -705,16 +669,13 @@ struct BeamLanes {
       detail::copy_lane<BeamCoefficients>(coefficients, 0, l);
     }
   }
-  MEMBRANE_BEAM_INLINE BeamResult get(int l) const
-  {
-    return detail::take_lane<BeamResult>(result, l);
-  }
+  MEMBRANE_INLINE BeamResult get(int l) const { return detail::take_lane<BeamResult>(result, l); }
 };
 
 // beam_compute on every lane of b: result(l) is beam_compute of the inputs set(l, ...), with
 // the stiffness beam_stiffness(section, L0, theory, Lmax) and the twist of the history row as
 // twist_prev. Same preconditions per lane (and Lmax > L0 where there is a tether).
-MEMBRANE_BEAM_INLINE void beam_compute_lanes(BeamLanes &b, BeamTheory theory)
+MEMBRANE_INLINE void beam_compute_lanes(BeamLanes &b, BeamTheory theory)
 {
   for (int l = 0; l < kBeamLanes; ++l) {
     const BeamLanes::Vec3 dx = detail::take_lane<BeamLanes::Vec3>(b.dx, l);

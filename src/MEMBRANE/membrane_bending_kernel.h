@@ -1,12 +1,19 @@
-// Local bending of a triangular lattice, the paper's Eq. (1):
-//
-//   p = (1/3) sum_{i=1..3} (l_i^n . l_i^m) / (|l_i^n| |l_i^m|)
-//
-// over the three lattice directions through a site, l^n and l^m the bonds on opposite
-// sides of the site, both oriented along the line (from n through the site to m), so
-// that a flat sheet has p = 1 and a fold has p < 1. Plain numbers in and out, no LAMMPS.
+/* -*- c++ -*- ----------------------------------------------------------
+   MEMBRANE package: local bending of a triangular lattice (header-only kernel).
+
+   The paper's Eq. (1):
+
+     p = (1/3) sum_{i=1..3} (l_i^n . l_i^m) / (|l_i^n| |l_i^m|)
+
+   over the three lattice directions through a site, l^n and l^m the bonds on opposite
+   sides of the site, both oriented along the line (from n through the site to m), so
+   that a flat sheet has p = 1 and a fold has p < 1. Plain numbers in and out, no LAMMPS.
+------------------------------------------------------------------------- */
+
 #ifndef MEMBRANE_BENDING_KERNEL_H
 #define MEMBRANE_BENDING_KERNEL_H
+
+#include "membrane_kernel_defs.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,11 +33,6 @@ constexpr int kLatticeDirections = 3;
 constexpr double kOppositeBondCos = -0.9;
 // p of a site without any opposite pair (an isolated atom or a corner): counted as flat.
 constexpr double kFlatBending = 1.0;
-
-inline double dot3(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 
 // One term of Eq. (1). dn = x_n - x_i and dm = x_m - x_i are the bond vectors from the
 // site i to its partners n and m on opposite sides; along the line the bonds are
@@ -93,7 +95,7 @@ inline int find_opposite_pairs(int nbond, const double (*d)[3], int (*pairs)[2],
 }
 
 // Global summary over the sites that have at least one pair: sum and minimum of p and
-// the number of sites with p < threshold. Combine partial summaries with merge().
+// the number of sites with p < threshold (the style reduces the four over the ranks).
 struct BendingSummary {
   double sum = 0.0;
   double min = std::numeric_limits<double>::infinity();
@@ -106,13 +108,6 @@ struct BendingSummary {
     min = std::min(min, p);
     count += 1.0;
     if (p < threshold) below += 1.0;
-  }
-  void merge(const BendingSummary &o)
-  {
-    sum += o.sum;
-    min = std::min(min, o.min);
-    count += o.count;
-    below += o.below;
   }
   // mean p, min p and the fraction below the threshold; kFlatBending, kFlatBending and 0
   // when there is no site

@@ -16,6 +16,8 @@
 #include "modify.h"
 #include "update.h"
 
+#include "membrane_kernel_defs.h"
+
 #include <cmath>
 #include <string>
 
@@ -31,8 +33,6 @@ constexpr int kWhichRun = 1;
 const char *const kTagStoreId = "MEMBRANE_BEAM_TAGS";
 constexpr int kTagColumns = 2;
 constexpr double kRecordMark = 0.5;
-
-constexpr double kSphereInertia = 0.4;    // I = 2/5 m r^2, LAMMPS's solid sphere
 
 // the integrators that rotate atom->quat with omega (fix move: prescribed motion, rotates too)
 bool rotates_quaternions(const Fix *fix)
@@ -183,7 +183,7 @@ void membrane_checks::check_beams(LAMMPS *lmp, FixBondHistory *history)
 double membrane_checks::inertia_prefactor(LAMMPS *lmp, int groupbit)
 {
   Atom *atom = lmp->atom;
-  double factor = kSphereInertia;
+  double factor = membrane::kSolidSphereInertia;
   bool found = false;
   for (const auto &fix : lmp->modify->get_fix_list()) {
     auto *nve = dynamic_cast<FixNVEBPMSphere *>(fix);

@@ -16,16 +16,13 @@
 #ifndef MEMBRANE_CONTACT_KERNEL_H
 #define MEMBRANE_CONTACT_KERNEL_H
 
+#include "membrane_kernel_defs.h"
+
 #include <cmath>
 
 namespace membrane {
 
 enum class ContactLaw { hooke, hertz };
-
-// Law prefactors (doc/design.rst, "Contact").
-constexpr double kHookeEnergyPrefactor = 0.5;           // E = 1/2 Y delta^2
-constexpr double kHertzForcePrefactor = 4.0 / 3.0;      // F = 4/3 E* sqrt(R*) delta^{3/2}
-constexpr double kHertzEnergyPrefactor = 8.0 / 15.0;    // E = 8/15 E* sqrt(R*) delta^{5/2}
 
 struct ContactResult {
   double energy;    // stored elastic energy of the contact (>= 0)
@@ -46,13 +43,13 @@ inline ContactResult contact_law(ContactLaw law, double coeff, double rstar, dou
   ContactResult res{0.0, 0.0};
   if (!(delta > 0.0)) return res;
   if (law == ContactLaw::hooke) {
-    res.fmag = coeff * delta;                                      // F = Y delta
-    res.energy = kHookeEnergyPrefactor * coeff * delta * delta;    // E = 1/2 Y delta^2
+    res.fmag = coeff * delta;                    // (C2) F = Y delta
+    res.energy = 0.5 * coeff * delta * delta;    // (C2) E = 1/2 Y delta^2
   } else {
     const double sqrt_rd = std::sqrt(rstar * delta);
-    // F = 4/3 E* sqrt(R*) delta^{3/2},  E = 8/15 E* sqrt(R*) delta^{5/2}
-    res.fmag = kHertzForcePrefactor * coeff * sqrt_rd * delta;
-    res.energy = kHertzEnergyPrefactor * coeff * sqrt_rd * delta * delta;
+    // (C3) F = 4/3 E* sqrt(R*) delta^{3/2},  E = 8/15 E* sqrt(R*) delta^{5/2}
+    res.fmag = 4.0 / 3.0 * coeff * sqrt_rd * delta;
+    res.energy = 8.0 / 15.0 * coeff * sqrt_rd * delta * delta;
   }
   return res;
 }
@@ -63,7 +60,7 @@ inline double contact_stiffness(ContactLaw law, double coeff, double rstar, doub
 {
   if (law == ContactLaw::hooke) return coeff;
   if (!(delta > 0.0)) return 0.0;
-  return 1.5 * kHertzForcePrefactor * coeff * std::sqrt(rstar * delta);
+  return 2.0 * coeff * std::sqrt(rstar * delta);    // (C4) 3/2 * 4/3 E* sqrt(R* delta)
 }
 
 // Pair helper for the inner loop of the pair style, LAMMPS convention:
@@ -86,47 +83,6 @@ inline bool sphere_contact(ContactLaw law, double coeff, double ri, double rj, d
   energy = res.energy;
   if (r > 0.0) fpair_over_r = res.fmag / r;    // F_i = F (x_i - x_j)/r
   return true;
-}
-
-/* ----------------------------------------------------------------------
-   Mapping to stock LAMMPS pair_style granular / fix wall/gran (normal force
-   only; use zero damping and zero friction, e.g.
-     pair_style granular
-     pair_coeff * * hertz/material E 0.0 nu damping viscoelastic
-                    tangential linear_nohistory 0.0 0.0
-   Read from LAMMPS 4Feb2025, src/GRANULAR:
-     GranularModel::calculate_forces()          (granular_model.cpp)
-        delta = radsum - r, dR = delta * Reff, Reff = ri rj/(ri+rj)
-        (for fix wall/gran flat walls radj = 0 and Reff = radi)
-     GranSubModNormal::calculate_contact_radius() a = sqrt(dR)
-     GranSubModNormalHooke::calculate_forces()     F = k delta
-     GranSubModNormalHertz::calculate_forces()     F = k a delta
-     GranSubModNormalHertzMaterial::coeffs_to_local()
-        pair:  k = 4/3 mix_stiffnessE(E, E, nu, nu)
-        wall:  k = 4/3 mix_stiffnessE_wall(E, nu)
-     GranSubMod::mix_stiffnessE(E1,E2,nu1,nu2) = 1/((1-nu1^2)/E1 + (1-nu2^2)/E2)
-     GranSubMod::mix_stiffnessE_wall(E, nu)    = E/(2(1-nu^2))   (gran_sub_mod.cpp)
-   so for one material, pair and wall alike, granular's E_eff = E/(2(1-nu^2)) and
-   F = 4/3 E_eff sqrt(Reff) delta^{3/2}: our E* is granular's E_eff.
-------------------------------------------------------------------------- */
-
-// granular "hooke k damp": F = k delta, equal to ours for k = Y.
-constexpr double granular_hooke_k(double Y)
-{
-  return Y;
-}
-
-// granular "hertz k damp": F = k sqrt(delta Reff) delta, equal to ours for k = 4/3 E*.
-constexpr double granular_hertz_k(double Estar)
-{
-  return kHertzForcePrefactor * Estar;
-}
-
-// granular "hertz/material E damp nu" (same E, nu on both sides, or a flat
-// wall of fix wall/gran): E_eff = E/(2(1-nu^2)) = E*, i.e. E = 2(1-nu^2) E*.
-constexpr double granular_hertz_material_E(double Estar, double nu)
-{
-  return 2.0 * (1.0 - nu * nu) * Estar;
 }
 
 }    // namespace membrane

@@ -51,30 +51,23 @@
 #ifndef MEMBRANE_DAMPING_KERNEL_H
 #define MEMBRANE_DAMPING_KERNEL_H
 
+#include "membrane_kernel_defs.h"
+
 namespace membrane {
 
-constexpr double kSphereInertiaFactor = 0.4;        // I = 2/5 m r^2 (solid sphere, LAMMPS)
-constexpr double kDampingCorrectionFactor = 0.5;    // dt^2/(2m) in the tally (*)
-
 // I = c m r^2: c = 2/5 for a solid sphere (the default), 1/2 for fix nve/bpm/sphere disc
-inline double sphere_inertia(double mass, double radius, double c = kSphereInertiaFactor)
+inline double sphere_inertia(double mass, double radius, double c = kSolidSphereInertia)
 {
   return c * mass * radius * radius;
 }
 
-// f_d = -gamma_t v
-inline void damping_force(double gamma_t, const double v[3], double fd[3])
+// (D1) f_d = -gamma u: the force -gamma_t v, or the torque -gamma_r omega
+inline void damping_force(double gamma, const double u[3], double fd[3])
 {
-  for (int k = 0; k < 3; ++k) fd[k] = -gamma_t * v[k];    // f_d = -gamma_t v
+  for (int k = 0; k < 3; ++k) fd[k] = -gamma * u[k];
 }
 
-// t_d = -gamma_r omega
-inline void damping_torque(double gamma_r, const double omega[3], double td[3])
-{
-  for (int k = 0; k < 3; ++k) td[k] = -gamma_r * omega[k];    // t_d = -gamma_r omega
-}
-
-// Dissipated-energy increment (*) for one degree-of-freedom set:
+// (D2) dissipated-energy increment (*) for one degree-of-freedom set:
 // translation (gamma_t, u = v(n+1/2), ftot = total force incl. f_d, inertia = m)
 // or rotation (gamma_r, u = omega(n+1/2), ftot = total torque incl. t_d, inertia = I).
 inline double dissipation_increment(double gamma, const double u[3], const double ftot[3],
@@ -85,34 +78,19 @@ inline double dissipation_increment(double gamma, const double u[3], const doubl
     uu += u[k] * u[k];
     uf += u[k] * ftot[k];
   }
-  // dE_d = gamma dt |u|^2 - gamma dt^2/(2m) u.f   (*)
-  return gamma * dt * (uu - kDampingCorrectionFactor * dt * uf / inertia);
+  return gamma * dt * (uu - 0.5 * dt * uf / inertia);    // (*) gamma dt |u|^2 - gamma dt^2/(2m) u.f
 }
 
-// The same for a free damped body (ftot = -gamma u):
-// dE_d = gamma dt |u|^2 (1 + gamma dt/(2m))
-inline double dissipation_increment_free(double gamma, const double u[3], double inertia, double dt)
+// What fix membrane/damping does per atom at post_force, once for translation
+// (gamma_t, m, v, f) and once for rotation (gamma_r, I, omega, torque): adds (D1) to f,
+// which holds the force (or torque) accumulated so far, and returns the increment (D2)
+// computed with the updated total.
+inline double apply_damping(double gamma, double inertia, double dt, const double u[3], double f[3])
 {
-  double uu = 0.0;
-  for (int k = 0; k < 3; ++k) uu += u[k] * u[k];
-  return gamma * dt * uu * (1.0 + kDampingCorrectionFactor * gamma * dt / inertia);
-}
-
-// One call for the fix at post_force: adds f_d to f and t_d to torque (which
-// hold the forces/torques accumulated so far) and returns the dissipated-energy
-// increment, translation plus rotation, computed with the updated totals.
-inline double apply_damping(double gamma_t, double gamma_r, double mass, double inertia, double dt,
-                            const double v[3], const double omega[3], double f[3], double torque[3])
-{
-  double fd[3], td[3];
-  damping_force(gamma_t, v, fd);
-  damping_torque(gamma_r, omega, td);
-  for (int k = 0; k < 3; ++k) {
-    f[k] += fd[k];
-    torque[k] += td[k];
-  }
-  return dissipation_increment(gamma_t, v, f, mass, dt) +
-      dissipation_increment(gamma_r, omega, torque, inertia, dt);
+  double fd[3];
+  damping_force(gamma, u, fd);
+  for (int k = 0; k < 3; ++k) f[k] += fd[k];
+  return dissipation_increment(gamma, u, f, inertia, dt);
 }
 
 }    // namespace membrane

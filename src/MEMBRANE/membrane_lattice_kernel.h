@@ -40,6 +40,8 @@
 #ifndef MEMBRANE_LATTICE_KERNEL_H
 #define MEMBRANE_LATTICE_KERNEL_H
 
+#include "membrane_kernel_defs.h"
+
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -211,8 +213,7 @@ inline double sheet_noise(double A, std::uint64_t seed, std::uint64_t k)
 // Mass of a sphere of diameter d and density rho: rho pi/6 d^3.
 inline double sphere_mass(double rho, double d)
 {
-  constexpr double kPiOver6 = 0.52359877559829887308;
-  return rho * kPiOver6 * d * d * d;
+  return rho * (kPi / 6.0) * d * d * d;
 }
 
 }    // namespace membrane

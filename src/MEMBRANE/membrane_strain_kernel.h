@@ -11,8 +11,10 @@
         Nelson); for a lattice at rest (L0 = d) that is eps = sqrt(3) - 1.
 ------------------------------------------------------------------------- */
 
-#ifndef LMP_MEMBRANE_STRAIN_KERNEL_H
-#define LMP_MEMBRANE_STRAIN_KERNEL_H
+#ifndef MEMBRANE_STRAIN_KERNEL_H
+#define MEMBRANE_STRAIN_KERNEL_H
+
+#include "membrane_kernel_defs.h"
 
 #include <algorithm>
 

@@ -19,13 +19,11 @@
 #define MEMBRANE_WALL_KERNEL_H
 
 #include "membrane_contact_kernel.h"
+#include "membrane_kernel_defs.h"
 
 namespace membrane {
 
-constexpr int kCubeNumWalls = 6;         // order xlo xhi ylo yhi zlo zhi
-constexpr double kCubeHalfSide = 0.5;    // walls at c -/+ X/2
-constexpr double kCubePi = 3.14159265358979323846;
-constexpr double kSphereVolumeFactor = kCubePi / 6.0;    // V = pi/6 d^3
+constexpr int kCubeNumWalls = 6;    // order xlo xhi ylo yhi zlo zhi
 
 struct WallResult {
   double f[3];                         // total wall force on the sphere (points into the cube)
@@ -39,7 +37,7 @@ struct WallResult {
 inline void wall_distances(const double c[3], double X, const double x[3], int k, double &d_lo,
                            double &d_hi)
 {
-  const double halfX = kCubeHalfSide * X;
+  const double halfX = 0.5 * X;    // (W1) walls at c_k -/+ X/2
   d_lo = x[k] - (c[k] - halfX);    // d = x_k - (c_k - X/2)
   d_hi = (c[k] + halfX) - x[k];    // d = (c_k + X/2) - x_k
 }
@@ -83,29 +81,11 @@ inline void cube_walls(ContactLaw law, double Yw, const double c[3], double X, c
   }
 }
 
-// F = sum of the normal force magnitudes on the six walls (doc/design.rst, "Cube").
-inline double total_wall_force(const WallResult &res)
-{
-  double sum = 0.0;
-  for (double fw : res.wall_force) sum += fw;
-  return sum;
-}
-
-// Rate of work done by the moving walls on the sphere, dW_ext/dt = sum_w F_w v_w
-// (doc/design.rst, "Cube"), each wall moving inward at v_w = -1/2 dX/dt; positive when
-// the cube shrinks (dXdt < 0) on a pressed sphere.  Equals -dE_ext/dX * dX/dt at
-// fixed x, since d(delta_w)/dX = -1/2 for every wall.
-inline double wall_power(const WallResult &res, double dXdt)
-{
-  const double v_in = -kCubeHalfSide * dXdt;    // inward wall speed
-  return total_wall_force(res) * v_in;          // sum_w F_w v_w
-}
-
-// Solid volume fraction phi = sum_i (pi/6) d_i^3 / X^3 (doc/design.rst, "Cube"),
-// given sum_d3 = sum_i d_i^3 over the spheres (diameters, not radii).
+// (W4) solid volume fraction phi = sum_i (pi/6) d_i^3 / X^3, given sum_d3 = sum_i d_i^3
+// over the spheres (diameters, not radii).
 inline double packing_fraction(double sum_d3, double X)
 {
-  return kSphereVolumeFactor * sum_d3 / (X * X * X);
+  return kPi / 6.0 * sum_d3 / (X * X * X);    // (W4)
 }
 
 // Diagonal virial of the wall forces on one sphere, as the stock LAMMPS wall fixes
@@ -135,7 +115,7 @@ inline double mean_wall_pressure(double F, double X)
 // the energy balance to O(dt^2); for forces linear in X at fixed x it is exact.
 inline double wall_work_increment(double F_prev, double F_now, double X_prev, double X_now)
 {
-  return 0.5 * (F_prev + F_now) * (-kCubeHalfSide * (X_now - X_prev));
+  return 0.5 * (F_prev + F_now) * (-0.5 * (X_now - X_prev));    // (W3)
 }
 
 // Side length of a linear ramp from X0 (at step `begin`) to X1 (at step `end`),

@@ -1,16 +1,22 @@
-// Wrinkles of a sheet (the paper's Fig. 2): the height field h on a regular grid over the
-// reference plane, its real-to-complex Fourier transform (FFTW), the dominant mode, its
-// wavelength lambda and amplitude A. Plain numbers in and out, no LAMMPS.
-//
-// Grid: Nx x Ny cells along the two in-plane axes, stored x-major (index ix * Ny + iy, the
-// layout of fftw_plan_dft_r2c_2d(Nx, Ny)); a 1D profile is the case Ny = 1. Along an axis
-// with reference coordinates in [lo, hi] the cells are centred on lo + c * delta,
-// c = 0..N-1, delta = (hi - lo) / (N - 1), so the first and last cell centres sit on the
-// extreme atoms and the periodic length of the transform is L = N delta. For a lattice
-// whose sites sit at spacing s along the axis, N = (hi - lo) / s + 1 puts one column of
-// sites at each cell centre and makes L = N s the width W of the sheet.
+/* -*- c++ -*- ----------------------------------------------------------
+   MEMBRANE package: wrinkles of a sheet, the paper's Fig. 2 (header-only kernel).
+
+   The height field h on a regular grid over the reference plane, its real-to-complex
+   Fourier transform (FFTW), the dominant mode, its wavelength lambda and amplitude A. Plain numbers in and out, no LAMMPS.
+
+   Grid: Nx x Ny cells along the two in-plane axes, stored x-major (index ix * Ny + iy, the
+   layout of fftw_plan_dft_r2c_2d(Nx, Ny)); a 1D profile is the case Ny = 1. Along an axis
+   with reference coordinates in [lo, hi] the cells are centred on lo + c * delta,
+   c = 0..N-1, delta = (hi - lo) / (N - 1), so the first and last cell centres sit on the
+   extreme atoms and the periodic length of the transform is L = N delta. For a lattice
+   whose sites sit at spacing s along the axis, N = (hi - lo) / s + 1 puts one column of
+   sites at each cell centre and makes L = N s the width W of the sheet.
+------------------------------------------------------------------------- */
+
 #ifndef MEMBRANE_WRINKLE_KERNEL_H
 #define MEMBRANE_WRINKLE_KERNEL_H
+
+#include "membrane_kernel_defs.h"
 
 #include <fftw3.h>
 

@@ -7,6 +7,7 @@
 #include "pair.h"
 
 #include "membrane_contact_kernel.h"
+#include "membrane_test_kernels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -215,10 +216,10 @@ TEST_F(LammpsTest, ContactMatchesStockPairGranular)
     std::string granular;
   };
   const Mapping mappings[] = {
-      {{"hooke", kY}, "hooke " + num(membrane::granular_hooke_k(kY)) + " 0.0"},
-      {{"hertz", kEstar}, "hertz " + num(membrane::granular_hertz_k(kEstar)) + " 0.0"},
+      {{"hooke", kY}, "hooke " + num(membrane_test::granular_hooke_k(kY)) + " 0.0"},
+      {{"hertz", kEstar}, "hertz " + num(membrane_test::granular_hertz_k(kEstar)) + " 0.0"},
       {{"hertz", kEstar},
-       "hertz/material " + num(membrane::granular_hertz_material_E(kEstar, kNu)) + " 0.0 " +
+       "hertz/material " + num(membrane_test::granular_hertz_material_E(kEstar, kNu)) + " 0.0 " +
            num(kNu)},
   };
   for (const auto &m : mappings)

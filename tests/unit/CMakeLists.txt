@@ -10,6 +10,7 @@ set(MEMBRANE_UNIT_TESTS
 )
 add_executable(membrane_unit_tests ${MEMBRANE_UNIT_TESTS})
 target_link_libraries(membrane_unit_tests PRIVATE membrane_kernels GTest::gtest GTest::gtest_main)
+target_include_directories(membrane_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_compile_options(membrane_unit_tests PRIVATE -Wall -Wextra)
 membrane_sanitize(membrane_unit_tests)
 gtest_discover_tests(membrane_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS "unit")

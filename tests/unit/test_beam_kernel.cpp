@@ -958,7 +958,8 @@ TEST(BeamKernel, TetherIsLinearAtSmallStrainAndDivergesAtLmax)
   const double L0 = 1.0, Lmax = std::sqrt(3.0);
   const BeamSection sec = membrane::beam_section(kE, kNu, kW, kH);
   Bond b = rest_bond_along_x(L0, BeamTheory::euler, Lmax);
-  EXPECT_NEAR(b.k.tether_range, Lmax - L0, 1e-15);
+  EXPECT_NEAR(b.k.tether_inv_range_sq, 1.0 / ((Lmax - L0) * (Lmax - L0)),
+              1e-15 / ((Lmax - L0) * (Lmax - L0)));
   const double EA_L0 = sec.EA / L0;
   double last_ratio = 1.0;
   for (const double strain : {-0.3, -0.02, 0.001, 0.01, 0.02, 0.2, 0.5, 0.7, 0.73, 0.732}) {
@@ -986,7 +987,7 @@ TEST(BeamKernel, TetherIsLinearAtSmallStrainAndDivergesAtLmax)
   EXPECT_GT(last_ratio, 100.0);    // 0.2 % below Lmax
   // without a tether the law stays linear
   b.k = membrane::beam_stiffness(sec, L0, BeamTheory::euler);
-  EXPECT_EQ(b.k.tether_range, 0.0);
+  EXPECT_EQ(b.k.tether_inv_range_sq, 0.0);
   b.dx = {1.7 * L0, 0.0, 0.0};
   EXPECT_NEAR(compute(b).f1[0], EA_L0 * 0.7 * L0, 1e-12 * EA_L0);
 }
@@ -1159,8 +1160,8 @@ TEST(BeamKernel, LanesAreTheScalarKernel)
         // scales, as in UndeformedIsStressFree: force, torque and energy of a unit strain
         const double F = c.b.k.k_axial * L0 + (c.b.k.kh_diag + c.b.k.kw_diag + c.b.k.k_twist) / L0;
         // near Lmax the axial law amplifies the round-off of 1 - s^2/R^2 by 1/(1 - s^2/R^2) (B5)
-        const double R = c.b.k.tether_range, s = std::max(want.stretch, 0.0);
-        const double cond = R > 0.0 ? 1.0 / (1.0 - (s / R) * (s / R)) : 1.0;
+        const double s = std::max(want.stretch, 0.0);
+        const double cond = 1.0 / (1.0 - s * s * c.b.k.tether_inv_range_sq);    // 1 untethered
         const double tol_f = 1e2 * eps * cond * std::max(F, norm(v3(want.f2)));
         const double tol_t = tol_f * L0;
         ASSERT_TRUE(std::isfinite(want.energy)) << "case " << start + l;

@@ -1,6 +1,7 @@
 // membrane_bending_kernel.h: Eq. (1) of the paper, p = 1 flat, closed forms of folds,
 // pairing of opposite bonds, invariances, global summary.
 #include "membrane_bending_kernel.h"
+#include "membrane_test_kernels.h"
 
 #include <gtest/gtest.h>
 
@@ -177,7 +178,7 @@ TEST(BendingKernel, SummaryMeanMinFractionAndMerge)
     all.add(p[k], 0.6);
     (k % 2 ? a : b).add(p[k], 0.6);
   }
-  a.merge(b);
+  membrane_test::merge(a, b);
   double mean = 0.0;
   for (double v : p) mean += v;
   mean /= p.size();

@@ -1,6 +1,7 @@
 // Unit tests of membrane_contact_kernel.h (doc/design.rst, "Contact").
 
 #include "membrane_contact_kernel.h"
+#include "membrane_test_kernels.h"
 
 #include <gtest/gtest.h>
 
@@ -244,15 +245,6 @@ TEST(ContactKernel, CoincidentCentresHaveNoDirection)
   EXPECT_NEAR(e, hooke_energy(kCoeff, 1.0), kRelTol * hooke_energy(kCoeff, 1.0));
 }
 
-TEST(ContactKernel, PrefactorConstants)
-{
-  EXPECT_DOUBLE_EQ(membrane::kHertzForcePrefactor, 4.0 / 3.0);
-  EXPECT_DOUBLE_EQ(membrane::kHertzEnergyPrefactor, 8.0 / 15.0);
-  EXPECT_DOUBLE_EQ(membrane::kHookeEnergyPrefactor, 0.5);
-  // consistency: d/d delta of (8/15) delta^{5/2} is (4/3) delta^{3/2}
-  EXPECT_DOUBLE_EQ(membrane::kHertzEnergyPrefactor * 2.5, membrane::kHertzForcePrefactor);
-}
-
 /* ---------------------------------------------------------------------- */
 // Mapping to stock pair_style granular / fix wall/gran.
 
@@ -260,7 +252,7 @@ TEST(ContactKernel, GranularHertzMaterialMappingPair)
 {
   for (double nu : {0.0, 0.25, 1.0 / 3.0, 0.45}) {
     for (double Estar : {5e3, 1e7}) {
-      const double E = membrane::granular_hertz_material_E(Estar, nu);
+      const double E = membrane_test::granular_hertz_material_E(Estar, nu);
       EXPECT_NEAR(lmp_mix_stiffnessE(E, E, nu, nu), Estar, kRelTol * Estar);
       for (const auto &rc : kRadii) {
         const double rs = membrane::effective_radius(rc.ri, rc.rj);
@@ -280,7 +272,7 @@ TEST(ContactKernel, GranularHertzMaterialMappingWall)
   // fix wall/gran hertz/material against a flat wall: Reff = r, same E mapping
   for (double nu : {0.0, 1.0 / 3.0, 0.45}) {
     const double Yw = 2e6;
-    const double E = membrane::granular_hertz_material_E(Yw, nu);
+    const double E = membrane_test::granular_hertz_material_E(Yw, nu);
     for (double r : {0.5, 0.3}) {
       for (double frac : {1e-3, 0.05, 0.2}) {
         const double delta = frac * r;
@@ -295,8 +287,8 @@ TEST(ContactKernel, GranularHertzMaterialMappingWall)
 TEST(ContactKernel, GranularHertzAndHookeMapping)
 {
   const double Estar = 1e7;
-  const double k_hertz = membrane::granular_hertz_k(Estar);
-  const double k_hooke = membrane::granular_hooke_k(Estar);
+  const double k_hertz = membrane_test::granular_hertz_k(Estar);
+  const double k_hooke = membrane_test::granular_hooke_k(Estar);
   for (const auto &rc : kRadii) {
     const double rs = membrane::effective_radius(rc.ri, rc.rj);
     for (double frac : kOverlapFraction) {
@@ -308,8 +300,8 @@ TEST(ContactKernel, GranularHertzAndHookeMapping)
     }
   }
   // constexpr usable in constant expressions
-  static_assert(membrane::granular_hooke_k(3.0) == 3.0, "hooke k");
-  static_assert(membrane::granular_hertz_material_E(1.0, 0.0) == 2.0, "E = 2(1-nu^2)E*");
+  static_assert(membrane_test::granular_hooke_k(3.0) == 3.0, "hooke k");
+  static_assert(membrane_test::granular_hertz_material_E(1.0, 0.0) == 2.0, "E = 2(1-nu^2)E*");
 }
 
 // (C4) the stiffness dF/d(delta) that the time-step check uses is the derivative of the force

@@ -7,6 +7,7 @@
 //           half-step v, omega; tally dE_d); half-kick v, omega.
 
 #include "membrane_damping_kernel.h"
+#include "membrane_test_kernels.h"
 
 #include <gtest/gtest.h>
 
@@ -60,13 +61,14 @@ std::vector<Sample> simulate(const Body &s, int nsteps)
     }
   };
   auto post_force = [&]() {
-    if (s.tally == Tally::corrected)
-      return membrane::apply_damping(s.gamma_t, s.gamma_r, m, I, dt, v, w, f, t);
+    if (s.tally == Tally::corrected)    // as fix membrane/damping: translation, then rotation
+      return membrane::apply_damping(s.gamma_t, m, dt, v, f) +
+          membrane::apply_damping(s.gamma_r, I, dt, w, t);
     // naive tally: force times drift, dE = gamma dt |u|^2
     const double de = s.gamma_t * dt * dot(v, v) + s.gamma_r * dt * dot(w, w);
     double fd[3], td[3];
     membrane::damping_force(s.gamma_t, v, fd);
-    membrane::damping_torque(s.gamma_r, w, td);
+    membrane::damping_force(s.gamma_r, w, td);
     for (int k = 0; k < 3; ++k) {
       f[k] += fd[k];
       t[k] += td[k];
@@ -133,15 +135,18 @@ TEST(DampingKernel, ForceTorqueAndInertia)
   const double v[3] = {1.0, -2.0, 3.0}, w[3] = {-0.5, 0.25, 4.0};
   double fd[3], td[3];
   membrane::damping_force(2.5, v, fd);
-  membrane::damping_torque(0.3, w, td);
+  membrane::damping_force(0.3, w, td);
   for (int k = 0; k < 3; ++k) {
     EXPECT_DOUBLE_EQ(fd[k], -2.5 * v[k]);
     EXPECT_DOUBLE_EQ(td[k], -0.3 * w[k]);
   }
   EXPECT_DOUBLE_EQ(membrane::sphere_inertia(2.0, 0.5), 0.4 * 2.0 * 0.25);
-  // apply_damping adds to what is already there
+  // apply_damping adds to what is already there, and returns the increment (D2) of the total
   double f[3] = {1.0, 1.0, 1.0}, t[3] = {0.0, -1.0, 0.0};
-  membrane::apply_damping(2.5, 0.3, 1.0, 0.1, 1e-3, v, w, f, t);
+  const double dE_t = membrane::apply_damping(2.5, 1.0, 1e-3, v, f);
+  const double dE_r = membrane::apply_damping(0.3, 0.1, 1e-3, w, t);
+  EXPECT_DOUBLE_EQ(dE_t, membrane::dissipation_increment(2.5, v, f, 1.0, 1e-3));
+  EXPECT_DOUBLE_EQ(dE_r, membrane::dissipation_increment(0.3, w, t, 0.1, 1e-3));
   for (int k = 0; k < 3; ++k) {
     EXPECT_DOUBLE_EQ(f[k], 1.0 - 2.5 * v[k]);
     EXPECT_DOUBLE_EQ(t[k], (k == 1 ? -1.0 : 0.0) - 0.3 * w[k]);
@@ -155,7 +160,7 @@ TEST(DampingKernel, FreeBodyIncrementMatchesGeneralForm)
   double ftot[3];
   membrane::damping_force(gamma, u, ftot);
   const double general = membrane::dissipation_increment(gamma, u, ftot, m, dt);
-  const double free = membrane::dissipation_increment_free(gamma, u, m, dt);
+  const double free = membrane_test::dissipation_increment_free(gamma, u, m, dt);
   const double closed = gamma * dt * dot(u, u) * (1.0 + gamma * dt / (2.0 * m));
   EXPECT_NEAR(general, closed, 1e-14 * closed);
   EXPECT_NEAR(free, closed, 1e-14 * closed);

@@ -1,5 +1,6 @@
 // Unit tests of membrane_wall_kernel.h (doc/design.rst, "Cube").
 
+#include "membrane_test_kernels.h"
 #include "membrane_wall_kernel.h"
 
 #include <gtest/gtest.h>
@@ -54,7 +55,7 @@ TEST(WallKernel, SphereAtCentreLoadsAllSixWalls)
       const double fref = wall_force_ref(law, r, delta);
       const double eref = wall_energy_ref(law, r, delta);
       for (int w = 0; w < 6; ++w) EXPECT_NEAR(res.wall_force[w], fref, 1e-10 * fref) << w;
-      EXPECT_NEAR(membrane::total_wall_force(res), 6.0 * fref, 1e-10 * 6.0 * fref);
+      EXPECT_NEAR(membrane_test::total_wall_force(res), 6.0 * fref, 1e-10 * 6.0 * fref);
       EXPECT_NEAR(res.energy, 6.0 * eref, 1e-10 * 6.0 * eref);
       for (int k = 0; k < 3; ++k) EXPECT_NEAR(res.f[k], 0.0, 1e-10 * fref);
       EXPECT_EQ(res.ncontact, 6);
@@ -72,7 +73,7 @@ TEST(WallKernel, SphereAtCentreExactGeometry)
     const WallResult res = walls(law, c, X, x, r);
     const double fref = wall_force_ref(law, r, delta);
     for (int w = 0; w < 6; ++w) EXPECT_NEAR(res.wall_force[w], fref, kRelTol * fref);
-    EXPECT_NEAR(membrane::total_wall_force(res), 6.0 * fref, kRelTol * 6.0 * fref);
+    EXPECT_NEAR(membrane_test::total_wall_force(res), 6.0 * fref, kRelTol * 6.0 * fref);
     EXPECT_NEAR(res.energy, 6.0 * wall_energy_ref(law, r, delta),
                 kRelTol * 6.0 * wall_energy_ref(law, r, delta));
     for (int k = 0; k < 3; ++k) EXPECT_EQ(res.f[k], 0.0);
@@ -128,7 +129,7 @@ TEST(WallKernel, OffCentreSphereLoadsOnlyTouchedWallsWithSign)
     const WallResult ri = walls(law, c, X, xi, r);
     EXPECT_EQ(ri.ncontact, 0);
     EXPECT_EQ(ri.energy, 0.0);
-    EXPECT_EQ(membrane::total_wall_force(ri), 0.0);
+    EXPECT_EQ(membrane_test::total_wall_force(ri), 0.0);
     for (int k = 0; k < 3; ++k) EXPECT_EQ(ri.f[k], 0.0);
 
     // exact touch (d == r): no force
@@ -178,17 +179,17 @@ TEST(WallKernel, EnergyDerivativeInXIsMinusHalfTotalForce)
       const double h = 1e-6;
       const double dEdX =
           (walls(law, c, X + h, x, r).energy - walls(law, c, X - h, x, r).energy) / (2.0 * h);
-      const double F = membrane::total_wall_force(res);
+      const double F = membrane_test::total_wall_force(res);
       EXPECT_NEAR(dEdX, -0.5 * F, kFdRelTol * 0.5 * F) << "X " << X;
       // wall_power: rate of work of the walls = dE/dt at fixed sphere position
       for (double dXdt : {-0.3, 0.2}) {
-        EXPECT_NEAR(membrane::wall_power(res, dXdt), dEdX * dXdt,
+        EXPECT_NEAR(membrane_test::wall_power(res, dXdt), dEdX * dXdt,
                     kFdRelTol * std::fabs(dEdX * dXdt));
       }
       // shrinking cube does positive work on a pressed sphere
-      EXPECT_GT(membrane::wall_power(res, -1.0), 0.0);
-      EXPECT_LT(membrane::wall_power(res, +1.0), 0.0);
-      EXPECT_DOUBLE_EQ(membrane::wall_power(res, -2.0), F);
+      EXPECT_GT(membrane_test::wall_power(res, -1.0), 0.0);
+      EXPECT_LT(membrane_test::wall_power(res, +1.0), 0.0);
+      EXPECT_DOUBLE_EQ(membrane_test::wall_power(res, -2.0), F);
     }
   }
 }
@@ -208,7 +209,7 @@ TEST(WallKernel, WorkIntegralMatchesEnergyForQuasiStaticCompression)
     for (int i = 0; i < n; ++i) {
       // midpoint rule
       const double Xm = X0 + dXdt * (i + 0.5) * dt;
-      W += membrane::wall_power(walls(law, c, Xm, x, r), dXdt) * dt;
+      W += membrane_test::wall_power(walls(law, c, Xm, x, r), dXdt) * dt;
     }
     const double dE = walls(law, c, X1, x, r).energy - walls(law, c, X0, x, r).energy;
     EXPECT_GT(W, 0.0);
@@ -302,7 +303,7 @@ TEST(WallKernel, MeanWallPressure)
   const double c[3] = {0.0, 0.0, 0.0};
   const double r = 0.5, delta = 0.01, X = 2.0 * (r - delta);
   const WallResult res = walls(ContactLaw::hooke, c, X, c, r);
-  const double F = membrane::total_wall_force(res);
+  const double F = membrane_test::total_wall_force(res);
   EXPECT_NEAR(membrane::mean_wall_pressure(F, X), 6.0 * kYw * delta / (6.0 * X * X),
               kRelTol * kYw * delta / (X * X));
   EXPECT_DOUBLE_EQ(membrane::mean_wall_pressure(12.0, 0.5), 12.0 / 1.5);
@@ -314,16 +315,17 @@ TEST(WallKernel, WorkIncrementIsTrapezoidalAndExactForLinearForce)
   const double c[3] = {0.0, 0.0, 0.0};
   const double r = 0.5;
   const WallResult res = walls(ContactLaw::hooke, c, 0.98, c, r);
-  const double F = membrane::total_wall_force(res), dt = 1e-3, dXdt = -0.2;
+  const double F = membrane_test::total_wall_force(res), dt = 1e-3, dXdt = -0.2;
   EXPECT_NEAR(membrane::wall_work_increment(F, F, 0.98, 0.98 + dXdt * dt),
-              membrane::wall_power(res, dXdt) * dt, kRelTol * F * dt);
+              membrane_test::wall_power(res, dXdt) * dt, kRelTol * F * dt);
   // hooke sphere held at the centre: F linear in X, so the sum of increments
   // equals the change of E_ext exactly (any step size, shrink and release)
   const double path[] = {1.0, 0.99, 0.97, 0.96, 0.965, 0.98, 0.975};
   double W = 0.0;
   for (std::size_t i = 1; i < sizeof(path) / sizeof(path[0]); ++i) {
-    const double Fp = membrane::total_wall_force(walls(ContactLaw::hooke, c, path[i - 1], c, r));
-    const double Fn = membrane::total_wall_force(walls(ContactLaw::hooke, c, path[i], c, r));
+    const double Fp =
+        membrane_test::total_wall_force(walls(ContactLaw::hooke, c, path[i - 1], c, r));
+    const double Fn = membrane_test::total_wall_force(walls(ContactLaw::hooke, c, path[i], c, r));
     W += membrane::wall_work_increment(Fp, Fn, path[i - 1], path[i]);
   }
   const double dE = walls(ContactLaw::hooke, c, 0.975, c, r).energy -
