@@ -32,25 +32,6 @@ using namespace FixConst;
 
 namespace {
 
-// global vector, in the documented order (1-based in LAMMPS: f_ID[1] = X ...)
-constexpr int kVecSide = 0;
-constexpr int kVecForce = 1;
-constexpr int kVecWall0 = 2;    // 2..7: xlo xhi ylo yhi zlo zhi
-constexpr int kVecEnergy = 8;
-constexpr int kVecWork = 9;
-constexpr int kVecPhi = 10;
-constexpr int kVecContacts = 11;
-constexpr int kVecPressure = 12;
-constexpr int kVecSize = 13;
-
-// per-step sums over the atoms of the group, reduced over the ranks
-constexpr int kSumWall0 = 0;    // 0..5 wall forces
-constexpr int kSumEnergy = 6;
-constexpr int kSumContacts = 7;
-constexpr int kSumD3 = 8;    // sum of d^3 (packing fraction)
-constexpr int kSumEscaped = 9;
-constexpr int kNumSums = 10;
-
 // the walls warn when one wall moves more than this fraction of the smallest
 // radius of the group in one timestep
 constexpr double kMaxWallStepFraction = 0.01;
@@ -198,21 +179,6 @@ FixMembraneBox::~FixMembraneBox()
 int FixMembraneBox::setmask()
 {
   return POST_FORCE | MIN_POST_FORCE;
-}
-
-std::string FixMembraneBox::mode_name() const
-{
-  switch (mode) {
-    case Mode::ramp:
-      return "size X0 X1";
-    case Mode::variable:
-      return "size v_name";
-    case Mode::rate:
-      return "rate";
-    case Mode::pressure:
-      return "pressure";
-  }
-  return "";
 }
 
 void FixMembraneBox::init()

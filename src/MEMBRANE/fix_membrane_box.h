@@ -18,8 +18,6 @@ FixStyle(membrane/box,FixMembraneBox);
 
 #include "membrane_contact_kernel.h"
 
-#include <string>
-
 namespace LAMMPS_NS {
 
 class FixMembraneBox : public Fix {
@@ -39,6 +37,19 @@ class FixMembraneBox : public Fix {
 
   enum class Mode { ramp, variable, rate, pressure };
 
+  // The global vector, 0-based (f_ID[n + 1] in LAMMPS): the one definition of the order that
+  // doc/fix_membrane_box.rst lists and tools/membrane's column defaults use
+  // (tests/docs/test_box_outputs.py checks both against these).
+  static constexpr int kVecSide = 0;
+  static constexpr int kVecForce = 1;
+  static constexpr int kVecWall0 = 2;    // 2..7: xlo xhi ylo yhi zlo zhi
+  static constexpr int kVecEnergy = 8;
+  static constexpr int kVecWork = 9;
+  static constexpr int kVecPhi = 10;
+  static constexpr int kVecContacts = 11;
+  static constexpr int kVecPressure = 12;
+  static constexpr int kVecSize = 13;
+
  private:
   Mode mode;
   membrane::ContactLaw law;
@@ -56,11 +67,18 @@ class FixMembraneBox : public Fix {
   bigint ramp_begin, ramp_end;
   bool have_side;    // X holds a side length (set at the first setup or from a restart)
 
-  double X;           // side length at the current step
-  double Fsum;        // total wall force at the current step (global)
-  double W_ext;       // cumulative work of the walls on the atoms
-  double sums[10];    // global per-step sums, see fix_membrane_box.cpp
-  double rmin;        // smallest radius in the group (wall-speed guard)
+  double X;        // side length at the current step
+  double Fsum;     // total wall force at the current step (global)
+  double W_ext;    // cumulative work of the walls on the atoms
+  // per-step sums over the atoms of the group, reduced over the ranks
+  static constexpr int kSumWall0 = 0;    // 0..5 wall forces
+  static constexpr int kSumEnergy = 6;
+  static constexpr int kSumContacts = 7;
+  static constexpr int kSumD3 = 8;    // sum of d^3 (packing fraction)
+  static constexpr int kSumEscaped = 9;
+  static constexpr int kNumSums = 10;
+  double sums[kNumSums];
+  double rmin;    // smallest radius in the group (wall-speed guard)
   bool speed_warned;
 
   enum class Stage { setup, step, minimize };
@@ -69,7 +87,6 @@ class FixMembraneBox : public Fix {
   double next_side();
   void check_cube();
   void cube_smaller_than_sheet();
-  std::string mode_name() const;
 };
 
 }    // namespace LAMMPS_NS

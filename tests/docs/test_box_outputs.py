@@ -1,0 +1,106 @@
+"""fix membrane/box's global vector: one definition (the kVec* indices of
+src/MEMBRANE/fix_membrane_box.h); its doc page's list and tools/membrane's column defaults
+must agree with it."""
+
+import re
+
+from conftest import DOC, SOURCE
+
+HEADER = SOURCE / "src" / "MEMBRANE" / "fix_membrane_box.h"
+PAGE = DOC / "fix_membrane_box.rst"
+TOOLS = SOURCE / "tools" / "membrane"
+
+# index name -> how the doc page's list item starts (the quantity's symbol)
+DOC_ITEM = {
+    "kVecSide": r":math:`X`",
+    "kVecForce": r":math:`F`",
+    "kVecWall0": r":math:`F_{xlo}`",
+    "kVecEnergy": r":math:`E_{ext}`",
+    "kVecWork": r":math:`W_{ext}`",
+    "kVecPhi": r":math:`\phi`",
+    "kVecContacts": r"the number of sphere-wall contacts",
+    "kVecPressure": r":math:`p = F/(6X^2)`",
+}
+
+# every f_box[N] that tools/membrane names, as the text around it with the meant index's name
+# in braces (1-based in the text: f_box[kVecSide + 1] = f_box[1]); each file's rows together
+# must hold all of its f_box[N] (test_every_tool_reference_is_checked).
+TOOL_USES = [
+    ("calibration.py", 't, X = table["Time"], table["f_box[{kVecSide}]"]'),
+    ("calibration.py", 'table["Time"], table["f_box[{kVecSide}]"])'),
+    ("contacts.py", 'phi (default ``f_box[{kVecPhi}]``)'),
+    ("contacts.py", "[--phi f_box[{kVecPhi}]]"),
+    ("contacts.py", 'column: str = "c_pl", phi_col: str = "f_box[{kVecPhi}]",'),
+    ("contacts.py", '                       phi_col: str = "f_box[{kVecPhi}]",'),
+    ("contacts.py", 'parser.add_argument("--phi", default="f_box[{kVecPhi}]")'),
+    ("stiffness.py", "X ``f_box[{kVecSide}]``, F ``f_box[{kVecForce}]``, phi ``f_box[{kVecPhi}]``"),
+    ("stiffness.py", 'cols: Sequence[str] = ("f_box[{kVecSide}]", "f_box[{kVecForce}]",'),
+    ("stiffness.py", '"f_box[{kVecPhi}]"),'),
+    ("stiffness.py", 'parser.add_argument("--X", default="f_box[{kVecSide}]")'),
+    ("stiffness.py", 'parser.add_argument("--F", default="f_box[{kVecForce}]")'),
+    ("stiffness.py", 'parser.add_argument("--phi", default="f_box[{kVecPhi}]")'),
+    ("energy.py", "E_ext ``f_box[{kVecEnergy}]``"),
+    ("energy.py", "W_ext ``f_box[{kVecWork}]``"),
+    ("energy.py", "[--Eext f_box[{kVecEnergy}]]"),
+    ("energy.py", "[--Wext f_box[{kVecWork}]]"),
+    ("energy.py", '"E_ext": ["f_box[{kVecEnergy}]"]'),
+    ("energy.py", 'DEFAULT_WEXT = ["f_box[{kVecWork}]"]'),
+    ("thermo.py", "--columns Step f_box[{kVecSide}]"),
+    ("figures.py", "name; f_box[{kVecSide}], f_box[{kVecForce}], f_box[{kVecPhi}]"),
+    ("figures.py", "(ebond evdwl f_box[{kVecEnergy}] f_damp ke c_rke"),
+    ("figures.py", "        f_box[{kVecWork}])"),
+    ("figures.py", "``log.lammps`` (f_box[{kVecPhi}])"),
+]
+
+
+def header_indices():
+    text = HEADER.read_text()
+    found = dict(re.findall(r"static constexpr int (kVec\w+) = (\d+);", text))
+    return {name: int(value) for name, value in found.items()}
+
+
+def doc_items():
+    text = PAGE.read_text()
+    start = text.index("global\nvector of length")
+    items = re.findall(r"^#\. (.*)$", text[start:], re.M)
+    return text[start:], items
+
+
+def test_header_defines_the_vector():
+    idx = header_indices()
+    assert set(DOC_ITEM) | {"kVecSize"} == set(idx)
+    order = sorted((v, k) for k, v in idx.items() if k != "kVecSize")
+    # contiguous from 0, the six walls from kVecWall0
+    assert idx["kVecSide"] == 0
+    assert idx["kVecEnergy"] == idx["kVecWall0"] + 6
+    assert idx["kVecSize"] == max(v for v, _ in order) + 1
+
+
+def test_doc_page_lists_the_header_order():
+    idx = header_indices()
+    text, items = doc_items()
+    assert f"vector of length {idx['kVecSize']}" in text
+    assert f"f\\_ID[{idx['kVecSize']}]" in text
+    assert len(items) == idx["kVecSize"], items
+    for name, start in DOC_ITEM.items():
+        assert items[idx[name]].startswith(start), (name, items[idx[name]])
+    walls = ["xlo", "xhi", "ylo", "yhi", "zlo", "zhi"]
+    for w, wall in enumerate(walls):
+        assert items[idx["kVecWall0"] + w].startswith(f":math:`F_{{{wall}}}`")
+
+
+def test_tools_column_defaults_use_the_header_indices():
+    one_based = {name: value + 1 for name, value in header_indices().items()}
+    for file, context in TOOL_USES:
+        want = context.format(**one_based)
+        assert want in (TOOLS / file).read_text(), (file, want)
+
+
+def test_every_tool_reference_is_checked():
+    """A new f_box[N] in tools/membrane needs a row in TOOL_USES."""
+    rows = {}
+    for file, context in TOOL_USES:
+        rows[file] = rows.get(file, 0) + context.count("f_box[")
+    for path in sorted(TOOLS.rglob("*.py")):
+        n = len(re.findall(r"f_box\[\d+\]", path.read_text()))
+        assert n == rows.get(path.name, 0), (path.name, n, rows.get(path.name, 0))
