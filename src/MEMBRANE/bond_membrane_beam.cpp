@@ -189,6 +189,13 @@ void BondMembraneBeam::init_style()
   for (int i = 1; i <= atom->nbondtypes; i++)
     if (setflag[i])
       section[i] = membrane::beam_section(youngs[i], poisson[i], width[i], thickness[i]);
+  // and the tethers against the references already taken (0 before the first run)
+  if (fix_bond_history && fix_bond_history->stored_flag)
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int m = 0; m < atom->num_bond[i]; m++) {
+        const int type = atom->bond_type[i][m];
+        if (type > 0) check_tether_length(type, fix_bond_history->get_atom_value(i, m, kHistoryL0));
+      }
 
   if (!atom->quat_flag || !atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR,
@@ -218,12 +225,12 @@ MEMBRANE_INLINE void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
 }
 
 /* ----------------------------------------------------------------------
-   history row of the bond i1-i2 (ordered by tag) at its reference state:
-   the reference from the kernel (B1), no twist; or an error that says which
-   input is unusable
+   history row of the bond i1-i2 (ordered by tag) of bond type `type` at its
+   reference state: the reference from the kernel (B1), no twist; or an error
+   that says which input is unusable
 ------------------------------------------------------------------------- */
 
-BeamHistory BondMembraneBeam::fresh_history(int i1, int i2)
+BeamHistory BondMembraneBeam::fresh_history(int i1, int i2, int type)
 {
   double dx[3];
   bond_vector(i1, i2, dx);
@@ -233,7 +240,25 @@ BeamHistory BondMembraneBeam::fresh_history(int i1, int i2)
     reference_error(i1, i2, dx);
   if (info.fallback) local_frame_flags |= kFrameFallback;
   if (info.min_cos_z < kFrameWarnCos) local_frame_flags |= kFrameTilted;
+  check_tether_length(type, history.ref.L0);
   return history;
+}
+
+/* ----------------------------------------------------------------------
+   a tether no longer than the rest length has no tensile range (B5): checked
+   when a reference is taken and in init_style() (a bond_coeff or fix adapt
+   after the references), not per bond and step
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::check_tether_length(int type, double L0)
+{
+  if (!setflag[type]) return;    // a type of another style of bond_style hybrid
+  const double Lmax = tether[type];
+  if (Lmax > 0.0 && L0 > 0.0 && Lmax <= L0)
+    error->one(FLERR,
+               "Bond style membrane/beam: bond type {} has tether length {} but a bond of rest "
+               "length {}: Lmax must exceed every rest length",
+               type, Lmax, L0);
 }
 
 void BondMembraneBeam::reference_error(int i1, int i2, const double *dx)
@@ -268,7 +293,7 @@ void BondMembraneBeam::store_data()
       j = domain->closest_image(i, j);
       int i1 = i, i2 = j;
       order_by_tag(i1, i2);
-      membrane::beam_history_store(fresh_history(i1, i2), history);
+      membrane::beam_history_store(fresh_history(i1, i2, atom->bond_type[i][m]), history);
       for (int k = 0; k < kHistorySize; k++)
         fix_bond_history->update_atom_value(i, m, k, history[k]);
     }
@@ -284,7 +309,7 @@ void BondMembraneBeam::store_data()
 void BondMembraneBeam::store_bond(int n, int i1, int i2)
 {
   double *history = fix_bond_history->bondstore[n];
-  membrane::beam_history_store(fresh_history(i1, i2), history);
+  membrane::beam_history_store(fresh_history(i1, i2, neighbor->bondlist[n][2]), history);
 
   tagint *tag = atom->tag;
   const int ends[2][2] = {{i1, i2}, {i2, i1}};
@@ -422,9 +447,8 @@ MEMBRANE_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamR
 }
 
 /* ----------------------------------------------------------------------
-   a tethered bond at Lmax stops the run (B5), as does a tether no longer
-   than the rest length; an untethered bond returns its strain, which is
-   watched for self-avoidance
+   a tethered bond at Lmax stops the run (B5); an untethered bond returns its
+   strain, which is watched for self-avoidance
 ------------------------------------------------------------------------- */
 
 MEMBRANE_INLINE double BondMembraneBeam::check_tether(int i1, int i2, int type, double L0,
@@ -432,11 +456,6 @@ MEMBRANE_INLINE double BondMembraneBeam::check_tether(int i1, int i2, int type, 
 {
   const double Lmax = tether[type];
   if (!(Lmax > 0.0)) return membrane::axial_strain(result.stretch, L0);
-  if (Lmax <= L0)
-    error->one(FLERR,
-               "Bond style membrane/beam: bond type {} has tether length {} but a bond of rest "
-               "length {}: Lmax must exceed every rest length",
-               type, Lmax, L0);
   if (result.stretch >= Lmax - L0)
     error->one(FLERR,
                "Bond style membrane/beam: the bond of atoms {} and {} reached its tether length "

@@ -4,6 +4,12 @@
    Physics: membrane_beam_kernel.h; documentation: doc/bond_membrane_beam.rst
 ------------------------------------------------------------------------- */
 
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(membrane/beam,BondMembraneBeam);
+// clang-format on
+#else
+
 #ifndef LMP_BOND_MEMBRANE_BEAM_H
 #define LMP_BOND_MEMBRANE_BEAM_H
 
@@ -49,8 +55,9 @@ class BondMembraneBeam : public BondBPM {
   void store_data();
   void store_bond(int n, int i1, int i2);
   // Values kept per bond by fix BOND_HISTORY: one membrane::BeamHistory (the kernel's layout)
-  membrane::BeamHistory fresh_history(int i1, int i2);
+  membrane::BeamHistory fresh_history(int i1, int i2, int type);
   [[noreturn]] void reference_error(int i1, int i2, const double *dx);
+  void check_tether_length(int type, double L0);
   double check_tether(int i1, int i2, int type, double L0, const membrane::BeamResult &);
   void warn_once(bool now);
   void bond_vector(int i1, int i2, double *dx) const;
@@ -63,4 +70,5 @@ class BondMembraneBeam : public BondBPM {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

@@ -794,6 +794,11 @@ TEST_F(BeamTest, TetherEnergyDataFileAndErrors)
            "bond_coeff 1 5e3 0.3 1.0 1.0 tether 0.9\n"
            "set type 1 diameter 1.0\nset type 1 mass 1.0\n");
   EXPECT_LAMMPS_ERROR("run 0", "Lmax must exceed every rest length");
+  // the same when the tether is shortened after the references were taken (init_style)
+  reopen();
+  commands(chain + "bond_coeff 1 " + std::to_string(kE) + " " + std::to_string(kNu) + " " +
+           std::to_string(kW) + " " + std::to_string(kH) + " tether 0.9\n");
+  EXPECT_LAMMPS_ERROR("run 0", "Lmax must exceed every rest length");
 }
 
 // ---------------------------------------------------------------- strain reports
