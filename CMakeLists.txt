@@ -1,9 +1,10 @@
 # MEMBRANE: a LAMMPS plugin package for stiff tethered membranes.
 #
-# Out-of-source build against a LAMMPS 4Feb2025 build with PLUGIN and BPM
-# (tools/setup/build_lammps.sh makes one and prints its prefix):
-#   cmake -S . -B build -D LAMMPS_ROOT=<prefix>
-#   cmake --build build
+# Out-of-source build against an installed LAMMPS 4Feb2025 with PLUGIN and BPM
+# (tools/setup/build_lammps.sh makes one and prints its prefix; cmake/MembraneLAMMPS.cmake
+# says what is found how and checked):
+#   cmake -S . -B build -D LAMMPS_ROOT=<prefix>     (or -D LAMMPS_DIR=<prefix>/lib/cmake/LAMMPS,
+#   cmake --build build                              or CMAKE_PREFIX_PATH=<prefix>)
 cmake_minimum_required(VERSION 3.16)
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
@@ -28,7 +29,7 @@ set(MEMBRANE_SANITIZE "" CACHE STRING
     "Sanitizers for the plugin and its tests: empty, or e.g. address,undefined")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
-include(MembraneLAMMPS)      # imports LAMMPS::lammps, LAMMPS_SOURCE_DIR, LAMMPS_LMP
+include(MembraneLAMMPS)      # LAMMPS::lammps, membrane_lammps_headers, LAMMPS_LMP
 include(MembraneSanitizers)  # membrane_sanitize(<target>)
 
 add_subdirectory(src/MEMBRANE)

@@ -1,36 +1,72 @@
-# Locate the pinned LAMMPS build made by tools/setup/build_lammps.sh.
+# Locate an installed LAMMPS as the plugins of LAMMPS's examples/plugins do: the plugin is
+# compiled against LAMMPS's headers only and does not link liblammps (its LAMMPS symbols
+# resolve in the lmp or the library that loads it, so a statically linked lmp gets no second
+# copy of LAMMPS).
 #
-# Input:  LAMMPS_ROOT  install prefix of LAMMPS (bin/lmp, lib/liblammps.so,
-#                      lib/cmake/LAMMPS, and a file 'source-dir' naming its source tree)
-#         LAMMPS_SOURCE_DIR (optional) the unpacked LAMMPS source tree, if not in 'source-dir'
-# Output: target LAMMPS::lammps (library, LAMMPS_SMALLBIG etc., MPI),
-#         target membrane_lammps_headers (LAMMPS headers of core and the BPM package),
-#         LAMMPS_LMP (path of the pinned lmp executable).
-set(LAMMPS_ROOT "" CACHE PATH "Install prefix of the LAMMPS build (tools/setup/build_lammps.sh)")
-if(NOT LAMMPS_ROOT)
-  message(FATAL_ERROR "Set LAMMPS_ROOT to the LAMMPS install prefix (run tools/setup/build_lammps.sh)")
+# Input:  any of
+#           LAMMPS_ROOT        install prefix (what ./membrane setup passes;
+#                              tools/setup/build_lammps.sh makes one and prints it)
+#           LAMMPS_DIR         the directory of LAMMPSConfig.cmake (<prefix>/lib/cmake/LAMMPS)
+#           CMAKE_PREFIX_PATH  searched by find_package(LAMMPS) as usual
+#         LAMMPS_SOURCE_DIR (optional) the source tree of that LAMMPS: an install holds only
+#           the library API's headers, the styles derive from classes of src/ and src/BPM;
+#           default: the file 'source-dir' of the prefix (tools/setup/build_lammps.sh)
+# Checks: LAMMPS is the pinned 4 Feb 2025 release (20250204) with the BPM package: the
+#         plugin derives from BPM classes whose layout differs between releases, and LAMMPS
+#         loads plugins only of its own version.
+# Output: target LAMMPS::lammps (the library: the test executables link it),
+#         target membrane_lammps_headers (LAMMPS::lammps's include directories and compile
+#           definitions, src/ and src/BPM, MPI; no liblammps): what the plugin links,
+#         LAMMPS_LMP (path of the lmp of that install).
+set(MEMBRANE_LAMMPS_VERSION 20250204)           # LAMMPSConfigVersion.cmake's version
+set(MEMBRANE_LAMMPS_VERSION_TEXT "4 Feb 2025")  # src/version.h's LAMMPS_VERSION
+
+set(LAMMPS_ROOT "" CACHE PATH "Install prefix of LAMMPS (tools/setup/build_lammps.sh)")
+if(LAMMPS_ROOT)    # takes precedence over a LAMMPS_DIR cached by an earlier configure
+  set(LAMMPS_DIR "${LAMMPS_ROOT}/lib/cmake/LAMMPS" CACHE PATH "Directory of LAMMPSConfig.cmake"
+      FORCE)
 endif()
 
 find_package(MPI REQUIRED COMPONENTS CXX)
-find_package(LAMMPS CONFIG REQUIRED PATHS "${LAMMPS_ROOT}" NO_DEFAULT_PATH)
-
-if(NOT LAMMPS_SOURCE_DIR AND EXISTS "${LAMMPS_ROOT}/source-dir")
-  file(STRINGS "${LAMMPS_ROOT}/source-dir" LAMMPS_SOURCE_DIR LIMIT_COUNT 1)
+find_package(LAMMPS CONFIG)
+if(NOT LAMMPS_FOUND)
+  message(FATAL_ERROR "MEMBRANE: no LAMMPS found: set LAMMPS_ROOT=<install prefix>, "
+                      "LAMMPS_DIR=<prefix>/lib/cmake/LAMMPS or CMAKE_PREFIX_PATH, "
+                      "or run ./membrane setup (it builds the pinned LAMMPS)")
 endif()
-set(LAMMPS_SOURCE_DIR "${LAMMPS_SOURCE_DIR}" CACHE PATH "LAMMPS source tree (headers)")
+if(NOT LAMMPS_VERSION STREQUAL MEMBRANE_LAMMPS_VERSION)
+  message(FATAL_ERROR "MEMBRANE: LAMMPS ${LAMMPS_VERSION} in ${LAMMPS_DIR}, but the plugin is "
+                      "for LAMMPS ${MEMBRANE_LAMMPS_VERSION} (stable_4Feb2025) only: use that "
+                      "release (./membrane setup builds it)")
+endif()
+get_filename_component(_lmp_prefix "${LAMMPS_DIR}/../../.." ABSOLUTE)
+
+if(NOT LAMMPS_SOURCE_DIR AND EXISTS "${_lmp_prefix}/source-dir")
+  file(STRINGS "${_lmp_prefix}/source-dir" LAMMPS_SOURCE_DIR LIMIT_COUNT 1)
+endif()
+set(LAMMPS_SOURCE_DIR "${LAMMPS_SOURCE_DIR}" CACHE PATH "LAMMPS source tree (style headers)")
 if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/src/lammps.h")
-  message(FATAL_ERROR "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} is not a LAMMPS source tree")
+  message(FATAL_ERROR "MEMBRANE: LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} is not a LAMMPS source "
+                      "tree: set it to the source of the LAMMPS in ${_lmp_prefix}")
 endif()
 if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/src/BPM/bond_bpm.h")
-  message(FATAL_ERROR "LAMMPS source tree ${LAMMPS_SOURCE_DIR} has no BPM package")
+  message(FATAL_ERROR "MEMBRANE: LAMMPS source tree ${LAMMPS_SOURCE_DIR} has no BPM package")
+endif()
+file(STRINGS "${LAMMPS_SOURCE_DIR}/src/version.h" _lmp_version_h REGEX "define LAMMPS_VERSION ")
+if(NOT _lmp_version_h MATCHES "\"${MEMBRANE_LAMMPS_VERSION_TEXT}\"")
+  message(FATAL_ERROR "MEMBRANE: ${LAMMPS_SOURCE_DIR}/src/version.h is not LAMMPS "
+                      "${MEMBRANE_LAMMPS_VERSION_TEXT} (${_lmp_version_h}): point "
+                      "LAMMPS_SOURCE_DIR at the source of the installed LAMMPS")
 endif()
 
-file(STRINGS "${LAMMPS_SOURCE_DIR}/src/version.h" _lmp_version REGEX "LAMMPS_VERSION")
-message(STATUS "MEMBRANE: building against LAMMPS ${_lmp_version} in ${LAMMPS_ROOT}")
+find_program(LAMMPS_LMP lmp PATHS "${_lmp_prefix}/bin" NO_DEFAULT_PATH REQUIRED)
 
-find_program(LAMMPS_LMP lmp PATHS "${LAMMPS_ROOT}/bin" NO_DEFAULT_PATH REQUIRED)
-
+get_target_property(_lmp_includes LAMMPS::lammps INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(_lmp_definitions LAMMPS::lammps INTERFACE_COMPILE_DEFINITIONS)
 add_library(membrane_lammps_headers INTERFACE)
 target_include_directories(membrane_lammps_headers SYSTEM INTERFACE
-  "${LAMMPS_SOURCE_DIR}/src" "${LAMMPS_SOURCE_DIR}/src/BPM")
-target_link_libraries(membrane_lammps_headers INTERFACE LAMMPS::lammps MPI::MPI_CXX)
+  "${LAMMPS_SOURCE_DIR}/src" "${LAMMPS_SOURCE_DIR}/src/BPM" ${_lmp_includes})
+if(_lmp_definitions)    # e.g. LAMMPS_SMALLBIG: the sizes of tagint/bigint must match
+  target_compile_definitions(membrane_lammps_headers INTERFACE ${_lmp_definitions})
+endif()
+target_link_libraries(membrane_lammps_headers INTERFACE MPI::MPI_CXX)

@@ -20,11 +20,20 @@ set(MEMBRANE_MPIEXEC ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe
 # Test fixture shared by the LAMMPS-driven tests.
 add_library(membrane_test_fixture STATIC common/lammps_fixture.cpp common/gtest_mpi_main.cpp)
 target_include_directories(membrane_test_fixture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(membrane_test_fixture PUBLIC membrane_lammps_headers GTest::gtest)
+# The tests drive LAMMPS through its library, so they link it (the plugin does not).
+target_link_libraries(membrane_test_fixture PUBLIC membrane_lammps_headers LAMMPS::lammps
+                      GTest::gtest)
 target_compile_definitions(membrane_test_fixture PRIVATE
   MEMBRANE_PLUGIN_FILE="$<TARGET_FILE:membraneplugin>")
 add_dependencies(membrane_test_fixture membraneplugin)
 membrane_sanitize(membrane_test_fixture)
+
+# The plugin is built against LAMMPS's headers only (cmake/MembraneLAMMPS.cmake): no liblammps
+# among its needed libraries.
+add_test(NAME build.plugin_headers_only
+         COMMAND sh -c "readelf -d \"$1\" | grep NEEDED && ! readelf -d \"$1\" | grep -q liblammps"
+                 sh $<TARGET_FILE:membraneplugin>)
+set_tests_properties(build.plugin_headers_only PROPERTIES LABELS "styles")
 
 add_subdirectory(unit)
 add_subdirectory(styles)
