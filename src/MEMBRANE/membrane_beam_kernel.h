@@ -37,8 +37,8 @@
         n_1.n_2 and e.(n_1 x n_2) follow from u1.u2, u1.t2, t1.u2, t1.t2, v1.u2,
         v1.t2; psi_a.n_a = f_a y_a, psi_a.w_a = -f_a x_a (w_a = e x n_a), turned
         by +-phi/2 onto m2, m3.
-        To first order these are the sines e.v_a, -e.u_a of earlier versions, so
-        the stiffness at rest is unchanged; they stay monotone and restoring up
+        To first order these are the sines e.v_a, -e.u_a (small angles), so the
+        stiffness at rest is the linear beam's; they stay monotone and restoring up
         to a reversal of the chord (c_a -> -1); the twist at any angle.
    (B5) U = U_axial(s) + k_twist phi^2/2 + theta_h^T K_h theta_h/2
           + theta_w^T K_w theta_w/2,  s = L - L0.
@@ -76,20 +76,14 @@ namespace membrane {
 
 enum class BeamTheory { euler, timoshenko };
 
-constexpr double kTimoshenkoShearFactor = 5.0 / 6.0;    // kappa for a rectangle (B7)
-constexpr double kRoarkTorsionCoeff = 0.21;             // (B9)
-constexpr double kRoarkTorsionQuarticDenom = 12.0;      // (B9): 1 - b^4/(12 a^4)
-constexpr double kBendingDiagEuler = 4.0;               // (B6)
-constexpr double kBendingOffEuler = 2.0;                // (B6)
-constexpr double kTimoshenkoPhiCoeff = 12.0;            // (B7): Phi = 12 EI/(kappa G A L0^2)
-constexpr double kFrameDegenerateTol = 1.0e-8;          // |zm_perp| below this: fallback e3 (B1)
-constexpr double kBendSeriesBelow = 1.0e-2;             // s/c below this: series for f_a (B4)
+constexpr double kFrameDegenerateTol = 1.0e-8;    // |zm_perp| below this: fallback e3 (B1)
+constexpr double kBendSeriesBelow = 1.0e-2;       // s/c below this: series for f_a (B4)
 
 struct BeamSection {    // from E, nu, w, h (B9)
   double EA, GJ;
   double EI_h;       // I_h = w h^3/12: out-of-plane bending, rotation about e2
   double EI_w;       // I_w = h w^3/12: in-plane bending, rotation about e3
-  double kappaGA;    // kappa G A, kappa = kTimoshenkoShearFactor
+  double kappaGA;    // kappa G A, kappa = 5/6 (a rectangle, B7)
 };
 
 struct BeamStiffness {    // per bond, from section, L0, theory and tether
@@ -133,9 +127,8 @@ inline BeamSection beam_section(double E, double nu, double w, double h)
   const double I_w = h * w * w * w / 12.0;
   const double a = std::max(w, h), b = std::min(w, h);
   const double r = b / a;
-  const double J = a * b * b * b *
-      (1.0 / 3.0 - kRoarkTorsionCoeff * r * (1.0 - r * r * r * r / kRoarkTorsionQuarticDenom));
-  return {E * A, G * J, E * I_h, E * I_w, kTimoshenkoShearFactor * G * A};
+  const double J = a * b * b * b * (1.0 / 3.0 - 0.21 * r * (1.0 - r * r * r * r / 12.0));    // (B9)
+  return {E * A, G * J, E * I_h, E * I_w, 5.0 / 6.0 * G * A};    // kappa = 5/6 (B7)
 }
 
 // Stiffness of one bond (B5)-(B7). Lmax > L0 sets a tether (B5); Lmax = 0: none.
@@ -148,11 +141,11 @@ inline BeamStiffness beam_stiffness(const BeamSection &sec, double L0, BeamTheor
   // (B7), and (B6) as its Phi = 0 (the same numbers: 4 and 2 scale exactly); a select, not a
   // branch, as beam_compute_lanes evaluates this per lane
   auto block = [&](double EI, double &diag, double &off) {
-    const double Phi =
-        theory == BeamTheory::timoshenko ? kTimoshenkoPhiCoeff * EI / (sec.kappaGA * L0 * L0) : 0.0;
+    const double Phi = theory == BeamTheory::timoshenko ? 12.0 * EI / (sec.kappaGA * L0 * L0)
+                                                        : 0.0;    // (B7)
     const double c = EI / (L0 * (1.0 + Phi));
-    diag = c * (kBendingDiagEuler + Phi);
-    off = c * (kBendingOffEuler - Phi);
+    diag = c * (4.0 + Phi);    // (B6) 4 EI/L0 at Phi = 0
+    off = c * (2.0 - Phi);     // (B6) 2 EI/L0 at Phi = 0
   };
   block(sec.EI_h, k.kh_diag, k.kh_off);
   block(sec.EI_w, k.kw_diag, k.kw_off);

@@ -32,7 +32,6 @@ using namespace LAMMPS_NS;
 namespace {
 constexpr double kDefaultSpacing = 1.0;
 constexpr double kDefaultMass = 1.0;
-constexpr double kHalf = 0.5;
 // a sheet thinner than this fraction of the sphere diameter is flat for neighbor binning: LAMMPS
 // stops ("box size << cutoff") when a shrink-wrapped box is thinner than 1/100 of a bin, and a
 // bin is at least half the contact cutoff d
@@ -79,7 +78,7 @@ void MembraneSheet::command(int narg, char **arg)
   double amplitude = 0.0;
   int seed = 0;
   double center[3];
-  for (int k = 0; k < 3; ++k) center[k] = kHalf * (domain->boxlo[k] + domain->boxhi[k]);
+  for (int k = 0; k < 3; ++k) center[k] = 0.5 * (domain->boxlo[k] + domain->boxhi[k]);
 
   int iarg = 2;
   while (iarg < narg) {
@@ -238,7 +237,7 @@ void MembraneSheet::command(int narg, char **arg)
       atom->avec->create_atom(atype, x);
       const int n = atom->nlocal - 1;
       atom->tag[n] = maxtag_all + 1 + k;
-      atom->radius[n] = kHalf * d;
+      atom->radius[n] = 0.5 * d;    // radius of a sphere of diameter d
       atom->rmass[n] = m;
       atom->quat[n][0] = 1.0;
       atom->quat[n][1] = atom->quat[n][2] = atom->quat[n][3] = 0.0;

@@ -24,6 +24,7 @@
 
 #include "membrane_contact_kernel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -121,14 +122,14 @@ void PairMembraneContact::compute(int eflag, int vflag)
         continue;
       // an overlap beyond the smaller radius (centre distance below the larger radius) means
       // the integration has gone unstable: stop instead of producing garbage
-      const double rbig = MAX(radi, radius[j]);
+      const double rbig = std::max(radi, radius[j]);
       if (check_overlap && rsq < rbig * rbig)
         error->one(
             FLERR,
             "Pair membrane/contact: atoms {} and {} overlap by {:.6g}, more than the smaller "
             "radius, at step {}: the run is unstable (time step too large for the contact "
             "stiffness, or atoms pushed together too fast)",
-            atom->tag[i], atom->tag[j], radi + radius[j] - sqrt(rsq), update->ntimestep);
+            atom->tag[i], atom->tag[j], radi + radius[j] - std::sqrt(rsq), update->ntimestep);
       fpair *= factor_lj;
 
       f[i][0] += delx * fpair;
@@ -221,7 +222,7 @@ void PairMembraneContact::coeff(int narg, char **arg)
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
-    for (int j = MAX(jlo, i); j <= jhi; j++) {
+    for (int j = std::max(jlo, i); j <= jhi; j++) {
       law[i][j] = law_one;
       stiff[i][j] = stiff_one;
       setflag[i][j] = 1;
@@ -252,13 +253,13 @@ void PairMembraneContact::init_style()
       for (int t = 1; t <= ntypes; t++) {
         int itype = t;
         const auto *rad = static_cast<double *>(ifix->extract("radius", itype));
-        if (rad && *rad > 0.0) onerad[t] = MAX(onerad[t], *rad);
+        if (rad && *rad > 0.0) onerad[t] = std::max(onerad[t], *rad);
       }
     }
   }
   const double *radius = atom->radius;
   const int *type = atom->type;
-  for (int i = 0; i < atom->nlocal; i++) onerad[type[i]] = MAX(onerad[type[i]], radius[i]);
+  for (int i = 0; i < atom->nlocal; i++) onerad[type[i]] = std::max(onerad[type[i]], radius[i]);
   MPI_Allreduce(&onerad[1], &maxrad[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
   delete[] onerad;
 
@@ -286,21 +287,21 @@ void PairMembraneContact::check_timestep()
     for (int j = i; j <= atom->ntypes; j++) {
       if (!setflag[i][j] || maxrad[i] <= 0.0 || maxrad[j] <= 0.0) continue;
       const double rstar = membrane::effective_radius(maxrad[i], maxrad[j]);
-      const double delta = MIN(maxrad[i], maxrad[j]);
-      kmax = MAX(kmax,
-                 membrane::contact_stiffness(static_cast<ContactLaw>(law[i][j]), stiff[i][j], rstar,
-                                             delta));
+      const double delta = std::min(maxrad[i], maxrad[j]);
+      kmax = std::max(kmax,
+                      membrane::contact_stiffness(static_cast<ContactLaw>(law[i][j]), stiff[i][j],
+                                                  rstar, delta));
     }
   if (kmax <= 0.0) return;
 
   double mmin_local = BIG;
   for (int i = 0; i < atom->nlocal; i++)
-    mmin_local = MIN(mmin_local, atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
+    mmin_local = std::min(mmin_local, atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
   double mmin = BIG;
   MPI_Allreduce(&mmin_local, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
   if (mmin >= BIG || mmin <= 0.0) return;
 
-  const double omega = sqrt(2.0 * kmax / mmin);
+  const double omega = std::sqrt(2.0 * kmax / mmin);
   const double omega_dt = omega * update->dt;
   if (omega_dt > kVerletStabilityLimit)
     error->all(FLERR,
@@ -336,7 +337,7 @@ double PairMembraneContact::init_one(int i, int j)
   // no atom of type i or j (yet): the largest contact distance, so that the
   // neighbor bins stay sensible (as pair granular does)
   double cutmax = 0.0;
-  for (int t = 1; t <= atom->ntypes; t++) cutmax = MAX(cutmax, 2.0 * maxrad[t]);
+  for (int t = 1; t <= atom->ntypes; t++) cutmax = std::max(cutmax, 2.0 * maxrad[t]);
   return cutmax;
 }
 
