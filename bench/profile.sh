@@ -32,8 +32,9 @@ vg() {    # $1 = tag, rest = lmp arguments
 }
 "$lmp" -nocite -screen none -log "$out/log.prep" -in "$here/in.crumple.membrane" -var bdir "$here" \
   -var mode prep -var W "$W" -var nprep 1000 -var data "$out/crumple.data"
-set -- $(awk '/^CRUMPLE X1/ {print $3, $5, $6, $7}' "$out/log.prep")
-X1=$1 cx=$2 cy=$3 cz=$4
+read -r X1 cx cy cz <<EOF
+$(awk '/^CRUMPLE X1/ {print $3, $5, $6, $7}' "$out/log.prep")
+EOF
 X2=$(awk -v a="$X1" -v w="$W" -v n="$steps" 'BEGIN {print a - (w + 2 - a) * n / 1000}')
 for setup in membrane stock; do
   vg "crumple_$setup" -in "$here/in.crumple.$setup" -var mode time -var data "$out/crumple.data" \

@@ -9,6 +9,9 @@ packages=(
   libgtest-dev libgmock-dev
   python3 python3-pytest python3-numpy python3-scipy python3-matplotlib python3-mdanalysis
   clang-format
+  # the static checks (ctest label static): missing ones fail the suite when
+  # MEMBRANE_REQUIRE_TOOLS=1 (CI), are skipped otherwise
+  cppcheck clang-tidy-14 shellcheck pyflakes3
 )
 missing=()
 for p in "${packages[@]}"; do
