@@ -32,10 +32,11 @@
 
 // Function multiversioning of the hot loops (GCC on x86-64, glibc ifunc): clones for
 // x86-64-v4 (AVX-512: the lanes of membrane::BeamLanes in one vector) and x86-64-v3 (AVX2,
-// FMA) beside the baseline (SSE2). Off with -DMEMBRANE_NO_TARGET_CLONES, which the sanitized
-// build (MEMBRANE_SANITIZE, cmake/MembraneSanitizers.cmake) sets: the ifunc resolvers of the
-// clones run while the dynamic loader relocates the instrumented plugin, before the
-// sanitizer runtime has initialised, and instrumented code must not run there.
+// FMA) beside the baseline (SSE2). Off with -DMEMBRANE_NO_TARGET_CLONES (nothing sets it: e.g.
+// by hand, to profile the baseline). The sanitized build (MEMBRANE_SANITIZE) keeps the clones,
+// so that it checks the code that runs: GCC's generated resolvers are not instrumented, and the
+// plugin's run at dlopen, after the sanitizer runtime of the test executable has started (an
+// ASan+UBSan build of tests/unit/test_beam_kernel.cpp, whose compute_lanes is cloned, passed).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
     !defined(MEMBRANE_NO_TARGET_CLONES)
 #define MEMBRANE_TARGET_CLONES \
