@@ -11,17 +11,6 @@ set(MEMBRANE_STYLE_SOURCES
   membrane_sheet.cpp
   pair_membrane_contact.cpp
 )
-set(MEMBRANE_KERNEL_HEADERS
-  membrane_beam_kernel.h
-  membrane_bending_kernel.h
-  membrane_contact_kernel.h
-  membrane_damping_kernel.h
-  membrane_lattice_kernel.h
-  membrane_strain_kernel.h
-  membrane_wall_kernel.h
-  membrane_wrinkle_kernel.h
-)
-
 add_library(membraneplugin MODULE membraneplugin.cpp ${MEMBRANE_STYLE_SOURCES})
 target_link_libraries(membraneplugin PRIVATE membrane_lammps_headers)
 # FFTW for compute membrane/wrinkle (Debian: libfftw3-dev)
