@@ -189,6 +189,13 @@ void BondMembraneBeam::init_style()
   for (int i = 1; i <= atom->nbondtypes; i++)
     if (setflag[i])
       section[i] = membrane::beam_section(youngs[i], poisson[i], width[i], thickness[i]);
+  // and the tethers against the references already taken (0 before the first run)
+  if (fix_bond_history && fix_bond_history->stored_flag)
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int m = 0; m < atom->num_bond[i]; m++) {
+        const int type = atom->bond_type[i][m];
+        if (type > 0) check_tether_length(type, fix_bond_history->get_atom_value(i, m, kHistoryL0));
+      }
 
   if (!atom->quat_flag || !atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR,
@@ -209,7 +216,7 @@ void BondMembraneBeam::init_style()
    end 1 of a beam is the atom with the smaller ID, on every processor
 ------------------------------------------------------------------------- */
 
-MEMBRANE_BEAM_INLINE void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
+MEMBRANE_INLINE void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
 {
   const bool swap = atom->tag[i2] < atom->tag[i1];    // a select, not a branch: no mispredicts
   const int a = swap ? i2 : i1, b = swap ? i1 : i2;
@@ -218,12 +225,12 @@ MEMBRANE_BEAM_INLINE void BondMembraneBeam::order_by_tag(int &i1, int &i2) const
 }
 
 /* ----------------------------------------------------------------------
-   history row of the bond i1-i2 (ordered by tag) at its reference state:
-   the reference from the kernel (B1), no twist; or an error that says which
-   input is unusable
+   history row of the bond i1-i2 (ordered by tag) of bond type `type` at its
+   reference state: the reference from the kernel (B1), no twist; or an error
+   that says which input is unusable
 ------------------------------------------------------------------------- */
 
-BeamHistory BondMembraneBeam::fresh_history(int i1, int i2)
+BeamHistory BondMembraneBeam::fresh_history(int i1, int i2, int type)
 {
   double dx[3];
   bond_vector(i1, i2, dx);
@@ -233,7 +240,25 @@ BeamHistory BondMembraneBeam::fresh_history(int i1, int i2)
     reference_error(i1, i2, dx);
   if (info.fallback) local_frame_flags |= kFrameFallback;
   if (info.min_cos_z < kFrameWarnCos) local_frame_flags |= kFrameTilted;
+  check_tether_length(type, history.ref.L0);
   return history;
+}
+
+/* ----------------------------------------------------------------------
+   a tether no longer than the rest length has no tensile range (B5): checked
+   when a reference is taken and in init_style() (a bond_coeff or fix adapt
+   after the references), not per bond and step
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::check_tether_length(int type, double L0)
+{
+  if (!setflag[type]) return;    // a type of another style of bond_style hybrid
+  const double Lmax = tether[type];
+  if (Lmax > 0.0 && L0 > 0.0 && Lmax <= L0)
+    error->one(FLERR,
+               "Bond style membrane/beam: bond type {} has tether length {} but a bond of rest "
+               "length {}: Lmax must exceed every rest length",
+               type, Lmax, L0);
 }
 
 void BondMembraneBeam::reference_error(int i1, int i2, const double *dx)
@@ -268,7 +293,7 @@ void BondMembraneBeam::store_data()
       j = domain->closest_image(i, j);
       int i1 = i, i2 = j;
       order_by_tag(i1, i2);
-      membrane::beam_history_store(fresh_history(i1, i2), history);
+      membrane::beam_history_store(fresh_history(i1, i2, atom->bond_type[i][m]), history);
       for (int k = 0; k < kHistorySize; k++)
         fix_bond_history->update_atom_value(i, m, k, history[k]);
     }
@@ -284,7 +309,7 @@ void BondMembraneBeam::store_data()
 void BondMembraneBeam::store_bond(int n, int i1, int i2)
 {
   double *history = fix_bond_history->bondstore[n];
-  membrane::beam_history_store(fresh_history(i1, i2), history);
+  membrane::beam_history_store(fresh_history(i1, i2, neighbor->bondlist[n][2]), history);
 
   tagint *tag = atom->tag;
   const int ends[2][2] = {{i1, i2}, {i2, i1}};
@@ -303,7 +328,7 @@ void BondMembraneBeam::store_bond(int n, int i1, int i2)
    dx = x2 - x1 of the bond i1-i2 (the bond list holds the closest images)
 ------------------------------------------------------------------------- */
 
-MEMBRANE_BEAM_INLINE void BondMembraneBeam::bond_vector(int i1, int i2, double *dx) const
+MEMBRANE_INLINE void BondMembraneBeam::bond_vector(int i1, int i2, double *dx) const
 {
   double **x = atom->x;
   for (int k = 0; k < 3; k++) dx[k] = x[i2][k] - x[i1][k];
@@ -370,8 +395,8 @@ MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
 }
 
 // the first count lanes of a block (inlined into both clones of compute_bonds())
-MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, const LaneBond *bonds,
-                                                           int count)
+MEMBRANE_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, const LaneBond *bonds,
+                                                      int count)
 {
   membrane::beam_compute_lanes(lanes, theory);
   double max_strain = local_max_strain;    // in a register, not through memory per bond
@@ -385,7 +410,7 @@ MEMBRANE_BEAM_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, con
    untethered beam (0 for a tethered one) for the self-avoidance warning
 ------------------------------------------------------------------------- */
 
-MEMBRANE_BEAM_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamResult &result)
+MEMBRANE_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamResult &result)
 {
   const int i1 = bond.i1, i2 = bond.i2;
   double *history = fix_bond_history->bondstore[bond.n];
@@ -422,21 +447,15 @@ MEMBRANE_BEAM_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const 
 }
 
 /* ----------------------------------------------------------------------
-   a tethered bond at Lmax stops the run (B5), as does a tether no longer
-   than the rest length; an untethered bond returns its strain, which is
-   watched for self-avoidance
+   a tethered bond at Lmax stops the run (B5); an untethered bond returns its
+   strain, which is watched for self-avoidance
 ------------------------------------------------------------------------- */
 
-MEMBRANE_BEAM_INLINE double BondMembraneBeam::check_tether(int i1, int i2, int type, double L0,
-                                                           const BeamResult &result)
+MEMBRANE_INLINE double BondMembraneBeam::check_tether(int i1, int i2, int type, double L0,
+                                                      const BeamResult &result)
 {
   const double Lmax = tether[type];
   if (!(Lmax > 0.0)) return membrane::axial_strain(result.stretch, L0);
-  if (Lmax <= L0)
-    error->one(FLERR,
-               "Bond style membrane/beam: bond type {} has tether length {} but a bond of rest "
-               "length {}: Lmax must exceed every rest length",
-               type, Lmax, L0);
   if (result.stretch >= Lmax - L0)
     error->one(FLERR,
                "Bond style membrane/beam: the bond of atoms {} and {} reached its tether length "
