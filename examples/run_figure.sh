@@ -154,6 +154,9 @@ elif [ "$resume" = 1 ] && [ -f log.lammps ]; then
     say "cannot go on in $folder (see above)"
     exit 1
   }
+  step=''
+  log=''
+  stage_from=''
   eval "$facts" # resume=a|b step=S log=log.resumeK.lammps stage_from=K
   say "resuming in $folder from restart.$resume at step $step, log $log"
   echo "$(date -Is) resuming from restart.$resume at step $step (the dumps cut before it)" >>cmd.txt

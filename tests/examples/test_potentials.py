@@ -1,6 +1,5 @@
 """The parameter sets in potentials/ load and give the stiffnesses they state."""
 
-import math
 
 import pytest
 

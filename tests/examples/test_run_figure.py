@@ -93,7 +93,7 @@ def test_the_run_was_killed_after_its_checkpoint_and_resumed_from_it(runs):
     S = resume_step(runs["resumed"])
     assert S % CHECKPOINT == 0 and S >= 2 * CHECKPOINT, S
     assert max(runs["killed_steps"]) >= S      # the killed run had written frames past S
-    assert f"from restart." in runs["stderr"] and f"at step {S}" in runs["stderr"]
+    assert "from restart." in runs["stderr"] and f"at step {S}" in runs["stderr"]
     assert (runs["resumed"] / "log.resume1.lammps").is_file()
     assert (runs["resumed"] / "finished").is_file()
     # LAMMPS wrote restart.end at the end of the deck: its header says so

@@ -2,8 +2,7 @@
 
     check_python.py SOURCE_DIR [PYFLAKES]
 
-Findings in files that another engineer owns at the time of writing (tools/membrane/,
-tests/examples/) and that this change does not edit are listed in KNOWN, one entry per
+Findings to be excused for a while are listed in KNOWN (none today), one entry per
 finding (path and message, not line: a moved line stays excused, a new finding does not);
 remove an entry when its finding is fixed (an entry that matches nothing fails too).
 """
@@ -13,11 +12,7 @@ import re
 import subprocess
 import sys
 
-KNOWN = {
-    ("tools/membrane/stiffness.py", "'os' imported but unused"),
-    ("tools/membrane/fits.py", "'typing.Sequence' imported but unused"),
-    ("tests/examples/test_potentials.py", "'math' imported but unused"),
-}
+KNOWN: set = set()    # (path, message) of findings excused for now: none
 DIRS = ["tools", "tests", "bench"]
 
 

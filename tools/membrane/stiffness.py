@@ -33,7 +33,6 @@ Command line::
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from typing import Dict, List, Optional, Sequence, Tuple
 
