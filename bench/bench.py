@@ -161,9 +161,15 @@ def stats(values):
             "n": len(values)}
 
 
+def _div(x, y):
+    """x / y, or None where y is 0 (a CPU-scaled time of a run shorter than LAMMPS's CPU
+    clock resolves: it prints "0.0% CPU use", as bench --tiny can)."""
+    return x / y if y else None
+
+
 def ratio(a, b):
     """Ratio of two stats dicts: of the minima (the headline) and of the medians."""
-    return {"min": a["min"] / b["min"], "median": a["median"] / b["median"]}
+    return {"min": _div(a["min"], b["min"]), "median": _div(a["median"], b["median"])}
 
 
 # ----------------------------------------------------------------------------- the cases
@@ -315,7 +321,7 @@ def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
                     "time per atom and step (ns), peak RSS",
             "runs": rows, "spread": max(mins) / min(mins) - 1.0,
             "ratio": {"min": max(mins) / min(mins)},
-            "ratio_cpu": {"min": max(cmins) / min(cmins)},
+            "ratio_cpu": {"min": _div(max(cmins), min(cmins))},
             "compared": "largest / smallest time per atom-step (min over repeats)",
             "marginal_rss_bytes_per_atom": marginal,
             "marginal_rss_without_bins_bytes_per_atom": marginal_nobins,
@@ -334,8 +340,9 @@ def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
                                            "median": s1["median"] / (ranks * s2["median"])},
                             # CPU time instead of wall time: total work of the ranks, blind to
                             # waiting for a descheduled rank (a cross-check on a shared machine)
-                            "efficiency_cpu": {"min": k1["min"] / (ranks * k2["min"]),
-                                               "median": k1["median"] / (ranks * k2["median"])}}
+                            "efficiency_cpu": {"min": _div(k1["min"], ranks * k2["min"]),
+                                               "median": _div(k1["median"],
+                                                              ranks * k2["median"])}}
         big = str(pp["sizes"][-1])
         out["parallel"] = {
             "what": "MEMBRANE step mix, 1 and %d MPI ranks: efficiency t1 / (%d t%d) "
@@ -433,7 +440,8 @@ def write_markdown(path, res):
         rr = x["ratio"]
         med = " (%.3f)" % rr["median"] if "median" in rr else ""
         cpu = fmt(x["cpu_use_percent"]) if "cpu_use_percent" in x else "-"
-        rc = "%.3f" % x["ratio_cpu"]["min"] if "ratio_cpu" in x else "-"
+        rcv = (x.get("ratio_cpu") or {}).get("min")
+        rc = "%.3f" % rcv if rcv is not None else "-"
         L.append("| %s | %s | %.3f%s | %s | %s | %s | %s |" % (
             name, x["compared"].split(";")[0], rr["min"], med, x["target"], yes(x["holds"]),
             rc, cpu))
@@ -532,11 +540,13 @@ def write_markdown(path, res):
               "efficiency t1/(%d t%d) | same with CPU-scaled times |" % (n, n, n),
               "|---|---|---|---|---|---|---|"]
         for W, r in x["runs"].items():
-            L.append("| %s | %d | %d | %s | %s | %.2f (%.2f) | %.2f (%.2f) |" % (
+            cpu = r["efficiency_cpu"]
+            cpu = ("%.2f (%.2f)" % (cpu["min"], cpu["median"])
+                   if None not in (cpu["min"], cpu["median"]) else "-")
+            L.append("| %s | %d | %d | %s | %s | %.2f (%.2f) | %s |" % (
                 W, r["atoms"], r["steps"], fmt(r["ns_per_atom_step_np1"]),
                 fmt(r["ns_per_atom_step_np%d" % n]), r["efficiency"]["min"],
-                r["efficiency"]["median"], r["efficiency_cpu"]["min"],
-                r["efficiency_cpu"]["median"]))
+                r["efficiency"]["median"], cpu))
         L.append("")
     with open(path, "w") as f:
         f.write("\n".join(L))

@@ -64,3 +64,13 @@ def test_tiny_harness_writes_every_case(tmp_path):
     assert res["lammps_version"] in md
     # the tiny run never overwrites the committed full results
     assert before == {p: p.stat().st_mtime_ns for p in committed if p.exists()}
+
+
+def test_ratio_of_a_time_below_the_cpu_clock_is_none():
+    # a --tiny run can print "0.0% CPU use": its CPU-scaled time is 0 (a CI run divided by it)
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("bench_module", SOURCE / "bench" / "bench.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    assert bench.ratio({"min": 1.0, "median": 3.0}, {"min": 0.0, "median": 2.0}) == \
+        {"min": None, "median": 1.5}
