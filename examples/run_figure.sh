@@ -82,18 +82,23 @@ command -v "$LMP" >/dev/null 2>&1 || {
   say "no paper.membrane in $potentials: set MEMBRANE_POTENTIALS to the repository's potentials/"
   exit 1
 }
-lmp_run() { # lmp_run LOG ARGS...: the deck in the current folder, on np ranks
+record= # deck writes its command line into this file, if set
+deck() { # deck LOG ARGS...: the deck in the current folder, on np ranks
   log=$1; shift
   # shellcheck disable=SC2086 # vars is a list of words
   set -- "$LMP" -in "$here/in.$fig" -var mode "$mode" -var membrane_dir "$potentials" \
     -log "$log" $vars "$@"
-  echo "$(date -Is) ${np} rank(s): $*" >>cmd.txt
-  start=$(date +%s)
+  [ -z "$record" ] || echo "$(date -Is) ${np} rank(s): $*" >>"$record"
   if [ "$np" -gt 1 ]; then
     ${MPIRUN:-mpirun} --allow-run-as-root --oversubscribe -np "$np" "$@"
   else
     "$@"
   fi
+}
+lmp_run() { # lmp_run LOG ARGS...: deck, with the command and its wall time in cmd.txt
+  start=$(date +%s)
+  record=cmd.txt
+  deck "$@"
   echo "$(date -Is) ended, wall $(($(date +%s) - start)) s on $np rank(s)" >>cmd.txt
 }
 
@@ -120,14 +125,7 @@ if [ "$mode" = quick ] && [ "$resume" = 0 ] && [ -z "$checkpoint" ]; then
   mkdir -p "$here/results"
   cd "$here/results"
   say "stage 1 of 2: running in.$fig on $np rank(s) into $here/results (thermo: cpuremain = time left)"
-  # shellcheck disable=SC2086 # vars is a list of words
-  set -- "$LMP" -in "$here/in.$fig" -var mode "$mode" -var membrane_dir "$potentials" \
-    -log log.lammps $vars
-  if [ "$np" -gt 1 ]; then
-    ${MPIRUN:-mpirun} --allow-run-as-root --oversubscribe -np "$np" "$@"
-  else
-    "$@"
-  fi
+  deck log.lammps
   say "stage 2 of 2: making the figure ($PYTHON -m membrane.figures)"
   py -m membrane.figures "$examples" --only "$fig" --variant "$mode"
   say "done: $here/results"

@@ -173,37 +173,31 @@ def folder_series(folder: str, info: Optional[List[dict]] = None) -> Dict[str, n
     return concat_runs(parts, source=folder)
 
 
-def _first_row_step(text: str) -> Optional[int]:
-    """Step of the first thermo row of a log text (the row after the first ``Step`` header)."""
+def _row_steps(lines: Sequence[str]):
+    """(index, step) of every thermo row in ``lines``: a line after a ``Step`` header that
+    starts with a number, until a line that does not (membrane.thermo's table rule)."""
     header = False
-    for line in text.splitlines():
+    for k, line in enumerate(lines):
         words = line.split()
         if words and words[0] == "Step":
             header = True
         elif header and words:
             try:
-                return int(float(words[0]))
+                yield k, int(float(words[0]))
             except ValueError:
                 header = False
-    return None
+
+
+def _first_row_step(text: str) -> Optional[int]:
+    """Step of the first thermo row of a log text."""
+    return next((step for _k, step in _row_steps(text.splitlines())), None)
 
 
 def _cut_before_step(text: str, step: int) -> str:
     """``text`` up to the first thermo row whose step is ``step`` or later."""
-    out: List[str] = []
-    header = False
-    for line in text.splitlines(keepends=True):
-        words = line.split()
-        if words and words[0] == "Step":
-            header = True
-        elif header and words:
-            try:
-                if int(float(words[0])) >= step:
-                    break
-            except ValueError:
-                header = False
-        out.append(line)
-    return "".join(out)
+    lines = text.splitlines(keepends=True)
+    cut = next((k for k, s in _row_steps(lines) if s >= step), len(lines))
+    return "".join(lines[:cut])
 
 
 def stitch_logs(paths: Sequence[str]) -> str:
