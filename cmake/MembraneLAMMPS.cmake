@@ -59,7 +59,13 @@ if(NOT _lmp_version_h MATCHES "\"${MEMBRANE_LAMMPS_VERSION_TEXT}\"")
                       "LAMMPS_SOURCE_DIR at the source of the installed LAMMPS")
 endif()
 
-find_program(LAMMPS_LMP lmp PATHS "${_lmp_prefix}/bin" NO_DEFAULT_PATH REQUIRED)
+# the lmp of this install, not a cached one (a LAMMPS_ROOT changed on the command line must
+# change it too)
+set(LAMMPS_LMP "${_lmp_prefix}/bin/lmp")
+if(NOT EXISTS "${LAMMPS_LMP}")
+  message(FATAL_ERROR "MEMBRANE: no ${LAMMPS_LMP}: the LAMMPS install in ${_lmp_prefix} has no "
+                      "lmp executable (build LAMMPS with BUILD_TOOLS or its lmp target)")
+endif()
 
 get_target_property(_lmp_includes LAMMPS::lammps INTERFACE_INCLUDE_DIRECTORIES)
 get_target_property(_lmp_definitions LAMMPS::lammps INTERFACE_COMPILE_DEFINITIONS)
@@ -70,3 +76,31 @@ if(_lmp_definitions)    # e.g. LAMMPS_SMALLBIG: the sizes of tagint/bigint must 
   target_compile_definitions(membrane_lammps_headers INTERFACE ${_lmp_definitions})
 endif()
 target_link_libraries(membrane_lammps_headers INTERFACE MPI::MPI_CXX)
+
+# The OpenMP variants (membrane/beam/omp, membrane/contact/omp, membrane/box/omp,
+# membrane/damping/omp) derive from the OPENMP package's ThrOMP and need it in that LAMMPS:
+# MEMBRANE_OPENMP=AUTO (default) builds them when `lmp -h` lists OPENMP, ON requires it,
+# OFF leaves them out. Output: MEMBRANE_WITH_OPENMP.
+set(MEMBRANE_OPENMP AUTO CACHE STRING "Build the /omp styles: AUTO, ON or OFF")
+set_property(CACHE MEMBRANE_OPENMP PROPERTY STRINGS AUTO ON OFF)
+execute_process(COMMAND "${LAMMPS_LMP}" -h OUTPUT_VARIABLE _lmp_help ERROR_QUIET
+                RESULT_VARIABLE _lmp_help_rc)
+string(REGEX MATCH "Installed packages:[ \t\r\n]*[^\r\n]*" _lmp_packages "${_lmp_help}")
+set(MEMBRANE_LAMMPS_HAS_OPENMP OFF)
+if(_lmp_packages MATCHES "[ :\n]OPENMP( |$)")
+  set(MEMBRANE_LAMMPS_HAS_OPENMP ON)
+endif()
+if(MEMBRANE_OPENMP STREQUAL "OFF")
+  set(MEMBRANE_WITH_OPENMP OFF)
+elseif(MEMBRANE_LAMMPS_HAS_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  set(MEMBRANE_WITH_OPENMP ON)
+elseif(MEMBRANE_OPENMP STREQUAL "ON")
+  message(FATAL_ERROR "MEMBRANE: MEMBRANE_OPENMP=ON, but ${LAMMPS_LMP} -h does not list the "
+                      "OPENMP package: build LAMMPS with -D PKG_OPENMP=on, or set "
+                      "MEMBRANE_OPENMP=AUTO or OFF")
+else()
+  set(MEMBRANE_WITH_OPENMP OFF)
+endif()
+message(STATUS "MEMBRANE: /omp styles ${MEMBRANE_WITH_OPENMP} (LAMMPS OPENMP package: "
+               "${MEMBRANE_LAMMPS_HAS_OPENMP})")

@@ -25,6 +25,9 @@ target_link_libraries(membrane_test_fixture PUBLIC membrane_lammps_headers LAMMP
                       GTest::gtest)
 target_compile_definitions(membrane_test_fixture PRIVATE
   MEMBRANE_PLUGIN_FILE="$<TARGET_FILE:membraneplugin>")
+if(MEMBRANE_WITH_OPENMP)    # the plugin has the /omp styles (tests/styles/test_plugin.cpp)
+  target_compile_definitions(membrane_test_fixture PUBLIC MEMBRANE_WITH_OPENMP)
+endif()
 add_dependencies(membrane_test_fixture membraneplugin)
 membrane_sanitize(membrane_test_fixture)
 

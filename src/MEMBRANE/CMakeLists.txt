@@ -11,8 +11,23 @@ set(MEMBRANE_STYLE_SOURCES
   membrane_sheet.cpp
   pair_membrane_contact.cpp
 )
+# The /omp variants (cmake/MembraneLAMMPS.cmake decides MEMBRANE_WITH_OPENMP)
+set(MEMBRANE_OMP_STYLE_SOURCES
+  bond_membrane_beam_omp.cpp
+  fix_membrane_box_omp.cpp
+  fix_membrane_damping_omp.cpp
+  pair_membrane_contact_omp.cpp
+)
+if(MEMBRANE_WITH_OPENMP)
+  list(APPEND MEMBRANE_STYLE_SOURCES ${MEMBRANE_OMP_STYLE_SOURCES})
+endif()
 add_library(membraneplugin MODULE membraneplugin.cpp ${MEMBRANE_STYLE_SOURCES})
 target_link_libraries(membraneplugin PRIVATE membrane_lammps_headers)
+if(MEMBRANE_WITH_OPENMP)
+  target_include_directories(membraneplugin SYSTEM PRIVATE "${LAMMPS_SOURCE_DIR}/src/OPENMP")
+  target_compile_definitions(membraneplugin PRIVATE MEMBRANE_WITH_OPENMP LMP_OPENMP)
+  target_link_libraries(membraneplugin PRIVATE OpenMP::OpenMP_CXX)
+endif()
 # FFTW for compute membrane/wrinkle (Debian: libfftw3-dev)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

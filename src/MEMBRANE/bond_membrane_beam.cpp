@@ -338,41 +338,74 @@ MEMBRANE_INLINE void BondMembraneBeam::bond_vector(int i1, int i2, double *dx) c
 
 void BondMembraneBeam::compute(int eflag, int vflag)
 {
+  const bool first = begin_compute(eflag, vflag);
+  Tally tally{atom->f, atom->torque, energy, virial, eatom, vatom};
+  local_max_strain = std::max(local_max_strain, compute_bonds(0, neighbor->nbondlist, tally));
+  end_compute(first);
+}
+
+/* ----------------------------------------------------------------------
+   what compute() does before and after its bond loop (shared with the /omp
+   style): the references at the first step, the compressed history of bond
+   style hybrid, ev_init; and the one-time warnings
+------------------------------------------------------------------------- */
+
+bool BondMembraneBeam::begin_compute(int eflag, int vflag)
+{
   const bool first = !fix_bond_history->stored_flag;
   if (first) {
     fix_bond_history->stored_flag = true;
     store_data();
   }
   if (hybrid_flag) fix_bond_history->compress_history();
-
   ev_init(eflag, vflag);
+  return first;
+}
 
-  compute_bonds();
-
+void BondMembraneBeam::end_compute(bool first)
+{
   if (hybrid_flag) fix_bond_history->uncompress_history();
   warn_once(first);
 }
 
 /* ----------------------------------------------------------------------
-   the bond loop of compute(), compiled three times where the compiler can
-   (MEMBRANE_TARGET_CLONES): for x86-64-v4 (AVX-512), x86-64-v3 (AVX2 and
-   FMA) and the baseline; the loader picks the first one the CPU runs. Bonds
-   are gathered kBeamLanes at a time into membrane::BeamLanes and evaluated
-   together (the kernel's vectorised loop), then applied one by one in
-   bond-list order.
+   references of the bonds of the bond list met for the first time, taken
+   before a threaded loop (store_bond() writes rows of other bonds' atoms)
 ------------------------------------------------------------------------- */
 
-MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
+void BondMembraneBeam::store_new_bonds()
 {
   int **bondlist = neighbor->bondlist;
-  const int nbondlist = neighbor->nbondlist;
+  double **bondstore = fix_bond_history->bondstore;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    if (bondlist[n][2] <= 0 || bondstore[n][kHistoryL0] > 0.0) continue;
+    int i1 = bondlist[n][0], i2 = bondlist[n][1];
+    order_by_tag(i1, i2);
+    store_bond(n, i1, i2);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the bond loop over bond-list entries [from, to), compiled three times where
+   the compiler can (MEMBRANE_TARGET_CLONES): for x86-64-v4 (AVX-512),
+   x86-64-v3 (AVX2 and FMA) and the baseline; the loader picks the first one
+   the CPU runs. Bonds are gathered kBeamLanes at a time into
+   membrane::BeamLanes and evaluated together (the kernel's vectorised loop),
+   then applied one by one in bond-list order into `tally`. Returns the
+   largest strain of an untethered beam in the range (0 if none).
+------------------------------------------------------------------------- */
+
+MEMBRANE_TARGET_CLONES double BondMembraneBeam::compute_bonds(int from, int to, Tally &tally)
+{
+  int **bondlist = neighbor->bondlist;
   double **bondstore = fix_bond_history->bondstore;
   double **quat = atom->quat;
 
   BeamLanes lanes;
   LaneBond bonds[membrane::kBeamLanes];
+  double max_strain = 0.0;
   int count = 0;
-  for (int n = 0; n < nbondlist; n++) {
+  for (int n = from; n < to; n++) {
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     int i1 = bondlist[n][0], i2 = bondlist[n][1];
@@ -384,24 +417,26 @@ MEMBRANE_TARGET_CLONES void BondMembraneBeam::compute_bonds()
     lanes.set(count, dx, quat[i1], quat[i2], bondstore[n], {section[type], tether[type]});
     bonds[count++] = {n, type, i1, i2};
     if (count == membrane::kBeamLanes) {
-      evaluate_lanes(lanes, bonds, count);
+      max_strain = std::max(max_strain, evaluate_lanes(lanes, bonds, count, tally));
       count = 0;
     }
   }
   if (count > 0) {
     lanes.pad(count);
-    evaluate_lanes(lanes, bonds, count);
+    max_strain = std::max(max_strain, evaluate_lanes(lanes, bonds, count, tally));
   }
+  return max_strain;
 }
 
-// the first count lanes of a block (inlined into both clones of compute_bonds())
-MEMBRANE_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, const LaneBond *bonds,
-                                                      int count)
+// the first count lanes of a block (inlined into every clone of compute_bonds())
+MEMBRANE_INLINE double BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, const LaneBond *bonds,
+                                                        int count, Tally &tally)
 {
   membrane::beam_compute_lanes(lanes, theory);
-  double max_strain = local_max_strain;    // in a register, not through memory per bond
-  for (int l = 0; l < count; l++) max_strain = std::max(max_strain, apply(bonds[l], lanes.get(l)));
-  local_max_strain = max_strain;
+  double max_strain = 0.0;
+  for (int l = 0; l < count; l++)
+    max_strain = std::max(max_strain, apply(bonds[l], lanes.get(l), tally));
+  return max_strain;
 }
 
 /* ----------------------------------------------------------------------
@@ -410,7 +445,8 @@ MEMBRANE_INLINE void BondMembraneBeam::evaluate_lanes(BeamLanes &lanes, const La
    untethered beam (0 for a tethered one) for the self-avoidance warning
 ------------------------------------------------------------------------- */
 
-MEMBRANE_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamResult &result)
+MEMBRANE_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamResult &result,
+                                               Tally &tally)
 {
   const int i1 = bond.i1, i2 = bond.i2;
   double *history = fix_bond_history->bondstore[bond.n];
@@ -423,9 +459,8 @@ MEMBRANE_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamR
                atom->tag[i1], atom->tag[i2], update->ntimestep);
   history[kHistoryTwist] = result.twist;
 
-  double **x = atom->x;
-  double **f = atom->f;
-  double **torque = atom->torque;
+  double **f = tally.f;
+  double **torque = tally.torque;
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
   if (newton_bond || i1 < nlocal)
@@ -438,12 +473,41 @@ MEMBRANE_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamR
       f[i2][k] += result.f2[k];
       torque[i2][k] += result.t2[k];
     }
-
-  // virial sum_i x_i f_i = (x1 - x2) f1 since f2 = -f1
-  if (evflag)
-    ev_tally_xyz(i1, i2, nlocal, newton_bond, result.energy, result.f1[0], result.f1[1],
-                 result.f1[2], x[i1][0] - x[i2][0], x[i1][1] - x[i2][1], x[i1][2] - x[i2][2]);
+  if (evflag) tally_bond(tally, i1, i2, nlocal, newton_bond, result);
   return strain;
+}
+
+/* ----------------------------------------------------------------------
+   energy and virial of one bond into `tally`, as Bond::ev_tally_xyz does
+   into the style's own sums: the virial sum_i x_i f_i = (x1 - x2) f1 since
+   f2 = -f1; half of each to an end that is local (newton off) or to both
+------------------------------------------------------------------------- */
+
+void BondMembraneBeam::tally_bond(Tally &tally, int i1, int i2, int nlocal, int newton_bond,
+                                  const BeamResult &result) const
+{
+  const double half = 0.5;
+  const bool own1 = newton_bond || i1 < nlocal, own2 = newton_bond || i2 < nlocal;
+  if (eflag_global)
+    tally.energy += newton_bond ? result.energy : half * result.energy * (own1 + own2);
+  if (eflag_atom) {
+    if (own1) tally.eatom[i1] += half * result.energy;
+    if (own2) tally.eatom[i2] += half * result.energy;
+  }
+  if (!vflag_either) return;
+  double **x = atom->x;
+  const double del[3] = {x[i1][0] - x[i2][0], x[i1][1] - x[i2][1], x[i1][2] - x[i2][2]};
+  const double *f1 = result.f1;
+  const double v[6] = {del[0] * f1[0], del[1] * f1[1], del[2] * f1[2],
+                       del[0] * f1[1], del[0] * f1[2], del[1] * f1[2]};
+  const double share = newton_bond ? 1.0 : half * (own1 + own2);
+  if (vflag_global)
+    for (int k = 0; k < 6; k++) tally.virial[k] += share * v[k];
+  if (vflag_atom)
+    for (int k = 0; k < 6; k++) {
+      if (own1) tally.vatom[i1][k] += half * v[k];
+      if (own2) tally.vatom[i2][k] += half * v[k];
+    }
 }
 
 /* ----------------------------------------------------------------------

@@ -50,6 +50,14 @@ class BondMembraneBeam : public BondBPM {
   struct LaneBond {                    // the bond in a lane of membrane::BeamLanes
     int n, type, i1, i2;               // bond-list entry, bond type, ends ordered by tag
   };
+  // Where evaluated bonds go: the atom arrays and this style's sums (compute()), or one
+  // thread's copies of them (BondMembraneBeamOMP).
+  struct Tally {
+    double **f, **torque;
+    double &energy;
+    double *virial;    // [6]
+    double *eatom, **vatom;
+  };
 
   void allocate();
   void store_data();
@@ -61,9 +69,14 @@ class BondMembraneBeam : public BondBPM {
   double check_tether(int i1, int i2, int type, double L0, const membrane::BeamResult &);
   void warn_once(bool now);
   void bond_vector(int i1, int i2, double *dx) const;
-  void evaluate_lanes(membrane::BeamLanes &, const LaneBond *, int count);
-  double apply(const LaneBond &, const membrane::BeamResult &);
-  void compute_bonds();
+  bool begin_compute(int eflag, int vflag);
+  void end_compute(bool first);
+  void store_new_bonds();
+  double compute_bonds(int from, int to, Tally &);
+  double evaluate_lanes(membrane::BeamLanes &, const LaneBond *, int count, Tally &);
+  double apply(const LaneBond &, const membrane::BeamResult &, Tally &);
+  void tally_bond(Tally &, int i1, int i2, int nlocal, int newton_bond,
+                  const membrane::BeamResult &) const;
   bool reference_of(int i, int j, double *history) const;
   void order_by_tag(int &i1, int &i2) const;
 };

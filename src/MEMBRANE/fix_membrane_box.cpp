@@ -332,38 +332,12 @@ void FixMembraneBox::apply(Stage stage)
     }
   }
 
-  double **x = atom->x;
-  double **f = atom->f;
-  double *radius = atom->radius;
-  int *mask = atom->mask;
-  tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-
-  double local[kNumSums] = {};
-  tagint escaped_tag = std::numeric_limits<tagint>::max();
-  membrane::WallResult res;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double d = 2.0 * radius[i];
-    local[kSumD3] += d * d * d;
-    if (membrane::cube_interior(center, X, x[i], radius[i])) continue;    // no wall, most atoms
-    membrane::cube_walls(law, Yw, center, X, x[i], radius[i], res);
-    if (res.escaped) {
-      local[kSumEscaped] += 1.0;
-      if (tag[i] < escaped_tag) escaped_tag = tag[i];
-    }
-    if (res.ncontact == 0) continue;
-    for (int k = 0; k < 3; k++) f[i][k] += res.f[k];
-    for (int w = 0; w < membrane::kCubeNumWalls; w++) local[kSumWall0 + w] += res.wall_force[w];
-    local[kSumEnergy] += res.energy;
-    local[kSumContacts] += res.ncontact;
-    if (evflag) {
-      double vir[3];
-      membrane::cube_wall_virial(center, X, x[i], res, vir);
-      for (int k = 0; k < 3; k++) v_tally(k, i, vir[k]);
-    }
-  }
-  MPI_Allreduce(local, sums, kNumSums, MPI_DOUBLE, MPI_SUM, world);
+  WallSums local;
+  wall_atoms(local);
+  if (evflag && vflag_global)
+    for (int k = 0; k < 3; k++) virial[k] += local.virial[k];
+  const tagint escaped_tag = local.escaped_tag;
+  MPI_Allreduce(local.sums, sums, kNumSums, MPI_DOUBLE, MPI_SUM, world);
 
   if (sums[kSumEscaped] > 0.0 && first) cube_smaller_than_sheet();
   if (sums[kSumEscaped] > 0.0) {
@@ -381,6 +355,51 @@ void FixMembraneBox::apply(Stage stage)
   if (stage == Stage::step && have_side)
     W_ext += membrane::wall_work_increment(F_prev, Fsum, X_prev, X);
   have_side = true;
+}
+
+/* ----------------------------------------------------------------------
+   the walls' forces on the local atoms [from, to) (W1) and what they add to
+   this step's sums; the per-atom virial goes to vatom, the global one to
+   `part` (an atom's three diagonal terms, as Fix::v_tally would add them)
+------------------------------------------------------------------------- */
+
+void FixMembraneBox::wall_atoms(WallSums &part)
+{
+  wall_range(0, atom->nlocal, part);
+}
+
+void FixMembraneBox::wall_range(int from, int to, WallSums &part)
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  membrane::WallResult res;
+  for (int i = from; i < to; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double d = 2.0 * radius[i];
+    part.sums[kSumD3] += d * d * d;
+    if (membrane::cube_interior(center, X, x[i], radius[i])) continue;    // no wall, most atoms
+    membrane::cube_walls(law, Yw, center, X, x[i], radius[i], res);
+    if (res.escaped) {
+      part.sums[kSumEscaped] += 1.0;
+      part.escaped_tag = std::min(part.escaped_tag, tag[i]);
+    }
+    if (res.ncontact == 0) continue;
+    for (int k = 0; k < 3; k++) f[i][k] += res.f[k];
+    for (int w = 0; w < membrane::kCubeNumWalls; w++) part.sums[kSumWall0 + w] += res.wall_force[w];
+    part.sums[kSumEnergy] += res.energy;
+    part.sums[kSumContacts] += res.ncontact;
+    if (evflag) {
+      double vir[3];
+      membrane::cube_wall_virial(center, X, x[i], res, vir);
+      for (int k = 0; k < 3; k++) {
+        part.virial[k] += vir[k];
+        if (vflag_atom) vatom[i][k] += vir[k];
+      }
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------

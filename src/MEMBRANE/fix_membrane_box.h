@@ -18,6 +18,9 @@ FixStyle(membrane/box,FixMembraneBox);
 
 #include "membrane_contact_kernel.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace LAMMPS_NS {
 
 class FixMembraneBox : public Fix {
@@ -50,7 +53,7 @@ class FixMembraneBox : public Fix {
   static constexpr int kVecPressure = 12;
   static constexpr int kVecSize = 13;
 
- private:
+ protected:
   Mode mode;
   membrane::ContactLaw law;
   double Yw;
@@ -81,8 +84,25 @@ class FixMembraneBox : public Fix {
   double rmin;    // smallest radius in the group (wall-speed guard)
   bool speed_warned;
 
+  // what the atoms of a range add to one step (wall_range): the sums above, the global
+  // virial (diagonal), the smallest ID of an atom outside the cube
+  struct WallSums {
+    double sums[kNumSums] = {};
+    double virial[3] = {};
+    tagint escaped_tag = std::numeric_limits<tagint>::max();
+    void merge(const WallSums &o)
+    {
+      for (int k = 0; k < kNumSums; k++) sums[k] += o.sums[k];
+      for (int k = 0; k < 3; k++) virial[k] += o.virial[k];
+      escaped_tag = std::min(escaped_tag, o.escaped_tag);
+    }
+  };
+
   enum class Stage { setup, step, minimize };
   void apply(Stage stage);
+  // the walls on every local atom (the /omp style: over threads)
+  virtual void wall_atoms(WallSums &);
+  void wall_range(int from, int to, WallSums &);
   double current_side();
   double next_side();
   void check_cube();

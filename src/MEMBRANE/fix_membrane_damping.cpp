@@ -87,6 +87,23 @@ void FixMembraneDamping::post_force(int /*vflag*/)
 
 void FixMembraneDamping::apply(bool tally)
 {
+  Dissipated step;
+  damp_atoms(tally, step);
+  for (int k = 0; k < 2; k++) local_dissipated[k] += step.energy[k];
+}
+
+void FixMembraneDamping::damp_atoms(bool tally, Dissipated &step)
+{
+  damp_range(0, atom->nlocal, tally, step);
+}
+
+/* ----------------------------------------------------------------------
+   the damping of local atoms [from, to) (D1) and, with tally, this step's
+   dissipated energies (D2) added to `step`
+------------------------------------------------------------------------- */
+
+void FixMembraneDamping::damp_range(int from, int to, bool tally, Dissipated &step)
+{
   double **v = atom->v;
   double **f = atom->f;
   double **omega = atom->omega;
@@ -96,23 +113,22 @@ void FixMembraneDamping::apply(bool tally)
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
   const bool rotation = gamma_r > 0.0;
   const double dt = update->dt;
-
-  // this step's increments, summed in registers (not through the members per atom)
-  double step_dissipated[2] = {0.0, 0.0};
-  for (int i = 0; i < nlocal; i++) {
+  // summed in registers (not through memory per atom)
+  double dissipated_t = 0.0, dissipated_r = 0.0;
+  for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double m = rmass ? rmass[i] : mass[type[i]];
     const double dE_t = membrane::apply_damping(gamma_t, m, dt, v[i], f[i]);    // (D1), (D2)
-    if (tally) step_dissipated[kTranslation] += dE_t;
+    if (tally) dissipated_t += dE_t;
     if (!rotation) continue;
     const double I = membrane::sphere_inertia(m, radius[i], inertia_prefactor);
     const double dE_r = membrane::apply_damping(gamma_r, I, dt, omega[i], torque[i]);
-    if (tally) step_dissipated[kRotation] += dE_r;
+    if (tally) dissipated_r += dE_r;
   }
-  for (int k = 0; k < 2; k++) local_dissipated[k] += step_dissipated[k];
+  step.energy[kTranslation] += dissipated_t;
+  step.energy[kRotation] += dissipated_r;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -30,7 +30,7 @@ class FixMembraneDamping : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
- private:
+ protected:
   double gamma_t, gamma_r;
   double inertia_prefactor;        // I = c m r^2 of the integrator (0.4 sphere, 0.5 disc)
   double local_dissipated[2];      // this rank's tally since the run began: translation, rotation
@@ -38,7 +38,17 @@ class FixMembraneDamping : public Fix {
   double dissipated[2];            // global totals, valid at step `dissipated_step`
   bigint dissipated_step;
 
+  struct Dissipated {    // one step's tally (D2): translation, rotation
+    double energy[2] = {0.0, 0.0};
+    void merge(const Dissipated &o)
+    {
+      for (int k = 0; k < 2; k++) energy[k] += o.energy[k];
+    }
+  };
   void apply(bool tally);
+  // the damping of every local atom (the /omp style: over threads)
+  virtual void damp_atoms(bool tally, Dissipated &step);
+  void damp_range(int from, int to, bool tally, Dissipated &step);
   void sum_dissipated();
 };
 

@@ -11,6 +11,13 @@
 #include "membrane_sheet.h"
 #include "pair_membrane_contact.h"
 
+#if defined(MEMBRANE_WITH_OPENMP)
+#include "bond_membrane_beam_omp.h"
+#include "fix_membrane_box_omp.h"
+#include "fix_membrane_damping_omp.h"
+#include "pair_membrane_contact_omp.h"
+#endif
+
 using namespace LAMMPS_NS;
 
 namespace {
@@ -80,4 +87,15 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
                                  "MEMBRANE frictionless Hooke/Hertz sphere contact");
   reg.plain<MembraneSheet>("command", "membrane/sheet",
                            "MEMBRANE triangular-lattice sheet builder");
+#if defined(MEMBRANE_WITH_OPENMP)
+  // the OpenMP variants (package omp, -sf omp): the same loops over threads
+  reg.plain<BondMembraneBeamOMP>("bond", "membrane/beam/omp",
+                                 "MEMBRANE corotational beam, OpenMP threads");
+  reg.with_args<FixMembraneBoxOMP>("fix", "membrane/box/omp",
+                                   "MEMBRANE shrinking cube, OpenMP threads");
+  reg.with_args<FixMembraneDampingOMP>("fix", "membrane/damping/omp",
+                                       "MEMBRANE viscous damping, OpenMP threads");
+  reg.plain<PairMembraneContactOMP>("pair", "membrane/contact/omp",
+                                    "MEMBRANE sphere contact, OpenMP threads");
+#endif
 }

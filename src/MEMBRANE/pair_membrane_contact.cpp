@@ -77,22 +77,31 @@ PairMembraneContact::~PairMembraneContact()
 void PairMembraneContact::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  eval(0, list->inum, atom->f, nullptr);
+  if (vflag_fdotr) virial_fdotr_compute();
+}
 
+/* ----------------------------------------------------------------------
+   the contacts of the neighbor-list entries [ifrom, ito): forces into f,
+   energy and virial through tally_contact() (thr: the thread's copies, for
+   the /omp style; nullptr: this style's own sums)
+------------------------------------------------------------------------- */
+
+void PairMembraneContact::eval(int ifrom, int ito, double **f, ThrData *thr)
+{
   double **x = atom->x;
-  double **f = atom->f;
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const double *special_lj = force->special_lj;
   const int newton_pair = force->newton_pair;
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
   double evdwl = 0.0;
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
     const double xtmp = x[i][0];
     const double ytmp = x[i][1];
@@ -141,12 +150,17 @@ void PairMembraneContact::compute(int eflag, int vflag)
         f[j][2] -= delz * fpair;
       }
 
-      if (eflag) evdwl = factor_lj * energy;
-      if (evflag) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+      if (eflag_either) evdwl = factor_lj * energy;
+      if (evflag) tally_contact(thr, i, j, nlocal, newton_pair, evdwl, fpair, delx, dely, delz);
     }
   }
+}
 
-  if (vflag_fdotr) virial_fdotr_compute();
+void PairMembraneContact::tally_contact(ThrData * /*thr*/, int i, int j, int nlocal,
+                                        int newton_pair, double evdwl, double fpair, double delx,
+                                        double dely, double delz)
+{
+  ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
 }
 
 /* ---------------------------------------------------------------------- */

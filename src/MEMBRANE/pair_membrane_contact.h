@@ -18,6 +18,8 @@ PairStyle(membrane/contact,PairMembraneContact);
 
 namespace LAMMPS_NS {
 
+class ThrData;
+
 class PairMembraneContact : public Pair {
  public:
   PairMembraneContact(class LAMMPS *);
@@ -44,6 +46,9 @@ class PairMembraneContact : public Pair {
 
   void allocate();
   void check_timestep();
+  void eval(int ifrom, int ito, double **f, ThrData *thr);
+  virtual void tally_contact(ThrData *thr, int i, int j, int nlocal, int newton_pair, double evdwl,
+                             double fpair, double delx, double dely, double delz);
 };
 
 }    // namespace LAMMPS_NS

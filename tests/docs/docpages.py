@@ -60,11 +60,24 @@ def parse_plugin_list(stdout):
     return [m.groups() for m in map(_PLUGIN_LINE.match, stdout.splitlines()) if m]
 
 
+# accelerator variants share the page of their style, as in the LAMMPS manual
+ACCELERATOR_SUFFIXES = ("/omp",)
+
+
+def base_style(name):
+    """The style an accelerator variant belongs to: "membrane/beam/omp" -> "membrane/beam"."""
+    for suffix in ACCELERATOR_SUFFIXES:
+        if name.endswith(suffix):
+            return name[: -len(suffix)]
+    return name
+
+
 def page_name(kind, name):
-    """doc page (without .rst) of a style: ("bond", "membrane/beam") -> bond_membrane_beam."""
+    """doc page (without .rst) of a style: ("bond", "membrane/beam") -> bond_membrane_beam;
+    ("bond", "membrane/beam/omp") -> the same page."""
     if kind not in PAGE_PREFIX:
         raise ValueError(f"no page convention for style kind '{kind}' (see doc/README.md)")
-    return PAGE_PREFIX[kind] + name.replace("/", "_")
+    return PAGE_PREFIX[kind] + base_style(name).replace("/", "_")
 
 
 def index_entry(kind, name):

@@ -34,10 +34,13 @@ def test_page_has_the_lammps_sections(page):
 
 @pytest.mark.parametrize("page", PAGES, ids=lambda p: p.stem)
 def test_page_has_an_index_entry(page, registered_styles):
-    by_page = {docpages.page_name(k, n): docpages.index_entry(k, n) for k, n in registered_styles}
-    if page.stem not in by_page:
+    entries = [docpages.index_entry(k, n) for k, n in registered_styles
+               if docpages.page_name(k, n) == page.stem]    # a style and its /omp variant
+    if not entries:
         pytest.skip("not a registered style's page (see test_every_page_documents_...)")
-    assert f".. index:: {by_page[page.stem]}" in page.read_text().splitlines()
+    lines = page.read_text().splitlines()
+    missing = [e for e in entries if f".. index:: {e}" not in lines]
+    assert not missing, f"{page.name}: no `.. index::` line for {missing}"
 
 
 @pytest.mark.parametrize("page", PAGES, ids=lambda p: p.stem)

@@ -9,6 +9,9 @@ set(MEMBRANE_STYLE_TESTS
   test_membrane_sheet.cpp
   test_pair_membrane_contact.cpp
 )
+if(MEMBRANE_WITH_OPENMP)
+  list(APPEND MEMBRANE_STYLE_TESTS test_omp_variants.cpp)
+endif()
 add_executable(membrane_style_tests ${MEMBRANE_STYLE_TESTS})
 target_link_libraries(membrane_style_tests PRIVATE membrane_test_fixture membrane_kernels)
 membrane_sanitize(membrane_style_tests)

@@ -39,6 +39,7 @@ lammps_options=(
   -D PKG_EXTRA-FIX=on
   -D PKG_EXTRA-COMPUTE=on
   -D PKG_EXTRA-MOLECULE=on
+  -D PKG_OPENMP=on
 )
 
 if [ -n "${LAMMPS_SOURCE_DIR:-}" ]; then
@@ -82,11 +83,14 @@ printf '%s\n' "$src" > "$prefix/source-dir"
 printf '%s\n' "$build" > "$prefix/build-dir"
 
 # The lmp handed out must load its own liblammps (a system liblammps.so.0 has the same soname).
-if ! ldd "$prefix/bin/lmp" | grep -q "$prefix/lib/liblammps"; then
-  log "$prefix/bin/lmp does not resolve liblammps from $prefix/lib:"; ldd "$prefix/bin/lmp" >&2; exit 1
+# (ldd's output is taken whole first: with pipefail, `ldd | grep -q` fails when grep exits
+# before ldd has written everything, as it did once right after a build)
+deps=$(ldd "$prefix/bin/lmp")
+if ! grep -q "$prefix/lib/liblammps" <<<"$deps"; then
+  log "$prefix/bin/lmp does not resolve liblammps from $prefix/lib:"; echo "$deps" >&2; exit 1
 fi
 help=$("$prefix/bin/lmp" -h)
-for pkg in PLUGIN BPM GRANULAR MOLECULE KSPACE; do
+for pkg in PLUGIN BPM GRANULAR MOLECULE KSPACE OPENMP; do
   grep -qw "$pkg" <<<"$help" || { log "lmp -h does not list package $pkg"; exit 1; }
 done
 touch "$prefix/.complete"
