@@ -16,6 +16,7 @@ set(MEMBRANE_OMP_STYLE_SOURCES
   bond_membrane_beam_omp.cpp
   fix_membrane_box_omp.cpp
   fix_membrane_damping_omp.cpp
+  fix_nve_bpm_sphere_omp.cpp
   pair_membrane_contact_omp.cpp
 )
 if(MEMBRANE_WITH_OPENMP)

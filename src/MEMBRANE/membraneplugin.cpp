@@ -15,6 +15,7 @@
 #include "bond_membrane_beam_omp.h"
 #include "fix_membrane_box_omp.h"
 #include "fix_membrane_damping_omp.h"
+#include "fix_nve_bpm_sphere_omp.h"
 #include "pair_membrane_contact_omp.h"
 #endif
 
@@ -95,6 +96,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
                                    "MEMBRANE shrinking cube, OpenMP threads");
   reg.with_args<FixMembraneDampingOMP>("fix", "membrane/damping/omp",
                                        "MEMBRANE viscous damping, OpenMP threads");
+  // the integrator of every membrane deck (BPM's fix nve/bpm/sphere has no /omp variant)
+  reg.with_args<FixNVEBPMSphereOMP>("fix", "nve/bpm/sphere/omp",
+                                    "MEMBRANE: BPM's nve/bpm/sphere, OpenMP threads");
   reg.plain<PairMembraneContactOMP>("pair", "membrane/contact/omp",
                                     "MEMBRANE sphere contact, OpenMP threads");
 #endif

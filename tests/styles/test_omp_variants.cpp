@@ -1,5 +1,5 @@
 // The OpenMP variants (membrane/beam/omp, membrane/contact/omp, membrane/box/omp,
-// membrane/damping/omp; package omp, suffix omp) against the plain styles: a crumpling sheet
+// membrane/damping/omp, and BPM's integrator as nve/bpm/sphere/omp; package omp, suffix omp) against the plain styles: a crumpling sheet
 // with beams, contacts, walls and damping, on 1 and 2 threads, newton on and off. Forces,
 // torques, per-atom energies and stresses after the first evaluation, and the trajectory and
 // the fixes' outputs after kSteps steps, agree to 1e-12 relative on 2 threads (threads change
@@ -134,6 +134,7 @@ TEST_F(OmpVariantsTest, SuffixSelectsTheOmpStyles)
   EXPECT_EQ(s.pair_style, "membrane/contact/omp");
   EXPECT_EQ(std::string(lmp->modify->get_fix_by_id("cube")->style), "membrane/box/omp");
   EXPECT_EQ(std::string(lmp->modify->get_fix_by_id("damp")->style), "membrane/damping/omp");
+  EXPECT_EQ(std::string(lmp->modify->get_fix_by_id("nve")->style), "nve/bpm/sphere/omp");
 }
 
 TEST_F(OmpVariantsTest, FirstEvaluationEqualsThePlainStyles)
