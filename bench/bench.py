@@ -41,9 +41,11 @@ import subprocess
 import sys
 import tempfile
 
+import bench_parallel
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-CASES = ["beam", "contact", "crumple", "scaling", "parallel"]
+CASES = ["beam", "contact", "crumple", "scaling", "parallel", "hybrid", "costmodel"]
 
 FULL = {
     "beam": {"W": 80, "steps": 1000},
@@ -52,6 +54,8 @@ FULL = {
     # every size runs the same steps: the same stage of the same ramp (see the table text)
     "scaling": {"sizes": [20, 40, 80, 160], "steps": 500},
     "parallel": {"sizes": [80, 160], "ranks": 2},
+    # hybrid and costmodel use the crumple case's state
+    "costmodel": {"natoms": 20000, "W_sheet": 80, "ranks": [1, 2, 4]},
 }
 TINY = {
     "beam": {"W": 6, "steps": 20},
@@ -59,6 +63,7 @@ TINY = {
     "crumple": {"W": 6, "nprep": 100, "steps": 20, "ratio_X1": 0.6},
     "scaling": {"sizes": [6, 8], "steps": 20},
     "parallel": {"sizes": [6, 8], "ranks": 2},
+    "costmodel": {"natoms": 300, "W_sheet": 8, "ranks": [1, 2, 4]},
 }
 TARGETS = {"beam": 0.5, "contact": 0.8, "crumple": 0.5, "scaling": 0.2, "parallel": 0.85}
 
@@ -77,19 +82,24 @@ class Runner:
         self.count = 0
         self.version = None
         self.cpu_use = []    # LAMMPS's "% CPU use" of each run since the last reset
+        self.states = {}     # prepared states (data files) shared by the cases
 
-    def run(self, deck, variables, tag, ranks=1):
-        """Run one deck; return the parsed log (timings, counts) plus peak RSS (1 rank)."""
+    def run(self, deck, variables, tag, ranks=1, threads=0):
+        """Run one deck; return the parsed log (timings, counts) plus peak RSS (1 rank).
+        threads > 0: the /omp styles on that many OpenMP threads per rank (-sf omp -pk omp)."""
         self.count += 1
         log = os.path.join(self.workdir, "log.%03d.%s" % (self.count, tag))
         cmd = [self.lmp, "-nocite", "-screen", "none", "-log", log,
                "-in", os.path.join(HERE, deck), "-var", "bdir", HERE]
         for name, value in variables.items():
             cmd += ["-var", name, str(value)]
+        if threads:
+            cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
         if ranks > 1:
             cmd = self.mpiexec + ["-np", str(ranks)] + cmd
+        env = dict(os.environ, OMP_NUM_THREADS=str(max(threads, 1)))
         proc = subprocess.Popen(cmd, cwd=self.workdir, stdout=subprocess.PIPE,
-                                stderr=subprocess.STDOUT)
+                                stderr=subprocess.STDOUT, env=env)
         output = proc.stdout.read().decode(errors="replace")
         _, status, usage = os.wait4(proc.pid, 0)
         proc.returncode = os.waitstatus_to_exitcode(status)
@@ -144,6 +154,19 @@ def parse_log(text):
     m = re.findall(r"^Total # of neighbors = (\d+)", last, re.M)
     if m:
         out["neighbors"] = int(m[-1])
+    for name in ("Nlocal", "Nghost"):    # per-rank counts of the last run: ave, max, min
+        m = re.findall(r"^%s:\s+(\S+) ave\s+(\S+) max\s+(\S+) min" % name, last, re.M)
+        if m:
+            out[name.lower()] = {k: float(v) for k, v in zip(("ave", "max", "min"), m[-1])}
+    m = re.findall(r"(\d+) by (\d+) by (\d+) MPI processor grid", text)
+    if m:
+        out["grid"] = [int(v) for v in m[-1]]
+    m = re.findall(r"^Neighbor list builds = (\d+)", last, re.M)
+    if m:
+        out["neighbor_builds"] = int(m[-1])
+    m = re.search(r"^GHOSTS BOX (\S+) (\S+) (\S+) ATOMS (\d+)", text, re.M)
+    if m:
+        out["ghost_box"] = [float(v) for v in m.groups()]
     m = re.search(r"^CRUMPLE X1 (\S+) CENTER (\S+) (\S+) (\S+)", text, re.M)
     if m:
         out["crumple"] = [float(v) for v in m.groups()]
@@ -229,15 +252,28 @@ def case_contact(run, p, repeat):
             "target": "<= %g" % TARGETS["contact"]}
 
 
+def crumple_state(run, p):
+    """The crumple case's state, made once per bench run: the W sheet crumpled from X0 to X1
+    (write_data), and the variables of in.crumple.membrane that continue the compression
+    at the same rate (mode time)."""
+    key = ("crumple", p["W"], p["nprep"], p["steps"])
+    if key not in run.states:
+        data = os.path.join(run.workdir, "crumple.W%d.data" % p["W"])
+        prep = run.run("in.crumple.membrane", {"mode": "prep", "W": p["W"],
+                                               "nprep": p["nprep"], "data": data},
+                       "crumple_prep")
+        X1, cx, cy, cz = prep["crumple"]
+        X0 = p["W"] + 2.0
+        X2 = X1 - (X0 - X1) * p["steps"] / p["nprep"]    # the same compression rate
+        var = {"mode": "time", "data": data, "steps": p["steps"], "X1": X1, "X2": X2,
+               "cx": cx, "cy": cy, "cz": cz}
+        run.states[key] = (prep, X0, var)
+    return run.states[key]
+
+
 def case_crumple(run, p, repeat):
-    data = os.path.join(run.workdir, "crumple.W%d.data" % p["W"])
-    prep = run.run("in.crumple.membrane", {"mode": "prep", "W": p["W"], "nprep": p["nprep"],
-                                           "data": data}, "crumple_prep")
-    X1, cx, cy, cz = prep["crumple"]
-    X0 = p["W"] + 2.0
-    X2 = X1 - (X0 - X1) * p["steps"] / p["nprep"]    # the same compression rate
-    var = {"mode": "time", "data": data, "steps": p["steps"], "X1": X1, "X2": X2,
-           "cx": cx, "cy": cy, "cz": cz}
+    prep, X0, var = crumple_state(run, p)
+    X1, X2 = var["X1"], var["X2"]
     setups = [("stock", "in.crumple.stock"), ("MEMBRANE", "in.crumple.membrane")]
     times = {name: [] for name, _ in setups}
     cpu = {name: [] for name, _ in setups}
@@ -345,8 +381,8 @@ def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
                                                               ranks * k2["median"])}}
         big = str(pp["sizes"][-1])
         out["parallel"] = {
-            "what": "MEMBRANE step mix, 1 and %d MPI ranks: efficiency t1 / (%d t%d) "
-                    "(OpenMP: the MEMBRANE styles have no OMP variants)" % (ranks, ranks, ranks),
+            "what": "MEMBRANE step mix, 1 and %d MPI ranks: efficiency t1 / (%d t%d)"
+                    % (ranks, ranks, ranks),
             "ranks": ranks, "runs": rows, "ratio": rows[big]["efficiency"],
             "ratio_cpu": rows[big]["efficiency_cpu"],
             "compared": "parallel efficiency at W = %s" % big,
@@ -356,6 +392,8 @@ def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
 
 def judge(cases):
     for name, c in cases.items():
+        if name in ("hybrid", "costmodel"):    # measured and modelled, no target
+            continue
         r = c["ratio"]["min"]
         if name == "scaling":
             c["holds"] = c["spread"] <= TARGETS[name]
@@ -412,7 +450,7 @@ def fmt(s):
 
 
 def yes(flag):
-    return "yes" if flag else "**no**"
+    return "-" if flag is None else ("yes" if flag else "**no**")
 
 
 def write_markdown(path, res):
@@ -485,15 +523,8 @@ def write_markdown(path, res):
               "continue the compression to %.2f in %d steps, 1 rank. Both take the read state "
               "as the bonds' reference state." % (FULL_OR(res, "crumple")["W"], x["atoms"],
                                                   x["bonds"] or 0, pr["X0"], pr["X1"],
-                                                  pr["steps"], pr["X2"], x["steps"]), "",
-              "| set-up | ns per atom-step (min / median / max) | Pair | Bond | Neigh | Comm "
-              "| Modify | Output + Other |", "|---|---|---|---|---|---|---|---|"]
-        for name, r in x["runs"].items():
-            s = r["sections_ns_per_atom_step_of_fastest"]
-            L.append("| %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |" % (
-                name, fmt(r["ns_per_atom_step"]), s.get("Pair", 0), s.get("Bond", 0),
-                s.get("Neigh", 0), s.get("Comm", 0), s.get("Modify", 0),
-                s.get("Output", 0) + s.get("Other", 0)))
+                                                  pr["steps"], pr["X2"], x["steps"]), ""]
+        L += bench_parallel.section_table("set-up", x["runs"], fmt)
         L += ["", "stock = bpm/rotational + granular hooke (zero damping, no friction) + fix "
               "wall/harmonic (six faces, variable positions) + fix viscous + fix viscous/sphere; "
               "MEMBRANE = membrane/beam + membrane/contact + fix membrane/box + fix "
@@ -534,8 +565,7 @@ def write_markdown(path, res):
         x = c["parallel"]
         n = x["ranks"]
         L += ["## Parallel (MPI)", "",
-              "Same step mix, 1 and %d ranks (mpirun). OpenMP: the MEMBRANE styles have no OMP "
-              "variants, so only MPI is measured." % n, "",
+              "Same step mix, 1 and %d ranks (mpirun); OpenMP: the next section." % n, "",
               "| W | spheres | steps | ns per atom-step, 1 rank | ns per atom-step, %d ranks | "
               "efficiency t1/(%d t%d) | same with CPU-scaled times |" % (n, n, n),
               "|---|---|---|---|---|---|---|"]
@@ -548,6 +578,10 @@ def write_markdown(path, res):
                 fmt(r["ns_per_atom_step_np%d" % n]), r["efficiency"]["min"],
                 r["efficiency"]["median"], cpu))
         L.append("")
+    if "hybrid" in c:
+        L += bench_parallel.markdown_hybrid(c["hybrid"], fmt)
+    if "costmodel" in c:
+        L += bench_parallel.markdown_costmodel(c["costmodel"])
     with open(path, "w") as f:
         f.write("\n".join(L))
 
@@ -597,7 +631,7 @@ def main(argv=None):
     try:
         for name in only:
             run.cpu_use = []
-            if name in ("beam", "contact", "crumple"):
+            if name in ("beam", "contact", "crumple", "hybrid", "costmodel"):
                 print("bench: %s ..." % name, flush=True)
             if name == "beam":
                 cases["beam"] = case_beam(run, params["beam"], repeat)
@@ -605,6 +639,12 @@ def main(argv=None):
                 cases["contact"] = case_contact(run, params["contact"], repeat)
             elif name == "crumple":
                 cases["crumple"] = case_crumple(run, params["crumple"], repeat)
+            elif name == "hybrid":
+                cases["hybrid"] = bench_parallel.case_hybrid(
+                    run, crumple_state(run, params["crumple"]), repeat, stats, ratio)
+            elif name == "costmodel":
+                cases["costmodel"] = bench_parallel.case_costmodel(
+                    run, crumple_state(run, params["crumple"]), params["costmodel"])
             if name in cases and run.cpu_use:
                 cases[name]["cpu_use_percent"] = stats(run.cpu_use)
         do_s, do_p = "scaling" in only, "parallel" in only

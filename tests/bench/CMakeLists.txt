@@ -6,3 +6,7 @@ add_test(NAME bench.harness
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_harness.py)
 set_tests_properties(bench.harness PROPERTIES LABELS "bench;mpi" ENVIRONMENT "${_env}"
                      TIMEOUT 900)
+add_test(NAME bench.cost_model
+         COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_cost_model.py)
+set_tests_properties(bench.cost_model PROPERTIES LABELS "bench" ENVIRONMENT "${_env}")

@@ -10,7 +10,8 @@ import pathlib
 import subprocess
 
 SOURCE = pathlib.Path(os.environ.get("MEMBRANE_SOURCE_DIR", pathlib.Path(__file__).parents[2]))
-CASES = ["beam", "contact", "crumple", "scaling", "parallel"]
+CASES = ["beam", "contact", "crumple", "scaling", "parallel", "hybrid", "costmodel"]
+MEASURED_ONLY = {"hybrid", "costmodel"}    # no target: holds is None
 
 
 def numbers(tree):
@@ -39,8 +40,11 @@ def test_tiny_harness_writes_every_case(tmp_path):
     assert list(res["cases"]) == CASES
     for name, case in res["cases"].items():
         assert isinstance(case["ratio"]["min"], float) and case["ratio"]["min"] > 0, name
-        assert isinstance(case["holds"], bool), name
-        values = numbers(case["runs"])
+        if name in MEASURED_ONLY:
+            assert case["holds"] is None, name
+        else:
+            assert isinstance(case["holds"], bool), name
+        values = numbers(case["runs" if "runs" in case else "rows"])
         assert values and all(math.isfinite(v) for v in values), name
     beam = res["cases"]["beam"]
     assert set(beam["runs"]) == {"bpm/rotational", "membrane/beam"}
@@ -56,10 +60,19 @@ def test_tiny_harness_writes_every_case(tmp_path):
         assert row["maxrss_kb"] > 0 and row["rss_bytes_per_atom"] > 0
     for row in res["cases"]["parallel"]["runs"].values():
         assert row["efficiency"]["min"] > 0
+    hybrid = res["cases"]["hybrid"]
+    assert set(hybrid["runs"]) == {"1 x 1 plain", "1 x 1 omp", "1 x 2 omp", "2 x 1 plain",
+                                   "2 x 1 omp"}
+    cost = res["cases"]["costmodel"]
+    # the ghost formula (M3) against LAMMPS's counts at 1, 2, 4 ranks
+    assert [c["ranks"] for c in cost["checks"]] == [1, 2, 4, 2, 4]
+    for check in cost["checks"]:
+        assert check["measured"] > 0 and abs(check["model"] / check["measured"] - 1) < 0.15, check
+    assert {row["cores"] for row in cost["rows"]} == {1, 64, 512}
 
     md = (tmp_path / "results.md").read_text()
     for heading in ("## Summary", "## Beam", "## Contact", "## Crumple", "## Scaling",
-                    "## Parallel"):
+                    "## Parallel", "## Hybrid", "## Cost model"):
         assert heading in md, heading
     assert res["lammps_version"] in md
     # the tiny run never overwrites the committed full results
@@ -69,6 +82,8 @@ def test_tiny_harness_writes_every_case(tmp_path):
 def test_ratio_of_a_time_below_the_cpu_clock_is_none():
     # a --tiny run can print "0.0% CPU use": its CPU-scaled time is 0 (a CI run divided by it)
     import importlib.util
+    import sys
+    sys.path.insert(0, str(SOURCE / "bench"))    # bench.py's own modules
     spec = importlib.util.spec_from_file_location("bench_module", SOURCE / "bench" / "bench.py")
     bench = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bench)

@@ -1,0 +1,192 @@
+"""The benchmark cases of parallel runs beyond the MPI efficiency: OpenMP against MPI on the
+crumple state (hybrid), and the cost model of a cluster run (costmodel, bench/cost_model.py).
+Called by bench.py, which owns the runner, the statistics and the report."""
+
+import math
+
+import cost_model
+
+# hybrid: (label, MPI ranks, OpenMP threads per rank; 0 = the plain styles)
+HYBRID_SETUPS = [("1 x 1 plain", 1, 0), ("1 x 1 omp", 1, 1), ("1 x 2 omp", 1, 2),
+                 ("2 x 1 plain", 2, 0), ("2 x 1 omp", 2, 1)]
+
+# costmodel assumptions (written beside the model in results.md)
+ALPHA_NS = 2000.0             # MPI latency per message between nodes (InfiniBand class)
+BETA_BYTES_PER_NS = 5.0       # per-rank bandwidth, 5 GB/s
+TARGET_N_DOF = 1.0e6          # 6 degrees of freedom per sphere
+TARGET_STEPS = 7.0e6          # t = 700 at dt = 1e-4, as the W = 40 and 80 full runs
+TARGET_CORES = [64, 512]
+TETHER_CUTOFF = 2.1           # ghost cutoff with tethers at sqrt(3) d: Lmax + skin, rounded up
+CRUMPLED_PHI = [0.5, 0.8]
+
+
+def case_hybrid(run, state, repeat, stats, ratio):
+    """ns per atom-step of the crumple state for each of HYBRID_SETUPS (wall time)."""
+    _, _, var = state
+    times = {label: [] for label, _, _ in HYBRID_SETUPS}
+    sections = {label: [] for label, _, _ in HYBRID_SETUPS}
+    info = {}
+    for _ in range(repeat):
+        for label, ranks, threads in HYBRID_SETUPS:
+            r = run.run("in.crumple.membrane", var, "hybrid_%dx%d" % (ranks, threads), ranks,
+                        threads)
+            n = r["atoms"] * r["steps"]
+            times[label].append(r["loop"] * 1e9 / n)
+            sections[label].append({k: v * 1e9 / n for k, v in r["sections"].items()})
+            info = {"atoms": r["atoms"], "steps": r["steps"]}
+    runs = {}
+    for label in times:
+        best = min(range(len(times[label])), key=times[label].__getitem__)
+        runs[label] = {"ns_per_atom_step": stats(times[label]),
+                       "sections_ns_per_atom_step_of_fastest": sections[label][best]}
+    t = {label: r["ns_per_atom_step"] for label, r in runs.items()}
+    return {"what": "crumple state, loop time per atom-step (ns) by ranks x threads", **info,
+            "runs": runs, "compared": "1 x 2 omp / 2 x 1 plain (time)",
+            "ratio": ratio(t["1 x 2 omp"], t["2 x 1 plain"]),
+            "omp_overhead": ratio(t["1 x 1 omp"], t["1 x 1 plain"]),
+            "thread_speedup": ratio(t["1 x 1 plain"], t["1 x 2 omp"]),
+            "target": "measured (no target)", "holds": None}
+
+
+def _counts(run, deck, var, ranks, tag):
+    r = run.run(deck, var, tag, ranks)
+    steps = max(r["steps"], 1)
+    return {"ranks": ranks, "grid": r.get("grid"), "nlocal": r.get("nlocal"),
+            "nghost": r.get("nghost"), "box": r.get("ghost_box"), "atoms": r["atoms"],
+            "loop_ns_per_step": r["loop"] * 1e9 / steps,
+            "comm_ns_per_step": r["sections"].get("Comm", 0.0) * 1e9 / steps, "steps": r["steps"]}
+
+
+def case_costmodel(run, state, p, hybrid=None):
+    """Counts at 1, 2, 4 ranks (4 oversubscribed: counts only), t_atom and t_ghost from the
+    crumple state at 1 and 2 ranks, (M3) checked against the counts, and the predictions."""
+    _, _, var = state
+    checks = []
+    # (M3) on a dense random packing (periodic) and on the flat sheet (shrink-wrapped)
+    for ranks in p["ranks"]:
+        c = _counts(run, "in.ghosts", {"natoms": p["natoms"], "cutoff": 3.5}, ranks,
+                    "ghosts_np%d" % ranks)
+        lx, ly, lz = c["box"][:3]
+        model = cost_model.ghosts(ranks, (lx, ly, lz), c["atoms"] / (lx * ly * lz), 3.5,
+                                  tuple(c["grid"]), periodic=True)
+        checks.append({"state": "dense packing (periodic, phi 0.6)", "ranks": ranks,
+                       "grid": c["grid"], "measured": c["nghost"]["ave"], "model": model})
+    N_sheet, lengths, density = cost_model.sheet_state(p["W_sheet"])
+    for ranks in p["ranks"][1:]:
+        c = _counts(run, "in.crumple.membrane", {"mode": "flat", "W": p["W_sheet"], "steps": 0},
+                    ranks, "sheet_np%d" % ranks)
+        model = cost_model.ghosts(ranks, lengths, density, 3.5, tuple(c["grid"]))
+        checks.append({"state": "flat sheet W = %d" % p["W_sheet"], "ranks": ranks,
+                       "grid": c["grid"], "measured": c["nghost"]["ave"], "model": model})
+
+    # t_atom, t_ghost from the crumple state (2 ranks: the machine's 2 cores)
+    one = _counts(run, "in.crumple.membrane", var, 1, "cost_np1")
+    two = _counts(run, "in.crumple.membrane", var, 2, "cost_np2")
+    t_atom = one["loop_ns_per_step"] / one["atoms"]
+    t_ghost = two["comm_ns_per_step"] / max(two["nghost"]["ave"], 1.0)
+    imbalance = {str(two["ranks"]): two["nlocal"]["max"] / two["nlocal"]["ave"]}
+
+    # predictions for the target size
+    N = int(round(TARGET_N_DOF / 6.0))
+    W = int(round(math.sqrt(N * math.sqrt(3.0) / 2.0)))    # a square sheet of N spheres
+    N_t, sheet_lengths, sheet_density = cost_model.sheet_state(W)
+    states = [("flat sheet", sheet_lengths, sheet_density)]
+    for phi in CRUMPLED_PHI:
+        lengths_c, density_c = cost_model.crumpled_state(N_t, phi)
+        states.append(("crumpled, phi %.1f" % phi, lengths_c, density_c))
+    rows = []
+    for cutoff in (3.5, TETHER_CUTOFF):
+        for P in [1] + TARGET_CORES:
+            per_state = [cost_model.step_ns(P, N_t, L, rho, cutoff, t_atom, t_ghost,
+                                            ALPHA_NS, BETA_BYTES_PER_NS)
+                         for _, L, rho in states]
+            mean_step = sum(s["step_ns"] for s in per_state) / len(per_state)
+            rows.append({"cutoff": cutoff, "cores": P,
+                         "states": [dict(s, state=name) for s, (name, _, _) in
+                                    zip(per_state, states)],
+                         "hours": mean_step * TARGET_STEPS * 1e-9 / 3600.0})
+    return {"what": "cost model of a %.0e-DOF crumple" % TARGET_N_DOF, "checks": checks,
+            "t_atom_ns": t_atom, "t_ghost_ns": t_ghost, "imbalance": imbalance,
+            "measured": {"np1": one, "np2": two},
+            "target": {"W": W, "spheres": N_t, "steps": TARGET_STEPS, "alpha_ns": ALPHA_NS,
+                       "beta_GB_per_s": BETA_BYTES_PER_NS, "phi": CRUMPLED_PHI},
+            "rows": rows, "compared": "predicted hours", "ratio": {"min": rows[-1]["hours"]},
+            "holds": None}
+
+
+SECTIONS = ["Pair", "Bond", "Neigh", "Comm", "Modify"]
+
+
+def section_table(first_column, runs, fmt):
+    """Rows of a set-up's time per atom-step and its LAMMPS timer sections (of the fastest
+    repeat), one per entry of runs."""
+    L = ["| %s | ns per atom-step (min / median / max) | %s | Output + Other |"
+         % (first_column, " | ".join(SECTIONS)), "|---|---|" + "---|" * (len(SECTIONS) + 1)]
+    for label, r in runs.items():
+        s = r["sections_ns_per_atom_step_of_fastest"]
+        L.append("| %s | %s | %s | %.1f |" % (
+            label, fmt(r["ns_per_atom_step"]), " | ".join("%.1f" % s.get(k, 0) for k in SECTIONS),
+            s.get("Output", 0) + s.get("Other", 0)))
+    return L
+
+
+def markdown_hybrid(x, fmt):
+    L = ["## Hybrid MPI x OpenMP", "",
+         "The crumple state above (%d spheres, %d steps), by MPI ranks x OpenMP threads per "
+         "rank: plain = the plain styles, omp = `-sf omp -pk omp N` (membrane/beam/omp, "
+         "membrane/contact/omp, membrane/box/omp, membrane/damping/omp, nve/bpm/sphere/omp; "
+         "neighbor lists built by the OPENMP package's threaded builds)." % (x["atoms"],
+                                                                              x["steps"]), ""]
+    L += section_table("ranks x threads", x["runs"], fmt)
+    L += ["", "1 x 2 (threads) against 2 x 1 (ranks), time ratio of the minima: %.3f "
+          "(median %.3f); the /omp styles on one thread against the plain ones: %.3f; "
+          "speed-up of 2 threads over the plain styles on 1 rank: %.2f." % (
+              x["ratio"]["min"], x["ratio"]["median"], x["omp_overhead"]["min"],
+              x["thread_speedup"]["min"]), ""]
+    return L
+
+
+def markdown_costmodel(x):
+    t = x["target"]
+    L = ["## Cost model for a cluster", "",
+         "Model (bench/cost_model.py, equations M1-M4): per rank and step, T = t_atom "
+         "n_local + t_ghost n_ghost + T_net; n_ghost from the ghost shell of each sub-box "
+         "of LAMMPS's processor grid (M3); T_net = latency per message and per allreduce "
+         "round, plus %d bytes per ghost over the bandwidth (M4)." % cost_model.BYTES_PER_GHOST,
+         "", "Measured here: t_atom = %.1f ns per atom-step (1 rank, crumple state); "
+         "t_ghost = %.1f ns per ghost and step (LAMMPS's Comm time per step and ghost, 2 ranks "
+         "on this machine's 2 cores: pack, copy, unpack in shared memory); load imbalance of LAMMPS's brick "
+         "grid on the crumple state at 2 ranks (max / mean local atoms): %s." % (
+             x["t_atom_ns"], x["t_ghost_ns"],
+             ", ".join("%s ranks %.2f" % kv for kv in x["imbalance"].items())), "",
+         "Check of (M3) against the ghost counts LAMMPS prints (4 ranks oversubscribed: "
+         "counts only):", "",
+         "| state | ranks | grid | ghosts per rank, measured | model (M3) | model / measured |",
+         "|---|---|---|---|---|---|"]
+    for c in x["checks"]:
+        L.append("| %s | %d | %s | %.0f | %.0f | %.2f |" % (
+            c["state"], c["ranks"], " x ".join(str(g) for g in c["grid"]), c["measured"],
+            c["model"], c["model"] / c["measured"] if c["measured"] else float("nan")))
+    L += ["", "Prediction: a %.0e-degree-of-freedom crumple, W = %d (%d spheres), %.0e steps. "
+          "Assumptions: latency %.1f us per message and per allreduce round, %.0f GB/s per "
+          "rank, one rank per core, balanced sub-domains (imbalance 1: with LAMMPS's brick "
+          "grid a crumpled ball needs `balance` or `fix balance ... rcb`), the ghost work per "
+          "ghost as measured here, uniform density in the state's box (the flat sheet, and "
+          "crumpled balls at phi %s); the run's mean step is the mean of the three states."
+          % (TARGET_N_DOF, t["W"], t["spheres"], t["steps"], t["alpha_ns"] / 1000.0,
+             t["beta_GB_per_s"], " and ".join("%.1f" % v for v in t["phi"])), "",
+          "| ghost cutoff | cores | state | grid | local | ghosts | atoms [us] | ghosts [us] "
+          "| network [us] | step [us] | efficiency | run [hours] |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for row in x["rows"]:
+        for i, s in enumerate(row["states"]):
+            L.append("| %s | %d | %s | %s | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.2f | %s |"
+                     % (row["cutoff"], row["cores"], s["state"],
+                        " x ".join(str(g) for g in s["grid"]), s["local"], s["ghosts"],
+                        s["atoms_ns"] / 1e3, s["ghosts_ns"] / 1e3, s["network_ns"] / 1e3,
+                        s["step_ns"] / 1e3, s["efficiency"],
+                        "%.1f" % row["hours"] if i == 0 else ""))
+    L += ["", "Ghost cutoff 3.5 is `potentials/paper.membrane`'s (beams stretched to 3 d); "
+          "%.1f is what tethered beams (Lmax = sqrt(3) d, `paper-tethered`) need with the "
+          "0.3 skin." % TETHER_CUTOFF, ""]
+    return L
