@@ -25,6 +25,10 @@ endif()
 add_library(membraneplugin MODULE membraneplugin.cpp ${MEMBRANE_STYLE_SOURCES})
 target_link_libraries(membraneplugin PRIVATE membrane_lammps_headers)
 if(MEMBRANE_WITH_OPENMP)
+  # nve/bpm/sphere/omp repeats the stock integrator's arithmetic bit for bit: no contraction
+  # into fused multiply-adds in its vector clones (the stock one is built for the baseline)
+  set_source_files_properties(fix_nve_bpm_sphere_omp.cpp PROPERTIES COMPILE_OPTIONS
+                              -ffp-contract=off)
   target_include_directories(membraneplugin SYSTEM PRIVATE "${LAMMPS_SOURCE_DIR}/src/OPENMP")
   target_compile_definitions(membraneplugin PRIVATE MEMBRANE_WITH_OPENMP LMP_OPENMP)
   target_link_libraries(membraneplugin PRIVATE OpenMP::OpenMP_CXX)

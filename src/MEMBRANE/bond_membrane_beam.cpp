@@ -519,7 +519,7 @@ MEMBRANE_INLINE double BondMembraneBeam::check_tether(int i1, int i2, int type, 
                                                       const BeamResult &result)
 {
   const double Lmax = tether[type];
-  if (!(Lmax > 0.0)) return membrane::axial_strain(result.stretch, L0);
+  if (!(Lmax > 0.0)) return result.strain;
   if (result.stretch >= Lmax - L0)
     error->one(FLERR,
                "Bond style membrane/beam: the bond of atoms {} and {} reached its tether length "

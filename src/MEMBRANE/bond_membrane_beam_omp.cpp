@@ -20,14 +20,15 @@ BondMembraneBeamOMP::BondMembraneBeamOMP(LAMMPS *lmp) : BondMembraneBeam(lmp), T
 
 /* ----------------------------------------------------------------------
    the references of new bonds are taken before the threads start (they
-   write history rows of both ends' atoms); each thread then runs the plain
-   style's loop on its range of the bond list
+   write history rows of both ends' atoms), at the steps that rebuilt the
+   bond list; each thread then runs the plain style's loop on its range
 ------------------------------------------------------------------------- */
 
 void BondMembraneBeamOMP::compute(int eflag, int vflag)
 {
   const bool first = begin_compute(eflag, vflag);
-  store_new_bonds();
+  // a bond can be new only in a rebuilt bond list (neighbor->ago 0: this step's build)
+  if (neighbor->ago == 0) store_new_bonds();
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;

@@ -8,9 +8,46 @@
 #include "fix_nve_bpm_sphere_omp.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "math_extra.h"
 
+#include "membrane_kernel_defs.h"
+#include "membrane_omp.h"
+
 using namespace LAMMPS_NS;
+
+namespace {
+
+// Quaternions updated kLanes atoms at a time: the loop over the lanes vectorises.
+constexpr int kLanes = 8;
+
+// MathExtra::richardson_sphere (src/math_extra.cpp) on each lane of q (4 x kLanes) with
+// the spins w (3 x kLanes): the same operations in the same order, through the same inline
+// helpers (vecquat, qnormalize), so each lane's result is the stock function's bit for bit
+// (this file is compiled with -ffp-contract=off: no fused multiply-adds in the vector clones).
+MEMBRANE_TARGET_CLONES void richardson_lanes(double q[4][kLanes], double w[3][kLanes], double dtq)
+{
+  for (int l = 0; l < kLanes; l++) {
+    double ql[4] = {q[0][l], q[1][l], q[2][l], q[3][l]};
+    double wl[3] = {w[0][l], w[1][l], w[2][l]};
+    double wq[4];
+    MathExtra::vecquat(wl, ql, wq);
+    double qfull[4];
+    for (int k = 0; k < 4; k++) qfull[k] = ql[k] + dtq * wq[k];
+    MathExtra::qnormalize(qfull);
+    double qhalf[4];
+    for (int k = 0; k < 4; k++) qhalf[k] = ql[k] + 0.5 * dtq * wq[k];
+    MathExtra::qnormalize(qhalf);
+    MathExtra::vecquat(wl, qhalf, wq);
+    for (int k = 0; k < 4; k++) qhalf[k] += 0.5 * dtq * wq[k];
+    MathExtra::qnormalize(qhalf);
+    for (int k = 0; k < 4; k++) ql[k] = 2.0 * qhalf[k] - qfull[k];
+    MathExtra::qnormalize(ql);
+    for (int k = 0; k < 4; k++) q[k][l] = ql[k];
+  }
+}
+
+}    // namespace
 
 FixNVEBPMSphereOMP::FixNVEBPMSphereOMP(LAMMPS *lmp, int narg, char **arg) :
     FixNVEBPMSphere(lmp, narg, arg)
@@ -25,6 +62,27 @@ int FixNVEBPMSphereOMP::integrated_atoms() const
 
 void FixNVEBPMSphereOMP::initial_integrate(int /*vflag*/)
 {
+  const int nlocal = integrated_atoms();
+  const int nthreads = comm->nthreads;
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthreads)
+#endif
+  {
+    int from = 0, to = nlocal;
+#if defined(_OPENMP)
+    membrane::thread_range(nlocal, nthreads, omp_get_thread_num(), from, to);
+#endif
+    initial_range(from, to);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the stock fix's half-kick and drift of v, x and omega, atom by atom, and
+   its quaternion update, kLanes atoms at a time
+------------------------------------------------------------------------- */
+
+void FixNVEBPMSphereOMP::initial_range(int from, int to)
+{
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
@@ -34,13 +92,22 @@ void FixNVEBPMSphereOMP::initial_integrate(int /*vflag*/)
   const double *radius = atom->radius;
   const double *rmass = atom->rmass;
   const int *mask = atom->mask;
-  const int nlocal = integrated_atoms();
   const double dtq = 0.5 * dtv;
 
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static)
-#endif
-  for (int i = 0; i < nlocal; i++) {
+  int lane_atom[kLanes];
+  double q[4][kLanes], w[3][kLanes];
+  int count = 0;
+  auto flush = [&]() {
+    for (int l = count; l < kLanes; l++) {    // pad with lane 0 (results not used)
+      for (int k = 0; k < 4; k++) q[k][l] = q[k][0];
+      for (int k = 0; k < 3; k++) w[k][l] = w[k][0];
+    }
+    richardson_lanes(q, w, dtq);
+    for (int l = 0; l < count; l++)
+      for (int k = 0; k < 4; k++) quat[lane_atom[l]][k] = q[k][l];
+    count = 0;
+  };
+  for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / rmass[i];
     for (int k = 0; k < 3; k++) {
@@ -50,8 +117,12 @@ void FixNVEBPMSphereOMP::initial_integrate(int /*vflag*/)
     const double particle_inertia = inertia * (radius[i] * radius[i] * rmass[i]);
     const double dtirotate = dtf / particle_inertia;
     for (int k = 0; k < 3; k++) omega[i][k] += dtirotate * torque[i][k];
-    MathExtra::richardson_sphere(quat[i], omega[i], dtq);
+    for (int k = 0; k < 4; k++) q[k][count] = quat[i][k];
+    for (int k = 0; k < 3; k++) w[k][count] = omega[i][k];
+    lane_atom[count++] = i;
+    if (count == kLanes) flush();
   }
+  if (count > 0) flush();
 }
 
 void FixNVEBPMSphereOMP::final_integrate()

@@ -3,8 +3,10 @@
    The BPM package's fix nve/bpm/sphere (velocity Verlet with Richardson
    quaternion updates) with its per-atom loops split over OpenMP threads, so
    that -sf omp threads the whole step of a membrane deck, not only the force
-   styles. Each atom's update is the stock fix's arithmetic on that atom
-   alone: results are bit for bit the stock fix's on any number of threads.
+   styles, and its quaternion updates run several atoms at a time (vector
+   instructions). Each atom's update is the stock fix's arithmetic on that
+   atom alone: results are bit for bit the stock fix's on any number of
+   threads.
    Documentation: doc/fix_membrane_damping.rst (Accelerator variant).
 ------------------------------------------------------------------------- */
 
@@ -29,6 +31,7 @@ class FixNVEBPMSphereOMP : public FixNVEBPMSphere {
 
  private:
   int integrated_atoms() const;
+  void initial_range(int from, int to);
 };
 
 }    // namespace LAMMPS_NS

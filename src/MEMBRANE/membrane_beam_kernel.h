@@ -63,6 +63,7 @@
 #define MEMBRANE_BEAM_KERNEL_H
 
 #include "membrane_kernel_defs.h"
+#include "membrane_strain_kernel.h"
 
 #include <algorithm>
 #include <array>
@@ -114,6 +115,7 @@ struct BeamResult {
   double f1[3], f2[3];    // forces on end 1, end 2
   double t1[3], t2[3];    // torques on end 1, end 2 (space frame)
   double stretch;         // s = L - L0
+  double strain;          // s/L0 (S1 of membrane_strain_kernel.h), in the lanes' vector loop
   double twist;           // phi (B3), radians, with its winding (keep it as the next twist_prev)
   double theta_h[2];      // out-of-plane bending angles at end 1, 2 (B4)
   double theta_w[2];      // in-plane bending angles at end 1, 2 (B4)
@@ -451,6 +453,7 @@ MEMBRANE_INLINE void beam_compute(const double dx[3], const Rotation &R1, const 
   axial_law(kin.s, k, U_axial, N);
   r.energy = U_axial + elastic_moments(kin, k, M);
   r.stretch = kin.s;
+  r.strain = axial_strain(kin.s, ref.L0);
   r.twist = kin.phi;
   for (int a = 0; a < 2; ++a) {
     r.theta_h[a] = kin.th[a];

@@ -483,6 +483,26 @@ TEST(BeamKernel, ObjectiveUnderLargeRigidRotations)
   }
 }
 
+TEST(BeamKernel, StrainIsTheStretchOverTheRestLength)
+{
+  // (S1): the strain the style watches for self-avoidance, computed in the kernel's lanes
+  Rng rng(77);
+  for (int trial = 0; trial < 20; ++trial) {
+    Bond b;
+    const double L0 = rng.uniform(0.5, 2.0);
+    b.dx = scale(L0, rng.direction());
+    b.q1 = rng.any_rotation();
+    b.q2 = rng.any_rotation();
+    ASSERT_TRUE(membrane::beam_reference(b.dx.data(), b.q1.data(), b.q2.data(), b.ref));
+    b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, BeamTheory::euler);
+    const double L = L0 * rng.uniform(0.5, 3.0);
+    b.dx = scale(L / L0, b.dx);
+    const BeamResult r = compute(b);
+    EXPECT_NEAR(r.strain, (L - L0) / L0, 1e-14 * L / L0);
+    EXPECT_EQ(r.strain, r.stretch / b.ref.L0);
+  }
+}
+
 TEST(BeamKernel, UndeformedIsStressFree)
 {
   Rng rng(2024);
