@@ -144,6 +144,20 @@ struct Bond {
   BeamStiffness k;
 };
 
+// A bond at its reference state: rest length L0 along a random direction, random end
+// rotations, stiffness of the test section (a reference that beam_reference rejects fails
+// the test).
+Bond random_reference_bond(Rng &rng, double L0, BeamTheory theory)
+{
+  Bond b;
+  b.dx = scale(L0, rng.direction());
+  b.q1 = rng.any_rotation();
+  b.q2 = rng.any_rotation();
+  EXPECT_TRUE(membrane::beam_reference(b.dx.data(), b.q1.data(), b.q2.data(), b.ref));
+  b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, theory);
+  return b;
+}
+
 BeamResult compute(const Bond &b)
 {
   BeamResult r;
@@ -488,13 +502,8 @@ TEST(BeamKernel, StrainIsTheStretchOverTheRestLength)
   // (S1): the strain the style watches for self-avoidance, computed in the kernel's lanes
   Rng rng(77);
   for (int trial = 0; trial < 20; ++trial) {
-    Bond b;
     const double L0 = rng.uniform(0.5, 2.0);
-    b.dx = scale(L0, rng.direction());
-    b.q1 = rng.any_rotation();
-    b.q2 = rng.any_rotation();
-    ASSERT_TRUE(membrane::beam_reference(b.dx.data(), b.q1.data(), b.q2.data(), b.ref));
-    b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, BeamTheory::euler);
+    Bond b = random_reference_bond(rng, L0, BeamTheory::euler);
     const double L = L0 * rng.uniform(0.5, 3.0);
     b.dx = scale(L / L0, b.dx);
     const BeamResult r = compute(b);
@@ -508,13 +517,8 @@ TEST(BeamKernel, UndeformedIsStressFree)
   Rng rng(2024);
   for (BeamTheory theory : kTheories) {
     for (int trial = 0; trial < 20; ++trial) {
-      Bond b;
       const double L0 = rng.uniform(0.5, 2.0);
-      b.dx = scale(L0, rng.direction());
-      b.q1 = rng.any_rotation();
-      b.q2 = rng.any_rotation();
-      ASSERT_TRUE(membrane::beam_reference(b.dx.data(), b.q1.data(), b.q2.data(), b.ref));
-      b.k = membrane::beam_stiffness(membrane::beam_section(kE, kNu, kW, kH), L0, theory);
+      const Bond b = random_reference_bond(rng, L0, theory);
       // Scales: force ~ k_axial L0 + k_bend/L0, torque ~ force L0, energy ~ force L0.
       const double F = b.k.k_axial * L0 + (b.k.kh_diag + b.k.kw_diag + b.k.k_twist) / L0;
       const double eps = std::numeric_limits<double>::epsilon();
