@@ -45,7 +45,7 @@ import bench_parallel
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-CASES = ["beam", "contact", "crumple", "scaling", "parallel", "hybrid", "costmodel"]
+CASES = ["beam", "contact", "crumple", "scaling", "parallel", "hybrid", "costmodel", "profile"]
 
 FULL = {
     "beam": {"W": 80, "steps": 1000},
@@ -65,7 +65,11 @@ TINY = {
     "parallel": {"sizes": [6, 8], "ranks": 2},
     "costmodel": {"natoms": 300, "W_sheet": 8, "ranks": [1, 2, 4]},
 }
-TARGETS = {"beam": 0.5, "contact": 0.8, "crumple": 0.5, "scaling": 0.2, "parallel": 0.85}
+# the performance issue's targets: beam <= 0.3 x bpm/rotational, the crumple step <= 0.25 x
+# the stock set-up and <= 130 ns per atom-step on one core, parallel efficiency >= 0.9 at
+# W = 160; contact and scaling from the first benchmarks
+TARGETS = {"beam": 0.3, "contact": 0.8, "crumple": 0.25, "scaling": 0.2, "parallel": 0.9,
+           "crumple_ns": 130.0}
 
 
 class RunError(RuntimeError):
@@ -84,9 +88,10 @@ class Runner:
         self.cpu_use = []    # LAMMPS's "% CPU use" of each run since the last reset
         self.states = {}     # prepared states (data files) shared by the cases
 
-    def run(self, deck, variables, tag, ranks=1, threads=0):
+    def run(self, deck, variables, tag, ranks=1, threads=0, wrapper=()):
         """Run one deck; return the parsed log (timings, counts) plus peak RSS (1 rank).
-        threads > 0: the /omp styles on that many OpenMP threads per rank (-sf omp -pk omp)."""
+        threads > 0: the /omp styles on that many OpenMP threads per rank (-sf omp -pk omp);
+        wrapper: a command that runs lmp (e.g. perf record ...)."""
         self.count += 1
         log = os.path.join(self.workdir, "log.%03d.%s" % (self.count, tag))
         cmd = [self.lmp, "-nocite", "-screen", "none", "-log", log,
@@ -95,6 +100,7 @@ class Runner:
             cmd += ["-var", name, str(value)]
         if threads:
             cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
+        cmd = list(wrapper) + cmd
         if ranks > 1:
             cmd = self.mpiexec + ["-np", str(ranks)] + cmd
         env = dict(os.environ, OMP_NUM_THREADS=str(max(threads, 1)))
@@ -392,7 +398,7 @@ def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
 
 def judge(cases):
     for name, c in cases.items():
-        if name in ("hybrid", "costmodel"):    # measured and modelled, no target
+        if name in ("hybrid", "costmodel", "profile"):    # measured and modelled, no target
             continue
         r = c["ratio"]["min"]
         if name == "scaling":
@@ -403,6 +409,12 @@ def judge(cases):
             c["holds"] = r <= TARGETS[name]
             if name == "contact":
                 c["holds_hooke"] = c["ratio_hooke"]["min"] <= TARGETS[name]
+            if name == "crumple":
+                c["holds_ns"] = (c["runs"]["MEMBRANE"]["ns_per_atom_step"]["min"]
+                                 <= TARGETS["crumple_ns"])
+    if "hybrid" in cases:
+        h = cases["hybrid"]
+        h["holds_ns"] = h["runs"]["1 x 1 omp"]["ns_per_atom_step"]["min"] <= TARGETS["crumple_ns"]
 
 
 # ----------------------------------------------------------------------------- reporting
@@ -472,7 +484,7 @@ def write_markdown(path, res):
           "| case | compared | ratio | target | holds | ratio of CPU-scaled times | LAMMPS CPU "
           "use % (min / median / max) |", "|---|---|---|---|---|---|---|"]
     for name in CASES:
-        if name not in c:
+        if name not in c or "ratio" not in c[name]:
             continue
         x = c[name]
         rr = x["ratio"]
@@ -483,6 +495,16 @@ def write_markdown(path, res):
         L.append("| %s | %s | %.3f%s | %s | %s | %s | %s |" % (
             name, x["compared"].split(";")[0], rr["min"], med, x["target"], yes(x["holds"]),
             rc, cpu))
+        if name == "crumple":
+            t = x["runs"]["MEMBRANE"]["ns_per_atom_step"]
+            L.append("| crumple (time) | MEMBRANE ns per atom-step, 1 rank | %.1f (%.1f) | <= %g "
+                     "| %s | - | %s |" % (t["min"], t["median"], TARGETS["crumple_ns"],
+                                         yes(x["holds_ns"]), cpu))
+        if name == "hybrid":
+            t = x["runs"]["1 x 1 omp"]["ns_per_atom_step"]
+            L.append("| crumple (time, -sf omp) | MEMBRANE ns per atom-step, 1 rank x 1 thread "
+                     "| %.1f (%.1f) | <= %g | %s | - | %s |" % (
+                         t["min"], t["median"], TARGETS["crumple_ns"], yes(x["holds_ns"]), cpu))
         if name == "contact":
             rh = x["ratio_hooke"]
             L.append("| contact (hooke) | membrane/contact hooke / gran/hooke | %.3f (%.3f) | %s "
@@ -580,6 +602,8 @@ def write_markdown(path, res):
         L.append("")
     if "hybrid" in c:
         L += bench_parallel.markdown_hybrid(c["hybrid"], fmt)
+    if "profile" in c:
+        L += bench_parallel.markdown_profile(c["profile"])
     if "costmodel" in c:
         L += bench_parallel.markdown_costmodel(c["costmodel"])
     with open(path, "w") as f:
@@ -631,7 +655,7 @@ def main(argv=None):
     try:
         for name in only:
             run.cpu_use = []
-            if name in ("beam", "contact", "crumple", "hybrid", "costmodel"):
+            if name in ("beam", "contact", "crumple", "hybrid", "costmodel", "profile"):
                 print("bench: %s ..." % name, flush=True)
             if name == "beam":
                 cases["beam"] = case_beam(run, params["beam"], repeat)
@@ -642,6 +666,9 @@ def main(argv=None):
             elif name == "hybrid":
                 cases["hybrid"] = bench_parallel.case_hybrid(
                     run, crumple_state(run, params["crumple"]), repeat, stats, ratio)
+            elif name == "profile":
+                cases["profile"] = bench_parallel.case_profile(
+                    run, crumple_state(run, params["crumple"]), os.environ.get("PERF", "perf"))
             elif name == "costmodel":
                 cases["costmodel"] = bench_parallel.case_costmodel(
                     run, crumple_state(run, params["crumple"]), params["costmodel"])

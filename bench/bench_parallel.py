@@ -108,10 +108,12 @@ def case_costmodel(run, state, p, hybrid=None):
     return {"what": "cost model of a %.0e-DOF crumple" % TARGET_N_DOF, "checks": checks,
             "t_atom_ns": t_atom, "t_ghost_ns": t_ghost, "imbalance": imbalance,
             "measured": {"np1": one, "np2": two},
-            "target": {"W": W, "spheres": N_t, "steps": TARGET_STEPS, "alpha_ns": ALPHA_NS,
-                       "beta_GB_per_s": BETA_BYTES_PER_NS, "phi": CRUMPLED_PHI},
-            "rows": rows, "compared": "predicted hours", "ratio": {"min": rows[-1]["hours"]},
-            "holds": None}
+            "prediction": {"W": W, "spheres": N_t, "steps": TARGET_STEPS, "alpha_ns": ALPHA_NS,
+                           "beta_GB_per_s": BETA_BYTES_PER_NS, "phi": CRUMPLED_PHI},
+            "rows": rows,
+            "compared": "predicted hours of the 1e6-DOF run, %d cores, ghost cutoff %g"
+                        % (rows[-1]["cores"], rows[-1]["cutoff"]),
+            "ratio": {"min": rows[-1]["hours"]}, "target": "model (no target)", "holds": None}
 
 
 SECTIONS = ["Pair", "Bond", "Neigh", "Comm", "Modify"]
@@ -147,7 +149,7 @@ def markdown_hybrid(x, fmt):
 
 
 def markdown_costmodel(x):
-    t = x["target"]
+    t = x["prediction"]
     L = ["## Cost model for a cluster", "",
          "Model (bench/cost_model.py, equations M1-M4): per rank and step, T = t_atom "
          "n_local + t_ghost n_ghost + T_net; n_ghost from the ghost shell of each sub-box "
@@ -189,4 +191,84 @@ def markdown_costmodel(x):
     L += ["", "Ghost cutoff 3.5 is `potentials/paper.membrane`'s (beams stretched to 3 d); "
           "%.1f is what tethered beams (Lmax = sqrt(3) d, `paper-tethered`) need with the "
           "0.3 skin." % TETHER_CUTOFF, ""]
+    return L
+
+
+# profile: perf samples of the crumple step by what they are spent on (the first matching
+# pattern of the symbol names perf reports)
+PROFILE_GROUPS = [
+    ("beam (membrane/beam: gather, kernel, apply)", ("BondMembraneBeam",)),
+    ("contacts (membrane/contact)", ("PairMembraneContact",)),
+    ("integrator (nve/bpm/sphere)", ("FixNVEBPMSphere", "richardson")),
+    ("damping (membrane/damping)", ("FixMembraneDamping",)),
+    ("walls (membrane/box)", ("FixMembraneBox",)),
+    ("neighbor lists, bond list, bond history", ("NPair", "NBin", "Neighbor::", "NTopo",
+                                                "FixBondHistory", "closest_image",
+                                                "Special::", "NStencil")),
+    ("communication", ("Comm", "AtomVec")),
+    ("memory (memset, memmove, page faults)", ("memset", "memmove", "memcpy", "[k]")),
+]
+PROFILE_FREQUENCY = 4000    # samples per second
+
+
+def perf_group_samples(report_text):
+    """Samples by PROFILE_GROUPS (and "other") of a `perf report --no-children --sort symbol
+    --stdio --show-nr-samples` text: lines "  47.03%   4731  [.] Symbol"."""
+    samples = {name: 0 for name, _ in PROFILE_GROUPS}
+    samples["other"] = 0
+    for line in report_text.splitlines():
+        parts = line.split(None, 2)
+        if len(parts) < 3 or not parts[0].endswith("%") or not parts[1].isdigit():
+            continue
+        name = next((n for n, patterns in PROFILE_GROUPS if any(p in parts[2] for p in patterns)),
+                    "other")
+        samples[name] += int(parts[1])
+    return samples
+
+
+def case_profile(run, state, perf):
+    """perf record of the crumple state (1 rank; plain styles and -sf omp -pk omp 1), the
+    loop's samples by PROFILE_GROUPS: a run of the same set-up with 0 steps is subtracted
+    (read_data and set-up), at the same sampling frequency."""
+    import shutil
+    import subprocess
+    if not shutil.which(perf):
+        return {"available": False, "what": "no %s on this machine" % perf}
+    _, _, var = state
+    out = {"available": True, "frequency": PROFILE_FREQUENCY, "runs": {}}
+    for label, threads in (("plain", 0), ("omp, 1 thread", 1)):
+        samples = {}
+        for steps in (0, var["steps"]):
+            data = "%s/perf.%d.%d.data" % (run.workdir, threads, steps)
+            r = run.run("in.crumple.membrane", dict(var, steps=steps),
+                        "profile_%d_%d" % (threads, steps), threads=threads,
+                        wrapper=[perf, "record", "-q", "-F", str(PROFILE_FREQUENCY), "-o", data])
+            report = subprocess.run([perf, "report", "-i", data, "--no-children", "--sort",
+                                     "symbol", "--stdio", "--show-nr-samples"],
+                                    capture_output=True, text=True).stdout
+            samples[steps] = perf_group_samples(report)
+        atom_steps = r["atoms"] * var["steps"]
+        ns_per_sample = 1e9 / PROFILE_FREQUENCY
+        out["runs"][label] = {k: max(samples[var["steps"]][k] - samples[0][k], 0)
+                              * ns_per_sample / atom_steps for k in samples[0]}
+    return out
+
+
+def markdown_profile(x):
+    if not x.get("available"):
+        return ["## Profile", "", "Not measured: %s." % x["what"], ""]
+    labels = list(x["runs"])
+    names = list(next(iter(x["runs"].values())))
+    L = ["## Profile of the crumple step", "",
+         "perf record (%d samples per second) of the crumple state's loop, 1 rank: the "
+         "samples of a 0-step run of the same set-up (read_data, set-up) subtracted, in ns "
+         "per atom-step by what they are spent on (perf's symbols, bench/bench_parallel.py "
+         "PROFILE_GROUPS)." % x["frequency"], "",
+         "| part | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]
+    for name in names:
+        L.append("| %s | %s |" % (name, " | ".join("%.1f" % x["runs"][lab][name]
+                                                   for lab in labels)))
+    L.append("| total | %s |" % " | ".join("%.1f" % sum(x["runs"][lab].values())
+                                           for lab in labels))
+    L.append("")
     return L

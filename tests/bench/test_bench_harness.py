@@ -10,8 +10,8 @@ import pathlib
 import subprocess
 
 SOURCE = pathlib.Path(os.environ.get("MEMBRANE_SOURCE_DIR", pathlib.Path(__file__).parents[2]))
-CASES = ["beam", "contact", "crumple", "scaling", "parallel", "hybrid", "costmodel"]
-MEASURED_ONLY = {"hybrid", "costmodel"}    # no target: holds is None
+CASES = ["beam", "contact", "crumple", "scaling", "parallel", "hybrid", "costmodel", "profile"]
+MEASURED_ONLY = {"hybrid", "costmodel", "profile"}    # no target: holds is None
 
 
 def numbers(tree):
@@ -39,6 +39,11 @@ def test_tiny_harness_writes_every_case(tmp_path):
     assert res["machine"]["nproc"] >= 1
     assert list(res["cases"]) == CASES
     for name, case in res["cases"].items():
+        if name == "profile":    # perf's samples by part (or "available": False without perf)
+            if case["available"]:
+                for shares in case["runs"].values():
+                    assert all(v >= 0 for v in shares.values()) and sum(shares.values()) > 0
+            continue
         assert isinstance(case["ratio"]["min"], float) and case["ratio"]["min"] > 0, name
         if name in MEASURED_ONLY:
             assert case["holds"] is None, name
@@ -89,3 +94,25 @@ def test_ratio_of_a_time_below_the_cpu_clock_is_none():
     spec.loader.exec_module(bench)
     assert bench.ratio({"min": 1.0, "median": 3.0}, {"min": 0.0, "median": 2.0}) == \
         {"min": None, "median": 1.5}
+
+
+def test_perf_report_lines_go_to_their_part():
+    import sys
+    sys.path.insert(0, str(SOURCE / "bench"))
+    import bench_parallel
+    report = """# Samples: 10K of event 'cpu-clock'
+#
+    47.03%          4731  [.] LAMMPS_NS::BondMembraneBeam::compute_bonds
+     8.59%           864  [.] LAMMPS_NS::NPairBinOmp<1, 1, 0, 1, 0>::build
+     2.92%           294  [.] (anonymous namespace)::richardson_lanes
+     1.35%           136  [.] LAMMPS_NS::FixNVEBPMSphereOMP::final_integrate
+     1.58%           159  [.] __memset_avx512_unaligned_erms
+     0.33%            33  [.] do_lookup_x
+"""
+    samples = bench_parallel.perf_group_samples(report)
+    assert samples["beam (membrane/beam: gather, kernel, apply)"] == 4731
+    assert samples["neighbor lists, bond list, bond history"] == 864
+    assert samples["integrator (nve/bpm/sphere)"] == 294 + 136
+    assert samples["memory (memset, memmove, page faults)"] == 159
+    assert samples["other"] == 33
+    assert sum(samples.values()) == 4731 + 864 + 294 + 136 + 159 + 33
