@@ -3,8 +3,20 @@ crumple state (hybrid), and the cost model of a cluster run (costmodel, bench/co
 Called by bench.py, which owns the runner, the statistics and the report."""
 
 import math
+import os
+import re
 
 import cost_model
+
+POTENTIALS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "potentials")
+
+
+def ghost_cutoff(potential):
+    """membrane_comm_cutoff of potentials/<potential>.membrane (its first `variable ... index`
+    line, as LAMMPS takes the first definition of an index variable)."""
+    text = open(os.path.join(POTENTIALS, potential + ".membrane")).read()
+    return float(re.search(r"^variable\s+membrane_comm_cutoff\s+index\s+(\S+)", text, re.M)
+                 .group(1))
 
 # hybrid: (label, MPI ranks, OpenMP threads per rank; 0 = the plain styles)
 HYBRID_SETUPS = [("1 x 1 plain", 1, 0), ("1 x 1 omp", 1, 1), ("1 x 2 omp", 1, 2),
@@ -16,7 +28,7 @@ BETA_BYTES_PER_NS = 5.0       # per-rank bandwidth, 5 GB/s
 TARGET_N_DOF = 1.0e6          # 6 degrees of freedom per sphere
 TARGET_STEPS = 7.0e6          # t = 700 at dt = 1e-4, as the W = 40 and 80 full runs
 TARGET_CORES = [64, 512]
-TETHER_CUTOFF = 2.1           # ghost cutoff with tethers at sqrt(3) d: Lmax + skin, rounded up
+CUTOFF_POTENTIALS = ["paper", "paper-tethered"]    # their ghost cutoffs (beams to 3 d; tethers)
 CRUMPLED_PHI = [0.5, 0.8]
 
 
@@ -62,12 +74,13 @@ def case_costmodel(run, state, p, hybrid=None):
     crumple state at 1 and 2 ranks, (M3) checked against the counts, and the predictions."""
     _, _, var = state
     checks = []
+    cutoff = ghost_cutoff("paper")    # what in.crumple.membrane uses
     # (M3) on a dense random packing (periodic) and on the flat sheet (shrink-wrapped)
     for ranks in p["ranks"]:
-        c = _counts(run, "in.ghosts", {"natoms": p["natoms"], "cutoff": 3.5}, ranks,
+        c = _counts(run, "in.ghosts", {"natoms": p["natoms"], "cutoff": cutoff}, ranks,
                     "ghosts_np%d" % ranks)
         lx, ly, lz = c["box"][:3]
-        model = cost_model.ghosts(ranks, (lx, ly, lz), c["atoms"] / (lx * ly * lz), 3.5,
+        model = cost_model.ghosts(ranks, (lx, ly, lz), c["atoms"] / (lx * ly * lz), cutoff,
                                   tuple(c["grid"]), periodic=True)
         checks.append({"state": "dense packing (periodic, phi 0.6)", "ranks": ranks,
                        "grid": c["grid"], "measured": c["nghost"]["ave"], "model": model})
@@ -75,7 +88,7 @@ def case_costmodel(run, state, p, hybrid=None):
     for ranks in p["ranks"][1:]:
         c = _counts(run, "in.crumple.membrane", {"mode": "flat", "W": p["W_sheet"], "steps": 0},
                     ranks, "sheet_np%d" % ranks)
-        model = cost_model.ghosts(ranks, lengths, density, 3.5, tuple(c["grid"]))
+        model = cost_model.ghosts(ranks, lengths, density, cutoff, tuple(c["grid"]))
         checks.append({"state": "flat sheet W = %d" % p["W_sheet"], "ranks": ranks,
                        "grid": c["grid"], "measured": c["nghost"]["ave"], "model": model})
 
@@ -95,7 +108,7 @@ def case_costmodel(run, state, p, hybrid=None):
         lengths_c, density_c = cost_model.crumpled_state(N_t, phi)
         states.append(("crumpled, phi %.1f" % phi, lengths_c, density_c))
     rows = []
-    for cutoff in (3.5, TETHER_CUTOFF):
+    for cutoff in [ghost_cutoff(name) for name in CUTOFF_POTENTIALS]:
         for P in [1] + TARGET_CORES:
             per_state = [cost_model.step_ns(P, N_t, L, rho, cutoff, t_atom, t_ghost,
                                             ALPHA_NS, BETA_BYTES_PER_NS)
@@ -188,9 +201,9 @@ def markdown_costmodel(x):
                         s["atoms_ns"] / 1e3, s["ghosts_ns"] / 1e3, s["network_ns"] / 1e3,
                         s["step_ns"] / 1e3, s["efficiency"],
                         "%.1f" % row["hours"] if i == 0 else ""))
-    L += ["", "Ghost cutoff 3.5 is `potentials/paper.membrane`'s (beams stretched to 3 d); "
-          "%.1f is what tethered beams (Lmax = sqrt(3) d, `paper-tethered`) need with the "
-          "0.3 skin." % TETHER_CUTOFF, ""]
+    L += ["", "Ghost cutoffs: %s (membrane_comm_cutoff of potentials/<name>.membrane: the "
+          "paper's set lets beams stretch to 3 d, the tethered set keeps them below sqrt(3) d)."
+          % ", ".join("%g for %s" % (ghost_cutoff(n), n) for n in CUTOFF_POTENTIALS), ""]
     return L
 
 
