@@ -83,7 +83,7 @@ def potentials_special_lj():
     return tuple(float(v) for v in m.groups())
 
 
-RECOMMENDING = ["README.md", "doc/*.rst", "doc/README.md", "docs/*", "potentials/README.md",
+RECOMMENDING = ["README.md", "doc/*.rst", "doc/*.md", "potentials/README.md",
                 "examples/README.md", "examples/*/in.*", "examples/*/remarks.md"]
 
 

@@ -1,4 +1,4 @@
-"""The calibration's conclusion on a small, cheap sheet (docs/CALIBRATION.md).
+"""The calibration's conclusion on a small, cheap sheet (doc/CALIBRATION.md).
 
 The calibration finds that what decides the crumple's stages is the damping against the
 compression time, gamma_t * 700/T, not gamma_t or T alone, and that a sheet damped far past its

@@ -2,7 +2,7 @@
 
 The quick fig6 deck (W = 10, 3e5 steps, the paper's damping) runs twice through run_figure.sh
 with checkpoints every 30000 steps: straight, and killed once its second checkpoint exists, then
-``--resume``d. What a continuation can promise (docs/restart_and_data.rst): up to the checkpoint
+``--resume``d. What a continuation can promise (doc/restart_and_data.rst): up to the checkpoint
 the two runs are the same process history, so every thermo row and dump frame before the
 checkpoint's step S is identical; at S the state (positions, the tallies, the energies) is the
 file's; after S the continuation differs at round-off level (read_restart sorts the atoms again

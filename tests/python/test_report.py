@@ -1,4 +1,4 @@
-"""Tests of membrane.report: docs/REPRODUCTION.md from figure outputs."""
+"""Tests of membrane.report: doc/REPRODUCTION.md from figure outputs."""
 
 import json
 
@@ -22,7 +22,7 @@ def test_report_references_figures_and_numbers(tmp_path):
                         str(root / "fig5" / "results" / "full")]) == 0
     (root / "fig6" / "results").mkdir(parents=True)
     (root / "fig6" / "results" / "fig6.json").write_text("{broken")
-    out = tmp_path / "docs" / "REPRODUCTION.md"
+    out = tmp_path / "doc" / "REPRODUCTION.md"
     (root / "preface.md").write_text("## What changed\n\nThe beam.\n")
     assert report.main(["--root", str(root), "--output", str(out)]) == 0
     text = out.read_text()

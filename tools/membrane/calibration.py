@@ -1,4 +1,4 @@
-"""Calibration rows: when a crumple reaches the paper's stages (docs/CALIBRATION.md).
+"""Calibration rows: when a crumple reaches the paper's stages (doc/CALIBRATION.md).
 
 Each run is a folder with the ``log.lammps`` of ``examples/fig1/in.fig1`` (its ``FIG1 PARAMS``
 line, its thermo table and its ``FIG1 STAGE`` lines), the logs ``log.resume*.lammps`` of its

@@ -1,4 +1,4 @@
-"""Write docs/REPRODUCTION.md: for each figure of the paper the picture, our numbers next to
+"""Write doc/REPRODUCTION.md: for each figure of the paper the picture, our numbers next to
 the paper's (with 95% CIs), the run size, and the remarks: ``<root>/figN/remarks.md`` (markdown,
 written by hand next to the deck: how far the run agrees with the paper, what differs and why,
 its cost) if the figure folder has one, else a placeholder. A hand-written ``<root>/preface.md``
@@ -10,7 +10,7 @@ listed as not yet produced; nothing else is required.
 
 Command line::
 
-    python3 -m membrane.report [--root examples] [--results DIR] [--output docs/REPRODUCTION.md]
+    python3 -m membrane.report [--root examples] [--results DIR] [--output doc/REPRODUCTION.md]
 """
 
 from __future__ import annotations
@@ -151,7 +151,7 @@ def section(fig: str, folder: str, output_dir: str,
 
 
 def write_report(root: str = "examples", results: Optional[str] = None,
-                 output: str = "docs/REPRODUCTION.md") -> str:
+                 output: str = "doc/REPRODUCTION.md") -> str:
     """Write the report; ``results`` holds ``figN/figN.json`` (default ``root/figN/results``)."""
     out_dir = os.path.dirname(os.path.abspath(output))
     os.makedirs(out_dir, exist_ok=True)
@@ -181,7 +181,7 @@ def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--root", default="examples")
     parser.add_argument("--results", default=None)
-    parser.add_argument("--output", default="docs/REPRODUCTION.md")
+    parser.add_argument("--output", default="doc/REPRODUCTION.md")
     args = parser.parse_args(argv)
     try:
         path = write_report(args.root, args.results, args.output)
