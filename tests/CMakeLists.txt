@@ -1,8 +1,12 @@
 # The MEMBRANE test suite, all under one ctest run:
 #   unit/    header-only kernels, GoogleTest, no LAMMPS
-#   styles/  styles through the LAMMPS C++ library API with the plugin loaded
+#   styles/  styles through the LAMMPS C++ library API with the plugin loaded: the physics
+#   reference/  one reference file per style (<style>.yaml) and the driver that checks it:
+#            newton on/off, restart, data file, single(), extract() (label styles)
 #   mpi/     the same physics on 1, 2 and 4 MPI ranks compared with a serial run
 #   python/  pytest for tools/
+#   examples/  the example decks and figure commands run in quick variants (pytest)
+#   reliability/  bad input, restart and data files, invariants, usability of build/lmp
 #   docs/    doc pages: one per registered style, LAMMPS sections, Examples run (pytest)
 #   sanitizers/  sanitize.styles: unit and style tests in a sanitized build (label sanitize)
 #   static/  cppcheck and clang-tidy over src/MEMBRANE (label static)
@@ -17,8 +21,9 @@ find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
 set(MEMBRANE_MPIEXEC ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe
     --mca btl self,vader --mca rmaps_base_oversubscribe 1)
 
-# Test fixture shared by the LAMMPS-driven tests.
-add_library(membrane_test_fixture STATIC common/lammps_fixture.cpp common/gtest_mpi_main.cpp)
+# Test fixture shared by the LAMMPS-driven tests; their main() (MPI + GoogleTest) is
+# membrane_test_main, except for the reference driver, which has its own (--generate).
+add_library(membrane_test_fixture STATIC common/lammps_fixture.cpp)
 target_include_directories(membrane_test_fixture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 # The tests drive LAMMPS through its library, so they link it (the plugin does not).
 target_link_libraries(membrane_test_fixture PUBLIC membrane_lammps_headers LAMMPS::lammps
@@ -27,6 +32,9 @@ target_compile_definitions(membrane_test_fixture PRIVATE
   MEMBRANE_PLUGIN_FILE="$<TARGET_FILE:membraneplugin>")
 add_dependencies(membrane_test_fixture membraneplugin)
 membrane_sanitize(membrane_test_fixture)
+add_library(membrane_test_main STATIC common/gtest_mpi_main.cpp)
+target_link_libraries(membrane_test_main PUBLIC GTest::gtest membrane_lammps_headers)
+membrane_sanitize(membrane_test_main)
 
 # The plugin is built against LAMMPS's headers only (cmake/MembraneLAMMPS.cmake): no liblammps
 # among its needed libraries.
@@ -37,9 +45,11 @@ set_tests_properties(build.plugin_headers_only PROPERTIES LABELS "styles")
 
 add_subdirectory(unit)
 add_subdirectory(styles)
+add_subdirectory(reference)
 add_subdirectory(mpi)
 add_subdirectory(python)
 add_subdirectory(examples)
+add_subdirectory(reliability)
 add_subdirectory(docs)
 add_subdirectory(sanitizers)
 add_subdirectory(static)

@@ -9,7 +9,7 @@ set(MEMBRANE_MPI_TESTS
   test_mpi_sheet.cpp
 )
 add_executable(membrane_mpi_tests ${MEMBRANE_MPI_TESTS})
-target_link_libraries(membrane_mpi_tests PRIVATE membrane_test_fixture)
+target_link_libraries(membrane_mpi_tests PRIVATE membrane_test_fixture membrane_test_main)
 membrane_sanitize(membrane_mpi_tests)
 foreach(np 1 2 4)
   add_test(NAME mpi.np${np}

@@ -1,7 +1,7 @@
 // The same decks on the ranks of this mpirun and serially on rank 0 agree.
 #include "mpi_compare.h"
 
-#include "../styles/beam_decks.h"
+#include "../common/beam_decks.h"
 
 #include <string>
 

@@ -3,7 +3,7 @@
 // a folded, wrinkled beam sheet vibrating (atoms migrate, bonds cross sub-domains).
 #include "mpi_compare.h"
 
-#include "../styles/beam_decks.h"
+#include "../common/beam_decks.h"
 
 #include <string>
 

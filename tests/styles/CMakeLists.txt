@@ -10,7 +10,7 @@ set(MEMBRANE_STYLE_TESTS
   test_pair_membrane_contact.cpp
 )
 add_executable(membrane_style_tests ${MEMBRANE_STYLE_TESTS})
-target_link_libraries(membrane_style_tests PRIVATE membrane_test_fixture membrane_kernels)
+target_link_libraries(membrane_style_tests PRIVATE membrane_test_fixture membrane_test_main membrane_kernels)
 membrane_sanitize(membrane_style_tests)
 gtest_discover_tests(membrane_style_tests TEST_PREFIX "styles." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS "styles")

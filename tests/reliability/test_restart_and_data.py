@@ -1,6 +1,6 @@
 """A run split by write_restart / read_restart continues the unsplit run.
 
-The deck tests/examples/decks/in.quickstart_restart is the quick quickstart crumple (W = 10, the paper's
+The deck tests/reliability/decks/in.quickstart_restart is the quick quickstart crumple (W = 10, the paper's
 parameters, same set-up as examples/quickstart/in.quickstart -var quick 1) with the cube's
 X(t) written as a function of ``step`` (the quickstart's ``elapsed`` restarts at 0 with each
 run) and a faster ramp (nsteps = 1e5 instead of 3e5) so that the sheet is already in contact
@@ -52,7 +52,7 @@ import pytest
 
 from conftest import SOURCE, mpirun
 
-DECK = SOURCE / "tests" / "examples" / "decks" / "in.quickstart_restart"
+DECK = SOURCE / "tests" / "reliability" / "decks" / "in.quickstart_restart"
 N = 25000
 COMMON = ["-var", "N", str(N), "-var", "nsteps", "100000", "-var", "thermo", "250",
           "-var", "membrane_dir", str(SOURCE / "potentials")]

@@ -1,6 +1,6 @@
 """The quick quickstart crumple agrees on 1, 2 and 4 ranks until chaos separates the runs.
 
-Runs tests/examples/decks/in.quickstart_restart (the quickstart set-up of examples/quickstart/in.quickstart
+Runs tests/reliability/decks/in.quickstart_restart (the quickstart set-up of examples/quickstart/in.quickstart
 -var quick 1: W = 10, the paper's parameters, same sheet, cube and damping) in one straight run
 of 14000 steps with the cube's ramp shortened to nsteps = 5e4, so that the sheet meets the walls
 at step ~10000 and is pushed and folded for the last ~4000 steps. Thermo every 100 steps, %.15g.
@@ -30,7 +30,7 @@ import pytest
 from conftest import SOURCE, mpirun
 from membrane.thermo import parse_thermo
 
-DECK = SOURCE / "tests" / "examples" / "decks" / "in.quickstart_restart"
+DECK = SOURCE / "tests" / "reliability" / "decks" / "in.quickstart_restart"
 NSTEPS = 14000
 COMMON = ["-var", "mode", "straight", "-var", "N", str(NSTEPS // 2), "-var", "nsteps", "50000",
           "-var", "thermo", "100", "-var", "membrane_dir", str(SOURCE / "potentials"),

@@ -1,6 +1,6 @@
 """Invariants of a whole quick crumple: nothing is lost, nothing leaves the cube.
 
-Runs tests/examples/decks/in.quickstart_restart (the quickstart set-up, W = 10, the paper's parameters)
+Runs tests/reliability/decks/in.quickstart_restart (the quickstart set-up, W = 10, the paper's parameters)
 straight through the whole compression of the quick quickstart's ramp (3e5 steps to
 phi = 0.70), with
 ``thermo_modify lost error lost/bond error`` and thermo every 1000 steps, and checks on every
@@ -18,7 +18,7 @@ import numpy as np
 from conftest import SOURCE
 from membrane.thermo import parse_thermo
 
-DECK = SOURCE / "tests" / "examples" / "decks" / "in.quickstart_restart"
+DECK = SOURCE / "tests" / "reliability" / "decks" / "in.quickstart_restart"
 W, SPACING = 10, 1.0
 NX = int(W / SPACING)
 NY = int((W - SPACING) / (SPACING * math.sqrt(3) / 2)) + 1
