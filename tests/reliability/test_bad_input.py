@@ -8,6 +8,10 @@ that contains the expected text (which names the problem), and no crash report
 The last cases make runs go unstable (overlap beyond a radius, non-finite beam energy, a
 sphere through a wall, a time step too large for the contact stiffness): the message must say
 so and point at the time step.
+
+This catalogue is the one home of the styles' error messages: each message is checked here, as
+a user meets it, and nowhere in-process (tests/styles checks physics and that legal input is
+accepted; CONTRIBUTING.md, step 9).
 """
 
 import re
@@ -34,6 +38,9 @@ SECTIONS = {
               "thermo_modify lost error lost/bond error\nthermo 5",
     "run": "run 10",
 }
+
+# the box section with two atom types (the sheet uses type 1 only)
+TWO_TYPES_BOX = SECTIONS["box"].replace("create_box 1 box", "create_box 2 box")
 
 
 def deck(**replace):
@@ -67,6 +74,30 @@ CASES = [
      "section width w must be > 0"),
     ("bond", "h_zero", {"bond": "bond_style membrane/beam\nbond_coeff * 5e3 0.3 1 0"},
      "section thickness h must be > 0"),
+    ("bond", "coeff_keyword", {"bond": "bond_style membrane/beam\n"
+                                       "bond_coeff * 5e3 0.3 1 1 tethered 2"},
+     "Unknown bond_coeff membrane/beam keyword tethered"),
+    ("bond", "tether_zero", {"bond": "bond_style membrane/beam\nbond_coeff * 5e3 0.3 1 1 tether 0"},
+     "tether length Lmax must be > 0"),
+    ("bond", "tether_below_rest_length",
+     {"bond": "bond_style membrane/beam\nbond_coeff * 5e3 0.3 1 1 tether 0.9"},
+     "Lmax must exceed every rest length"),
+    # the same when the tether is shortened after the references were taken (init_style)
+    ("bond", "tether_shortened", {"run": "run 0\nbond_coeff * 5.0e3 0.333333 1.0 1.0 tether 0.9\n"
+                                         "run 10"},
+     "Lmax must exceed every rest length"),
+    ("bond", "tether_reached", {"bond": "bond_style membrane/beam\n"
+                                        "bond_coeff * 5.0e3 0.333333 1.0 1.0 tether 1.2",
+                                "run": "run 0\ngroup one id 1\n"
+                                       "displace_atoms one move -0.3 0 0 units box\nrun 10"},
+     "reached its tether length 1.2"),
+    ("bond", "atom_style_bond",
+     {"atom": "atom_style bond",
+      "sheet": "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\nmass 1 1.0\n"
+               "create_bonds single/bond 1 1 2",
+      "pair": "pair_style zero 1.0\npair_coeff * *", "integrate": "", "box_fix": "",
+      "damp": "", "computes": "", "thermo": "thermo_style custom step pe"},
+     "requires atom style bpm/sphere (per-atom quat, radius, omega and torque)"),
     ("bond", "E_not_a_number", {"bond": "bond_style membrane/beam\nbond_coeff * abc 0.3 1 1"},
      "Expected floating point parameter instead of 'abc'"),
     ("bond", "comm_vel_no", {"comm": "special_bonds lj 1 1 1 coul 1 1 1\ncomm_modify cutoff 2.0"},
@@ -115,13 +146,16 @@ CASES = [
      "pair_coeff expects 4 arguments"),
     ("pair", "coeff_type_range", {"pair": "pair_style membrane/contact\npair_coeff 1 2 hooke 1e7"},
      "Numeric index 2 is out of bounds"),
+    ("pair", "mixed_pair_unset",
+     {"box": TWO_TYPES_BOX,
+      "pair": "pair_style membrane/contact\npair_coeff 1 1 hooke 1e7\npair_coeff 2 2 hertz 1e7"},
+     "coefficients for type pair 1 2 are not set (no mixing rule)"),
     ("pair", "law", {"pair": "pair_style membrane/contact\npair_coeff * * linear 1e7"},
      "unknown contact law 'linear' (expected hooke or hertz)"),
     ("pair", "stiffness_negative", {"pair": "pair_style membrane/contact\n"
                                             "pair_coeff * * hooke -1e7"},
      "hooke stiffness Y must be >= 0"),
-    ("pair", "unset_pair", {"box": "region box block -6 6 -6 6 -6 6\ncreate_box 2 box "
-                                   "bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 24",
+    ("pair", "unset_pair", {"box": TWO_TYPES_BOX,
                             "pair": "pair_style membrane/contact\npair_coeff 1 1 hooke 1e7"},
      "All pair coeffs are not set"),    # LAMMPS's own check comes first (see the report)
     ("pair", "no_radius", {"atom": "atom_style bond", "sheet": "create_atoms 1 single 0 0 0\n"
@@ -212,6 +246,11 @@ CASES = [
     ("box", "sphere_through_wall", {"box_fix": "fix box all membrane/box 1e7 size 8 2 "
                                                "center 0 0 0", "run": "run 10"},
      "went through the wall"),
+    ("box", "center_after_shrink_wrapped_run",
+     {"atom": "boundary f f s\natom_style bpm/sphere", "box_fix": "",
+      "thermo": "thermo_style custom step pe\nthermo 5",
+      "run": "run 0\nfix box all membrane/box 1e7 size 8 7.5\nrun 10"},
+     "needs the center keyword when defined after a run with a shrink-wrapped boundary"),
     # the cube smaller than the sheet at the start: nothing went through a wall (issue 17)
     ("box", "cube_smaller_than_sheet", {"box_fix": "fix box all membrane/box 1e7 size 3 3"},
      "the cube starts smaller than the sheet: side 3 at step 0, but the atoms of group all"),

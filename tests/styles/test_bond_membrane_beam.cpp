@@ -1,5 +1,7 @@
 // bond_style membrane/beam through LAMMPS: cantilevers against closed forms, objectivity,
-// exact gradient, balance laws, energy conservation, newton_bond, restart, outputs, errors.
+// exact gradient, balance laws, energy conservation, outputs, tethers, large rotations
+// (newton on/off, restart, data file, single(), extract(): tests/reference; error messages:
+// tests/reliability/test_bad_input.py).
 #include "beam_decks.h"
 #include "lammps_fixture.h"
 
@@ -463,64 +465,16 @@ TEST_F(BeamTest, NewBondCoeffTakesEffectAtTheNextRun)
     EXPECT_NEAR(f2[i], 2.0 * f1[i], 1e-10 * std::max(1.0, std::fabs(f1[i])));
 }
 
-TEST_F(BeamTest, NewtonBondOnAndOffAgree)
-{
-  commands(vibrating_sheet("on on"));
-  run(100);
-  const auto f_on = gather("f", 3), t_on = gather("torque", 3), x_on = gather("x", 3);
-  const double e_on = equal("ebond"), p_on = equal("press");
-  reopen();
-  commands(vibrating_sheet("on off"));
-  run(100);
-  EXPECT_LT(rel_diff(equal("ebond"), e_on), 1e-10);
-  EXPECT_LT(rel_diff(equal("press"), p_on), 1e-10);
-  const auto f_off = gather("f", 3), t_off = gather("torque", 3), x_off = gather("x", 3);
-  for (size_t i = 0; i < f_on.size(); i++) {
-    EXPECT_NEAR(f_off[i], f_on[i], 1e-10 * std::max(1.0, std::fabs(f_on[i])));
-    EXPECT_NEAR(t_off[i], t_on[i], 1e-10 * std::max(1.0, std::fabs(t_on[i])));
-    EXPECT_NEAR(x_off[i], x_on[i], 1e-12);
-  }
-}
-
-TEST_F(BeamTest, RestartContinuesTheSameRun)
-{
-  const std::string file = ::testing::TempDir() + "membrane_beam.restart";
-  commands(vibrating_sheet("on off"));
-  run(400);
-  const auto x_straight = gather("x", 3), q_straight = gather("quat", 4);
-  const double e_straight = equal("ebond");
-
-  reopen();
-  commands(vibrating_sheet("on off"));
-  run(200);
-  command("write_restart " + file);
-  reopen();
-  commands("read_restart " + file +
-           "\n"
-           "comm_modify vel yes\n"
-           "fix nve all nve/bpm/sphere\n"
-           "thermo_modify norm no\n"
-           "timestep 1e-3\n");
-  run(200);
-  EXPECT_LT(rel_diff(equal("ebond"), e_straight), 1e-10);
-  const auto x = gather("x", 3), q = gather("quat", 4);
-  for (size_t i = 0; i < x.size(); i++) EXPECT_NEAR(x[i], x_straight[i], 1e-12);
-  for (size_t i = 0; i < q.size(); i++) EXPECT_NEAR(q[i], q_straight[i], 1e-12);
-}
-
 TEST_F(BeamTest, LocalAndPerAtomOutputs)
 {
-  commands(vibrating_sheet(
-      "on off",
-      "compute bl all bond/local engpot force b1 b2 b3 b4 b5 b6\n"
-      "compute pe all pe/atom bond\n"
-      "compute sum_local all reduce sum c_bl[1] inputs local\n"
-      "compute sum_atom all reduce sum c_pe\n"
-      "thermo_style custom step ebond c_sum_local c_sum_atom\nthermo_modify norm no\n"));
+  commands(vibrating_sheet("on off",
+                           "compute bl all bond/local engpot force b1 b2 b3 b4 b5 b6\n"
+                           "compute pe all pe/atom bond\n"
+                           "compute sum_atom all reduce sum c_pe\n"
+                           "thermo_style custom step ebond c_sum_atom\nthermo_modify norm no\n"));
   run(300);
   const double ebond = equal("ebond");
   ASSERT_GT(ebond, 0.0);
-  EXPECT_LT(rel_diff(equal("c_sum_local"), ebond), 1e-12);
   EXPECT_LT(rel_diff(equal("c_sum_atom"), ebond), 1e-12);
   // every bond is listed once: 4x4 triangular patch has 33 bonds
   auto *bl =
@@ -579,69 +533,6 @@ TEST_F(BeamTest, SingleBondMeasuresAndEnergy)
   EXPECT_LT(rel_diff(bl[0][1], -kE * kArea * s), 1e-8);    // tension: LAMMPS sign < 0
   EXPECT_LT(rel_diff(bl[0][2], s), 1e-8);
   for (int k = 3; k < 8; k++) EXPECT_LT(std::fabs(bl[0][k]), 1e-12);
-}
-
-// ---------------------------------------------------------------- bad input
-
-TEST_F(BeamTest, BadInput)
-{
-  commands(beam_box(-3, 3) + beam_chain(1, 1.0));
-  EXPECT_LAMMPS_ERROR("bond_style membrane/beam theory", "theory");
-  EXPECT_LAMMPS_ERROR("bond_style membrane/beam theory bernoulli", "euler or timoshenko");
-  EXPECT_LAMMPS_ERROR("bond_style membrane/beam stiff yes",
-                      "Unknown bond_style membrane/beam keyword stiff");
-  command("bond_style membrane/beam");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0", "expects bond_coeff N E nu w h [tether Lmax]");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0 1.0 2.0",
-                      "expects bond_coeff N E nu w h [tether Lmax], got 6");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0 1.0 tethered 2.0",
-                      "Unknown bond_coeff membrane/beam keyword tethered");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0 1.0 tether 0", "tether length Lmax must be > 0");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 0 0.3 1.0 1.0", "Young's modulus E must be > 0");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 -5 0.3 1.0 1.0", "Young's modulus E must be > 0");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.5 1.0 1.0", "Poisson ratio nu must be in (-1, 0.5)");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 -1.0 1.0 1.0", "Poisson ratio nu must be in (-1, 0.5)");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 0.0 1.0", "section width w must be > 0");
-  EXPECT_LAMMPS_ERROR("bond_coeff 1 5e3 0.3 1.0 -1.0", "section thickness h must be > 0");
-  EXPECT_LAMMPS_ERROR("bond_coeff 2 5e3 0.3 1.0 1.0", "bond_coeff");
-}
-
-TEST_F(BeamTest, RequiresGhostVelocities)
-{
-  commands(beam_box(-3, 3) + beam_chain(1, 1.0) + beam_style("euler") +
-           "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
-           "comm_modify vel no\n");
-  EXPECT_LAMMPS_ERROR("run 0", "requires comm_modify vel yes");
-}
-
-TEST_F(BeamTest, RequiresRotatingSpheres)
-{
-  commands("units lj\natom_style bond\nregion box block -3 3 -3 3 -3 3\n"
-           "create_box 1 box bond/types 1 extra/bond/per/atom 2\n"
-           "mass 1 1.0\ncomm_modify vel yes\n"
-           "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n"
-           "create_bonds single/bond 1 1 2\n" +
-           beam_style("euler"));
-  EXPECT_LAMMPS_ERROR("run 0", "requires atom style bpm/sphere");
-}
-
-TEST_F(BeamTest, RejectsRadiusVaryingSpheres)
-{
-  commands("units lj\natom_style bpm/sphere 1\nregion box block -3 3 -3 3 -3 3\n"
-           "create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 2\n"
-           "comm_modify vel yes\n" +
-           beam_chain(1, 1.0) + beam_style("euler") +
-           "set type 1 diameter 1.0\nset type 1 mass 1.0\n");
-  EXPECT_LAMMPS_ERROR("run 0", "communicates quaternions");
-}
-
-TEST_F(BeamTest, CoincidentAtomsStopTheRun)
-{
-  commands(beam_box(-3, 3) + beam_chain(1, 1.0) + beam_style("euler") +
-           "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
-           "run 0\n"
-           "set atom 2 x 0 y 0 z 0\n");
-  EXPECT_LAMMPS_ERROR("run 0", "non-finite energy for the bond of atoms 1 and 2");
 }
 
 // ---------------------------------------------------------------- large rotations
@@ -747,9 +638,10 @@ TEST_F(BeamTest, FixAdaptChangesTheModulus)
 
 // ---------------------------------------------------------------- tethers
 
-// bond_coeff ... tether Lmax: the tethered axial law of (B5) through LAMMPS, its
-// data-file line, and the error when a bond reaches Lmax or Lmax <= L0.
-TEST_F(BeamTest, TetherEnergyDataFileAndErrors)
+// bond_coeff ... tether Lmax: the tethered axial law of (B5) through LAMMPS, the stretched
+// state through a restart, its data-file line and extract("Lmax") (the errors when a bond
+// reaches Lmax or Lmax <= L0: tests/reliability/test_bad_input.py).
+TEST_F(BeamTest, TetherEnergyRestartAndDataFile)
 {
   const double Lmax = 1.5, s = 0.3, R = Lmax - 1.0;
   const std::string chain = beam_box(-3, 3) + beam_chain(1, 1.0) +
@@ -785,76 +677,54 @@ TEST_F(BeamTest, TetherEnergyDataFileAndErrors)
   auto *tether = static_cast<double *>(lmp->force->bond->extract("Lmax", dim));
   ASSERT_NE(tether, nullptr);
   EXPECT_EQ(tether[1], Lmax);
-
-  reopen();
-  commands(chain + "displace_atoms end move 0.6 0 0\n");
-  EXPECT_LAMMPS_ERROR("run 0", "the bond of atoms 1 and 2 reached its tether length 1.5");
-  reopen();
-  commands(beam_box(-3, 3) + beam_chain(1, 1.0) + beam_style("euler") +
-           "bond_coeff 1 5e3 0.3 1.0 1.0 tether 0.9\n"
-           "set type 1 diameter 1.0\nset type 1 mass 1.0\n");
-  EXPECT_LAMMPS_ERROR("run 0", "Lmax must exceed every rest length");
-  // the same when the tether is shortened after the references were taken (init_style)
-  reopen();
-  commands(chain + "bond_coeff 1 " + std::to_string(kE) + " " + std::to_string(kNu) + " " +
-           std::to_string(kW) + " " + std::to_string(kH) + " tether 0.9\n");
-  EXPECT_LAMMPS_ERROR("run 0", "Lmax must exceed every rest length");
 }
 
 // ---------------------------------------------------------------- strain reports
 
 // compute membrane/strain against the beams' own numbers (bond/local b7 = strain, dist):
 // max, mean, fraction above the threshold and the count longer than sqrt(3) d; single()'s
-// strain extra equals (L - L0)/L0; newton on and off agree.
+// strain extra equals (L - L0)/L0 (newton on and off: tests/reference/compute_membrane_strain.yaml).
 TEST_F(BeamTest, StrainComputeMatchesTheBondList)
 {
-  std::vector<double> values[2];
-  const char *newton[2] = {"on on", "on off"};
-  for (int pass = 0; pass < 2; pass++) {
-    reopen();
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> u(-0.45, 0.45);
-    std::string moves, groups;
-    for (int id = 1; id <= 16; id++) {
-      groups += "group g" + std::to_string(id) + " id " + std::to_string(id) + "\n";
-      moves += "displace_atoms g" + std::to_string(id) + " move " + std::to_string(u(rng)) + " " +
-          std::to_string(u(rng)) + " " + std::to_string(u(rng)) + "\n";
-    }
-    commands("newton " + std::string(newton[pass]) + "\n" + beam_box(-8, 8) +
-             beam_sheet(4, 4, 1.0, -1.5) + beam_style("euler") +
-             "set type 1 diameter 1.0\nset type 1 mass 1.0\n" + groups +
-             "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\n" + moves +
-             "change_box all x scale 1.5 y scale 1.5 remap\n"
-             "compute st all membrane/strain threshold 0.6\n"
-             "compute bl all bond/local dist b7\n"
-             "thermo_style custom step ebond c_st[1] c_st[2] c_st[3] c_st[4]\n");
-    run(0);
-    auto **bl =
-        static_cast<double **>(lammps_extract_compute(lmp, "bl", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
-    const int n =
-        *static_cast<int *>(lammps_extract_compute(lmp, "bl", LMP_STYLE_LOCAL, LMP_SIZE_ROWS));
-    ASSERT_EQ(n, 33);
-    double mx = -1e300, sum = 0.0;
-    int above = 0, longer = 0;
-    for (int i = 0; i < n; i++) {
-      const double dist = bl[i][0], strain = bl[i][1];
-      // rest lengths are 1 (lattice spacing) to round-off
-      EXPECT_NEAR(strain, dist - 1.0, 1e-5);
-      mx = std::max(mx, strain);
-      sum += strain;
-      above += strain > 0.6;
-      longer += dist > std::sqrt(3.0);
-    }
-    ASSERT_GT(above, 0);
-    ASSERT_LT(above, n);
-    ASSERT_GT(longer, 0);
-    EXPECT_NEAR(equal("c_st[1]"), mx, 1e-12);
-    EXPECT_NEAR(equal("c_st[2]"), sum / n, 1e-12);
-    EXPECT_NEAR(equal("c_st[3]"), static_cast<double>(above) / n, 1e-12);
-    EXPECT_EQ(equal("c_st[4]"), longer);
-    values[pass] = {equal("c_st[1]"), equal("c_st[2]"), equal("c_st[3]"), equal("c_st[4]")};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.45, 0.45);
+  std::string moves, groups;
+  for (int id = 1; id <= 16; id++) {
+    groups += "group g" + std::to_string(id) + " id " + std::to_string(id) + "\n";
+    moves += "displace_atoms g" + std::to_string(id) + " move " + std::to_string(u(rng)) + " " +
+        std::to_string(u(rng)) + " " + std::to_string(u(rng)) + "\n";
   }
-  for (int k = 0; k < 4; k++) EXPECT_NEAR(values[0][k], values[1][k], 1e-12);
+  commands(beam_box(-8, 8) + beam_sheet(4, 4, 1.0, -1.5) + beam_style("euler") +
+           "set type 1 diameter 1.0\nset type 1 mass 1.0\n" + groups +
+           "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\n" + moves +
+           "change_box all x scale 1.5 y scale 1.5 remap\n"
+           "compute st all membrane/strain threshold 0.6\n"
+           "compute bl all bond/local dist b7\n"
+           "thermo_style custom step ebond c_st[1] c_st[2] c_st[3] c_st[4]\n");
+  run(0);
+  auto **bl =
+      static_cast<double **>(lammps_extract_compute(lmp, "bl", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
+  const int n =
+      *static_cast<int *>(lammps_extract_compute(lmp, "bl", LMP_STYLE_LOCAL, LMP_SIZE_ROWS));
+  ASSERT_EQ(n, 33);
+  double mx = -1e300, sum = 0.0;
+  int above = 0, longer = 0;
+  for (int i = 0; i < n; i++) {
+    const double dist = bl[i][0], strain = bl[i][1];
+    // rest lengths are 1 (lattice spacing) to round-off
+    EXPECT_NEAR(strain, dist - 1.0, 1e-5);
+    mx = std::max(mx, strain);
+    sum += strain;
+    above += strain > 0.6;
+    longer += dist > std::sqrt(3.0);
+  }
+  ASSERT_GT(above, 0);
+  ASSERT_LT(above, n);
+  ASSERT_GT(longer, 0);
+  EXPECT_NEAR(equal("c_st[1]"), mx, 1e-12);
+  EXPECT_NEAR(equal("c_st[2]"), sum / n, 1e-12);
+  EXPECT_NEAR(equal("c_st[3]"), static_cast<double>(above) / n, 1e-12);
+  EXPECT_EQ(equal("c_st[4]"), longer);
 }
 
 // One-time warnings: an untethered beam past sqrt(3) - 1 of strain, and a reference whose

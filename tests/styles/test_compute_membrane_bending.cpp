@@ -1,6 +1,7 @@
 // compute membrane/bending through LAMMPS: flat sheet, a fold along a lattice line against
-// the closed form of Eq. (1), per-atom p, the threshold fraction, rigid motion, restart
-// keeping the reference pairs, and errors.
+// the closed form of Eq. (1), per-atom p, the threshold fraction, rigid motion, group atoms,
+// restart keeping the reference pairs of a fold
+// (newton on/off, restart, data file: tests/reference; error messages: tests/reliability).
 #include "beam_decks.h"
 #include "lammps_fixture.h"
 
@@ -207,6 +208,10 @@ TEST_F(BendingTest, GroupAtomsOnlyAndOthersZero)
   EXPECT_NEAR(equal("c_b[1]"), sum / count, kTol);
 }
 
+// The reference pairs come back from the restart file: a fold of 100 degrees pairs other
+// bonds than the flat sheet, so a compute that took a new reference would report p = 1 at the
+// fold (tests/reference/compute_membrane_bending.yaml checks the continuation of a small
+// deformation, which pairs the same bonds either way).
 TEST_F(BendingTest, RestartKeepsTheReferencePairs)
 {
   const std::string file = ::testing::TempDir() + "membrane_bending.restart";
@@ -230,24 +235,4 @@ TEST_F(BendingTest, RestartKeepsTheReferencePairs)
   run(0);
   EXPECT_NEAR(equal("c_fresh[2]"), 1.0, kTol);
   std::remove(file.c_str());
-}
-
-TEST_F(BendingTest, Errors)
-{
-  commands(sheet_deck() +
-           "create_atoms 1 single 15 15 0\n"
-           "group lone id " +
-           std::to_string(kNx * kNy + 1) + "\n" + "group corner id 1\n");
-  EXPECT_LAMMPS_ERROR("compute b all membrane/bending thresh 0.5",
-                      "Unknown compute membrane/bending keyword: thresh");
-  EXPECT_LAMMPS_ERROR("compute b all membrane/bending threshold", "threshold needs a value");
-  EXPECT_LAMMPS_ERROR("compute b lone membrane/bending\nrun 0", "group lone has no bonded atoms");
-  command("uncompute b");
-  EXPECT_LAMMPS_ERROR("compute c corner membrane/bending\nrun 0",
-                      "found no pair of opposite bonds in group corner");
-  command("uncompute c");
-  reopen();
-  EXPECT_LAMMPS_ERROR("units lj\natom_style atomic\nregion box block 0 1 0 1 0 1\n"
-                      "create_box 1 box\ncompute b all membrane/bending",
-                      "requires bonded atoms");
 }

@@ -1,7 +1,8 @@
 // compute membrane/wrinkle through LAMMPS: a sheet deformed to a known sinusoid returns its
 // wavelength and amplitude (matched grid: exactly; default grid: to the 1%), A/lambda,
-// the extents after a compression, axis y and both, the power spectrum (Parseval),
-// restart keeping the reference, and errors.
+// the extents after a compression, axis y and both, the power spectrum (Parseval), restart
+// keeping the reference
+// (newton on/off, restart, data file: tests/reference; error messages: tests/reliability).
 #include "beam_decks.h"
 #include "lammps_fixture.h"
 
@@ -146,6 +147,8 @@ TEST_F(WrinkleTest, AxisYAndBoth)
   EXPECT_NEAR(equal("c_wb[2][4]"), 0.5 * kAmp * kAmp, 2 * kAmp * kRowRounding);
 }
 
+// The reference positions come back from the restart file: the sinusoid's amplitude, where a
+// new reference reports none.
 TEST_F(WrinkleTest, RestartKeepsTheReference)
 {
   const std::string file = ::testing::TempDir() + "membrane_wrinkle.restart";
@@ -162,17 +165,4 @@ TEST_F(WrinkleTest, RestartKeepsTheReference)
   EXPECT_NEAR(out("w", 2), kAmp, kExact);
   EXPECT_NEAR(out("fresh", 2), 0.0, kExact);    // a new reference: no height
   std::remove(file.c_str());
-}
-
-TEST_F(WrinkleTest, Errors)
-{
-  commands(sheet_deck() + "group one id 1\n");
-  EXPECT_LAMMPS_ERROR("compute w all membrane/wrinkle grid 1 8",
-                      "grid must be at least 2 x 2, got 1 x 8");
-  EXPECT_LAMMPS_ERROR("compute w all membrane/wrinkle grid 8", "grid needs Nx Ny");
-  EXPECT_LAMMPS_ERROR("compute w all membrane/wrinkle axis z", "axis must be x, y or both, got z");
-  EXPECT_LAMMPS_ERROR("compute w all membrane/wrinkle size 3",
-                      "Unknown compute membrane/wrinkle keyword: size");
-  EXPECT_LAMMPS_ERROR("compute w one membrane/wrinkle\nrun 0",
-                      "group one has no reference extent along x");
 }

@@ -1,6 +1,6 @@
 // fix membrane/box: wall forces of a squeezed sphere, virial, work-energy balance
 // (with and without damping), packing fraction, pressure control, restart mid-ramp,
-// and the guards (cube outside the box, X <= 0, escaped atom, wall speed).
+// shrink-wrapped boundaries, the wall-speed warning (newton on/off, restart, data file: tests/reference; error messages: tests/reliability).
 #include "beam_decks.h"
 #include "lammps_fixture.h"
 
@@ -290,34 +290,10 @@ TEST_F(LammpsTest, BoxRestartMidRampContinuesIdentically)
    guards
 ------------------------------------------------------------------------- */
 
-TEST_F(LammpsTest, BoxBadInput)
+// A domain that contains the cube is fine whatever the boundary (a cube outside a fixed
+// boundary is an error: tests/reliability/test_bad_input.py).
+TEST_F(LammpsTest, BoxCubeInsideAPeriodicBoxIsAccepted)
 {
-  commands(box_deck() + sphere(1, 0, 0, 0, 1.0));
-  const std::string fix = "fix bad all membrane/box ";
-  EXPECT_LAMMPS_ERROR(fix + "1e4", "exactly one of the keywords size, rate, pressure; got 0");
-  EXPECT_LAMMPS_ERROR(fix + "1e4 size 1.2 1.0 rate 1.0 0.0", "exactly one of");
-  EXPECT_LAMMPS_ERROR(fix + "-1 size 1.2 1.0", "Yw must be > 0");
-  EXPECT_LAMMPS_ERROR(fix + "1e4 size 1.2 0.0", "size X0 X1 must be > 0");
-  EXPECT_LAMMPS_ERROR(fix + "1e4 rate -1.0 0.1", "rate X0 must be > 0");
-  EXPECT_LAMMPS_ERROR(fix + "1e4 pressure 0.0 1.2 0.1", "pressure P must be > 0");
-  EXPECT_LAMMPS_ERROR(fix + "1e4 pressure 1.0 1.2 0.0", "pressure tau must be > 0");
-  EXPECT_LAMMPS_ERROR(fix + "1e4 size 1.2 1.0 wall soft", "wall law must be hooke or hertz");
-  EXPECT_LAMMPS_ERROR(fix + "1e4 size 1.2 1.0 push 1", "Unknown fix membrane/box keyword: push");
-  EXPECT_LAMMPS_ERROR(fix + "1e4 size 1.2", "Illegal fix membrane/box size command");
-  EXPECT_LAMMPS_ERROR(fix + "1e4 size v_nothing\nrun 0", "Variable nothing for fix");
-}
-
-TEST_F(LammpsTest, BoxCubeMustLieInsideTheBox)
-{
-  commands(box_deck() + sphere(1, 0, 0, 0, 1.0));
-  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1e4 size 4.5 1.0\nrun 0",
-                      "cube [-2.25, 2.25] along x at step 0 extends outside the simulation box");
-  reopen();
-  commands(box_deck() + sphere(1, 1.5, 0, 0, 1.0));
-  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1e4 rate 1.2 0.0 center 1.5 0 0\nrun 0",
-                      "cube [0.9, 2.1] along x at step 0 extends outside");
-  // a domain that contains the cube is fine whatever the boundary
-  reopen();
   commands("units lj\natom_style bpm/sphere\nboundary p p p\n"
            "region box block -2 2 -2 2 -2 2\ncreate_box 1 box\n" +
            sphere(1, 0, 0, 0, 1.0) + "fix nve all nve/bpm/sphere\n");
@@ -327,20 +303,14 @@ TEST_F(LammpsTest, BoxCubeMustLieInsideTheBox)
 TEST_F(LammpsTest, BoxShrinkWrappedBoundaryNeedsNoContainingBox)
 {
   // boundary s (or m) follows the atoms, which the walls keep inside the cube: a cube larger
-  // than the box is fine there, but still an error along a fixed dimension
+  // than the box is fine there (along a fixed dimension it is an error, and after a run the
+  // center keyword is required: tests/reliability/test_bad_input.py)
   commands(box_deck(1e-4, "s s s", 1.0) + sphere(1, 0, 0, 0, 1.0));
   EXPECT_EQ(error_of("fix box all membrane/box 1e4 size 4.5 1.0\nrun 10"), "");
-  reopen();
-  commands(box_deck(1e-4, "s m f", 1.0) + sphere(1, 0, 0, 0, 1.0));
-  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1e4 size 4.5 1.0\nrun 0",
-                      "cube [-2.25, 2.25] along z at step 0 extends outside the simulation box");
-  // after a run the shrink-wrapped box is the atoms' bounding box, not the cube's: the
-  // default centre would silently be the atoms' centre, so the keyword is required
+  // after a run, with the centre given
   reopen();
   commands(box_deck(1e-4, "s s s", 1.0) + sphere(1, 0.3, 0, 0, 1.0) + sphere(2, -0.1, 0, 0, 0.2));
   run(0);
-  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1e4 size 4.5 1.0",
-                      "needs the center keyword when defined after a run with a shrink-wrapped");
   EXPECT_EQ(error_of("fix box all membrane/box 1e4 size 4.5 1.0 center 0 0 0\nrun 0"), "");
 }
 
@@ -367,32 +337,6 @@ TEST_F(LammpsTest, BoxShrinkWrappedBoundaryGivesTheSameRun)
   for (int n = 0; n < 3; n++) EXPECT_LT(rel_diff(shrunk.second[n], fixed.second[n]), 1e-12) << n;
   for (size_t i = 0; i < fixed.first.size(); i++)
     EXPECT_NEAR(shrunk.first[i], fixed.first[i], 1e-12) << i;
-}
-
-TEST_F(LammpsTest, BoxSideMustStayPositive)
-{
-  // centred sphere: symmetric, never escapes; the cube shrinks to X <= 0
-  commands(box_deck(1e-3) + sphere(1, 0, 0, 0, 1.0));
-  const std::string msg = error_of("fix box all membrane/box 1.0 rate 1.0 -1.0\nrun 1200");
-  EXPECT_NE(msg.find("Fix membrane/box side length X = "), std::string::npos) << msg;
-  EXPECT_NE(msg.find("must be > 0"), std::string::npos) << msg;
-}
-
-TEST_F(LammpsTest, BoxEscapedAtomIsAnError)
-{
-  // atom 2 flies through the soft xhi wall
-  commands(box_deck(1e-3) + sphere(1, 0, 0, 0, 0.5) + sphere(2, 0.3, 0.3, 0.3, 0.5) +
-           "set atom 2 vx 47.0\n");
-  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1.0 rate 1.5 0.0\nrun 100",
-                      "atom 2 is on or outside a wall of the cube (side 1.5) at step 10");
-  // an atom outside the cube at the start: nothing went through a wall, the cube is too small
-  // for the atoms (diameter 0.5), which span -0.25 .. 1.45 along z about the centre 0
-  reopen();
-  commands(box_deck() + sphere(1, 0, 0, 0, 0.5) + sphere(2, 0.3, 0.3, 1.2, 0.5));
-  EXPECT_LAMMPS_ERROR("fix box all membrane/box 1.0 rate 1.5 0.0 center 0 0 0\nrun 0",
-                      "the cube starts smaller than the sheet: side 1.5 at step 0, but the "
-                      "atoms of group all (with their radii) span 0.8 x 0.8 x 1.7 and need a "
-                      "cube of side 2.9 about the centre (0, 0, 0); start the cube at X0 >= 2.9");
 }
 
 TEST_F(LammpsTest, BoxFastWallsWarn)

@@ -1,4 +1,5 @@
-// fix membrane/damping: exponential decay, KE + E_d conservation, restart, bad input.
+// fix membrane/damping: exponential decay, KE + E_d conservation, the disc inertia
+// (newton on/off, restart, data file: tests/reference; error messages: tests/reliability).
 #include "lammps_fixture.h"
 
 #include <cmath>
@@ -131,55 +132,14 @@ TEST_F(LammpsTest, DampingWithoutRotationLeavesSpin)
   EXPECT_GT(equal("f_damp[1]"), 0.0);
 }
 
-TEST_F(LammpsTest, DampingTallySurvivesRestart)
-{
-  const std::string file = ::testing::TempDir() + "membrane_damping.restart";
-  commands(free_sphere_deck());
-  run(2000);
-  const double unsplit_mid = equal("f_damp");
-  run(2000);
-  const double unsplit = equal("f_damp");
-  const auto v_unsplit = gather("v", 3);
-
-  reopen();
-  commands(free_sphere_deck());
-  run(2000);
-  EXPECT_DOUBLE_EQ(equal("f_damp"), unsplit_mid);
-  command("write_restart " + file);
-  reopen();
-  command("read_restart " + file);
-  commands("fix nve all nve/bpm/sphere\n"
-           "fix damp all membrane/damping " +
-           std::to_string(kGammaT) + " " + std::to_string(kGammaR));
-  run(0);
-  EXPECT_DOUBLE_EQ(equal("f_damp"), unsplit_mid);
-  run(2000);
-  // After read_restart the first damping force is taken from the full-step v(n) instead of
-  // v(n-1/2) (as for any velocity-dependent force in LAMMPS): a difference of
-  // gamma dt^2/(2m^2) |f| in one force, O(1e-9) relative here, not round-off.
-  constexpr double kRestartTolerance = 1e-8;
-  EXPECT_LT(rel_diff(equal("f_damp"), unsplit), kRestartTolerance);
-  const auto v = gather("v", 3);
-  for (int k = 0; k < 3; k++) EXPECT_LT(rel_diff(v[k], v_unsplit[k]), kRestartTolerance);
-}
-
-TEST_F(LammpsTest, DampingBadInput)
-{
-  commands(free_sphere_deck());
-  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping 1.0", "expects 2 arguments");
-  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping 1.0 0.0 3.0", "expects 2 arguments");
-  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping -1.0 0.0", "gamma_t must be >= 0");
-  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping 1.0 -0.1", "gamma_r must be >= 0");
-  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping abc 0.0", "Expected floating point");
-}
-
-TEST_F(LammpsTest, DampingRotationNeedsSpheres)
+// Point particles (no omega, torque or radius) take translational damping alone (gamma_r > 0
+// there is an error: tests/reliability/test_bad_input.py).
+TEST_F(LammpsTest, DampingTranslationAloneNeedsNoSpheres)
 {
   commands("units lj\n"
            "atom_style atomic\n"
            "region box block -1 1 -1 1 -1 1\n"
            "create_box 1 box\n"
            "mass 1 1.0\n");
-  EXPECT_LAMMPS_ERROR("fix bad all membrane/damping 1.0 0.5", "requires atoms with omega");
   EXPECT_EQ(error_of("fix ok all membrane/damping 1.0 0.0"), "");
 }

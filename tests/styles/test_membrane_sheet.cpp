@@ -1,6 +1,7 @@
 // membrane/sheet through LAMMPS: atom and bond counts of square and disc sheets, per-atom
 // bond counts (compute nbond/atom), bond lengths, per-atom properties, noise, newton_bond
-// on/off storage, use twice, the printed summary, a flat sheet under membrane/beam, errors.
+// on/off storage, use twice, the printed summary, a flat sheet under membrane/beam, a
+// rejected command creating nothing (newton on/off, restart, data file: tests/reference; error messages: tests/reliability).
 #include "lammps_fixture.h"
 
 #include "atom.h"
@@ -381,60 +382,14 @@ TEST_F(SheetTest, FlatSheetHasNoBeamEnergy)
     }
 }
 
-TEST_F(SheetTest, BadInputIsRejectedByName)
+// A rejected command creates nothing (its error messages: tests/reliability/test_bad_input.py).
+TEST_F(SheetTest, RejectedCommandCreatesNothing)
 {
-  const std::string box = sheet_box(-5, 5);
-  const auto in_box = [&](const std::string &args) {
-    reopen();
-    commands(box);
-    return error_of("membrane/sheet " + args);
-  };
-  EXPECT_NE(error_of("membrane/sheet 1 1 shape square 4").find("before simulation box"),
-            std::string::npos);
-  reopen();
-  EXPECT_LAMMPS_ERROR("atom_style sphere\nregion box block -5 5 -5 5 -5 5\ncreate_box 1 box\n"
-                      "membrane/sheet 1 1 shape square 4",
-                      "requires atom_style bpm/sphere");
-  EXPECT_NE(in_box("3 1 shape square 4").find("atom type 3 is out of range"), std::string::npos);
-  EXPECT_NE(in_box("0 1 shape square 4").find("atom type 0 is out of range"), std::string::npos);
-  EXPECT_NE(in_box("1 3 shape square 4").find("bond type 3 is out of range"), std::string::npos);
-  EXPECT_NE(in_box("1 1").find("requires the keyword 'shape square W'"), std::string::npos);
-  EXPECT_NE(in_box("1 1 spacing 1").find("requires the keyword 'shape"), std::string::npos);
-  EXPECT_NE(in_box("1 1 shape hexagon 4").find("shape must be square or disc, not hexagon"),
-            std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 0").find("side W must be > 0"), std::string::npos);
-  EXPECT_NE(in_box("1 1 shape disc -1").find("radius R must be > 0"), std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 0.5").find("must be >= the spacing"), std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 4 spacing 0").find("spacing must be > 0"), std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 4 diameter -1").find("diameter must be > 0"),
-            std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 4 density 0").find("density must be > 0"), std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 4 mass -2").find("mass must be > 0"), std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 4 density 1 mass 1").find("either density or mass"),
-            std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 4 noise -0.1 seed 5").find("noise amplitude must be >= 0"),
-            std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 4 noise 0.1 seed 0").find("noise seed must be > 0"),
-            std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 4 noise 0.1 5 6").find("expects 'noise A seed S'"),
-            std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 4 color red").find("Unknown membrane/sheet keyword: color"),
-            std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 12").find("extends outside the simulation box"),
-            std::string::npos);
-  EXPECT_NE(in_box("1 1 shape disc 2 center 4 0 0").find("extends outside the simulation box"),
-            std::string::npos);
-  EXPECT_NE(in_box("1 1 shape square 4 center 0 0 4.99 noise 0.1 seed 3")
-                .find("extends outside the simulation box"),
-            std::string::npos);
-  // nothing was created by a rejected command
-  EXPECT_EQ(natoms(), 0);
-  reopen();
-  EXPECT_LAMMPS_ERROR(sheet_box(-5, 5, "on", "extra/bond/per/atom 2") +
-                          "membrane/sheet 1 1 shape square 4",
-                      "use create_box ... extra/bond/per/atom 6");
-  reopen();
-  EXPECT_LAMMPS_ERROR(sheet_box(-5, 5, "off", "extra/bond/per/atom 3") +
-                          "membrane/sheet 1 1 shape square 4",
-                      "needs room for 6 bonds per atom (newton_bond off)");
+  commands(sheet_box(-5, 5));
+  for (const std::string args :
+       {"3 1 shape square 4", "1 1 shape square 4 density 1 mass 1", "1 1 shape square 12",
+        "1 1 shape square 4 center 0 0 4.99 noise 0.1 seed 3"}) {
+    EXPECT_NE(error_of("membrane/sheet " + args), "") << args;
+    EXPECT_EQ(natoms(), 0) << args;
+  }
 }

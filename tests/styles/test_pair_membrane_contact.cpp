@@ -1,5 +1,6 @@
 // pair_style membrane/contact: closed forms, stock pair granular, energy derivatives,
-// newton on/off, compute pair/local and pe/atom, special bonds, restart/data, bad input.
+// compute pair/local and pe/atom, special bonds, the overlap guard (newton on/off, restart,
+// data file, single(), extract(): tests/reference; error messages: tests/reliability).
 #include "lammps_fixture.h"
 
 #include "force.h"
@@ -279,47 +280,27 @@ TEST_F(LammpsTest, ContactForcesAreEnergyGradient)
     }
 }
 
-TEST_F(LammpsTest, ContactDensePackingNewtonOnOffAndBruteForce)
+TEST_F(LammpsTest, ContactDensePackingMatchesBruteForce)
 {
-  const std::string deck = random_packing(kPackN, kPackSide, kPackRmin, kPackRmax, kPackSeed) +
-      kMixedCoeffs + kEnergyComputes + "compute pr all pressure NULL pair\n";
-  std::vector<double> f_on, x;
-  double e_on = 0.0, p_on[3] = {0, 0, 0};
-  for (const std::string newton : {"on", "off"}) {
-    reopen();
-    commands("newton " + newton + "\n" + deck);
-    run(0);
-    const auto f = gather("f", 3);
-    const double e = equal("c_epair");
-    double p[3] = {equal("c_pr[1]"), equal("c_pr[2]"), equal("c_pr[3]")};
-    double sum[3] = {0, 0, 0};
-    for (int i = 0; i < kPackN; i++)
-      for (int k = 0; k < 3; k++) sum[k] += f[3 * i + k];
-    for (int k = 0; k < 3; k++) EXPECT_NEAR(sum[k], 0.0, 1e-9 * kY) << "newton " << newton;
-    if (newton == "on") {
-      f_on = f;
-      e_on = e;
-      for (int k = 0; k < 3; k++) p_on[k] = p[k];
-      x = gather("x", 3);
-      const auto rad = gather("radius", 1);
-      std::vector<int> type(kPackN);
-      lammps_gather_atoms(lmp, "type", 0, 1, type.data());
-      const auto contacts = brute_force_contacts(x, rad, type, kPackSide);
-      double ebf = 0.0;
-      for (const auto &c : contacts) ebf += c.energy;
-      ASSERT_GT(contacts.size(), static_cast<size_t>(kPackN));    // dense: > 2 per atom
-      EXPECT_LT(rel_diff(e, ebf), 1e-12);                         // no contact missed
-    } else {
-      EXPECT_LT(rel_diff(e, e_on), 1e-12);
-      for (int k = 0; k < 3; k++) EXPECT_LT(rel_diff(p[k], p_on[k]), 1e-12);
-      double fmax = 0.0, dmax = 0.0;
-      for (size_t m = 0; m < f.size(); m++) {
-        fmax = std::max(fmax, std::fabs(f_on[m]));
-        dmax = std::max(dmax, std::fabs(f[m] - f_on[m]));
-      }
-      EXPECT_LT(dmax, 1e-12 * fmax);
-    }
-  }
+  // newton on/off, restart and data files of the style: tests/reference/pair_membrane_contact.yaml
+  commands(random_packing(kPackN, kPackSide, kPackRmin, kPackRmax, kPackSeed) + kMixedCoeffs +
+           kEnergyComputes);
+  run(0);
+  const auto f = gather("f", 3);
+  const double e = equal("c_epair");
+  double sum[3] = {0, 0, 0};
+  for (int i = 0; i < kPackN; i++)
+    for (int k = 0; k < 3; k++) sum[k] += f[3 * i + k];
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(sum[k], 0.0, 1e-9 * kY);
+  const auto x = gather("x", 3);
+  const auto rad = gather("radius", 1);
+  std::vector<int> type(kPackN);
+  lammps_gather_atoms(lmp, "type", 0, 1, type.data());
+  const auto contacts = brute_force_contacts(x, rad, type, kPackSide);
+  double ebf = 0.0;
+  for (const auto &c : contacts) ebf += c.energy;
+  ASSERT_GT(contacts.size(), static_cast<size_t>(kPackN));    // dense: > 2 per atom
+  EXPECT_LT(rel_diff(e, ebf), 1e-12);                         // no contact missed
 }
 
 TEST_F(LammpsTest, ContactPairLocalListsEveryContactOnce)
@@ -419,102 +400,17 @@ TEST_F(LammpsTest, ContactSpecialBondsScaleOrExclude)
   }
 }
 
-TEST_F(LammpsTest, ContactExtractAndRestartAndDataFile)
+// Legal coefficients that a check could wrongly reject: a zero stiffness, a mixed pair set by
+// hand (the error messages of pair_coeff are in tests/reliability/test_bad_input.py).
+TEST_F(LammpsTest, ContactZeroStiffnessAndMixedPairsAreAccepted)
 {
-  const std::string restart = ::testing::TempDir() + "membrane_contact.restart";
-  const std::string data = ::testing::TempDir() + "membrane_contact.data";
-  const std::string deck = box_deck("sphere", 2) +
-      "create_atoms 1 single 0 0 0\n"
-      "create_atoms 2 single 0.95 0.1 0.05\n"
-      "create_atoms 2 single 0.3 0.8 -0.2\n"
-      "set atom 1 diameter 1.0\nset atom 2 diameter 1.3\nset atom 3 diameter 0.9\n" +
-      kMixedCoeffs;
-  commands(deck + kEnergyComputes);
-  run(0);
-  const auto f0 = gather("f", 3);
-  const double e0 = equal("c_epair");
-  ASSERT_GT(e0, 0.0);
-
-  auto check_stiffness = [this](const std::string &when) {
-    int dim = -1;
-    auto **k = static_cast<double **>(lmp->force->pair->extract("stiffness", dim));
-    ASSERT_NE(k, nullptr) << when;
-    EXPECT_EQ(dim, 2);
-    EXPECT_EQ(k[1][1], kY) << when;
-    EXPECT_EQ(k[2][2], kEstar) << when;
-    EXPECT_EQ(k[1][2], 0.5 * kEstar) << when;
-    EXPECT_EQ(k[2][1], 0.5 * kEstar) << when;
-    EXPECT_EQ(lmp->force->pair->extract("nonsense", dim), nullptr);
-  };
-  check_stiffness("original");
-
-  command("write_restart " + restart);
-  command("write_data " + data + " pair ij");
-  auto check_same = [&](const std::string &when) {
-    const auto f = gather("f", 3);
-    for (size_t m = 0; m < f.size(); m++) EXPECT_EQ(f[m], f0[m]) << when;
-    EXPECT_EQ(equal("c_epair"), e0) << when;
-    check_stiffness(when);
-  };
-
+  commands(two_spheres(0.5, 0.5, 0.01) + "pair_style membrane/contact\n");
+  EXPECT_EQ(error_of("pair_coeff 1 1 hooke 0.0\nrun 0"), "");
   reopen();
-  command("read_restart " + restart);
-  commands(kEnergyComputes);
-  run(0);
-  check_same("read_restart");
-
-  reopen();
-  commands("units lj\natom_style sphere\nboundary f f f\npair_style membrane/contact\n"
-           "read_data " +
-           data + "\n" + kEnergyComputes);
-  run(0);
-  check_same("read_data");
-
-  // the "Pair Coeffs" (ii) section holds the like pairs only: the 1 2 pair is then unset
-  reopen();
-  commands(deck);
-  command("write_data " + data);    // default: pair ii
-  reopen();
-  commands("units lj\natom_style sphere\nboundary f f f\npair_style membrane/contact\n"
-           "read_data " +
-           data + "\n");
-  EXPECT_LAMMPS_ERROR("run 0", "type pair 1 2 are not set");
-  std::remove(restart.c_str());
-  std::remove(data.c_str());
-}
-
-TEST_F(LammpsTest, ContactBadInput)
-{
-  commands(two_spheres(0.5, 0.5, 0.01));
-  EXPECT_LAMMPS_ERROR("pair_style membrane/contact 2.5", "takes only the keyword check/overlap");
-  EXPECT_LAMMPS_ERROR("pair_style membrane/contact check/overlap", "check/overlap");
-  EXPECT_LAMMPS_ERROR("pair_style membrane/contact check/overlap maybe", "Expected boolean");
-  command("pair_style membrane/contact");
-  EXPECT_LAMMPS_ERROR("pair_coeff 1 1 hooke", "expects 4 arguments");
-  EXPECT_LAMMPS_ERROR("pair_coeff 1 1 hooke 1.0 2.0", "expects 4 arguments");
-  EXPECT_LAMMPS_ERROR("pair_coeff 1 1 spring 1.0", "unknown contact law 'spring'");
-  EXPECT_LAMMPS_ERROR("pair_coeff 1 1 hooke -1.0", "hooke stiffness Y must be >= 0");
-  EXPECT_LAMMPS_ERROR("pair_coeff 1 1 hertz -2.0", "hertz stiffness Estar must be >= 0");
-  EXPECT_LAMMPS_ERROR("pair_coeff 1 1 hertz abc", "Expected floating point");
-  EXPECT_LAMMPS_ERROR("run 0", "All pair coeffs are not set");
-  EXPECT_EQ(error_of("pair_coeff 1 1 hooke 0.0\nrun 0"), "");    // zero stiffness is allowed
-}
-
-TEST_F(LammpsTest, ContactMixedPairMustBeSet)
-{
   commands(box_deck("sphere", 2) +
            "create_atoms 1 single 0 0 0\ncreate_atoms 2 single 0.9 0 0\n"
            "pair_style membrane/contact\npair_coeff 1 1 hooke 1.0\npair_coeff 2 2 hertz 1.0\n");
-  EXPECT_LAMMPS_ERROR("run 0", "coefficients for type pair 1 2 are not set");
   EXPECT_EQ(error_of("pair_coeff 1 2 hooke 1.0\nrun 0"), "");
-}
-
-TEST_F(LammpsTest, ContactRequiresRadius)
-{
-  commands(box_deck("atomic") +
-           "mass 1 1.0\ncreate_atoms 1 single 0 0 0\n"
-           "pair_style membrane/contact\npair_coeff 1 1 hooke 1.0\n");
-  EXPECT_LAMMPS_ERROR("run 0", "membrane/contact requires atoms with a radius");
 }
 
 // ---------------------------------------------------------------- instability guards
@@ -546,13 +442,6 @@ std::string colliding_pair(double v, double dt, const std::string &style_args = 
 
 }    // namespace
 
-TEST_F(LammpsTest, ContactOverlapBeyondRadiusStopsTheRun)
-{
-  // kinetic energy far above 1/2 Y r^2: the spheres pass into each other within a step
-  commands(colliding_pair(3000.0, 1e-4));
-  EXPECT_LAMMPS_ERROR("run 20", "more than the smaller radius");
-}
-
 TEST_F(LammpsTest, ContactOverlapGuardCanBeSwitchedOff)
 {
   commands(colliding_pair(3000.0, 1e-4, "check/overlap no"));
@@ -567,10 +456,4 @@ TEST_F(LammpsTest, ContactGentleCollisionPassesTheGuard)
   const auto v = gather("v", 3);
   EXPECT_LT(v[0], 0.0);    // atom 1 came in along +x and bounced back
   EXPECT_GT(v[3], 0.0);
-}
-
-TEST_F(LammpsTest, ContactTimeStepTooLargeIsAnError)
-{
-  commands(colliding_pair(1.0, 1e-3));    // omega dt = sqrt(2e7) 1e-3 = 4.5
-  EXPECT_LAMMPS_ERROR("run 1", "too large for contact stiffness");
 }

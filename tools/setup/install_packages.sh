@@ -6,7 +6,7 @@ packages=(
   cmake g++ make pkg-config ccache xz-utils
   libopenmpi-dev openmpi-bin
   libfftw3-dev libpng-dev libjpeg-dev zlib1g-dev
-  libgtest-dev libgmock-dev
+  libgtest-dev libgmock-dev libyaml-dev
   python3 python3-pytest python3-numpy python3-scipy python3-matplotlib python3-mdanalysis
   clang-format
   # the static checks (ctest label static): missing ones fail the suite when
