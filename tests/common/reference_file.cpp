@@ -18,11 +18,14 @@ namespace {
                        event.data.scalar.length);
   }
 
+  // A one-line value that YAML reads back unchanged as a plain scalar.
   bool is_plain(const std::string &value)
   {
-    if (value.empty() || value.find_first_of("\n:#'\"{}[],&*!|>%@`") != std::string::npos)
-      return false;
-    return value.find(' ') == std::string::npos;
+    if (value.empty() || value.find('\n') != std::string::npos) return false;
+    if (value.front() == ' ' || value.back() == ' ' || value.back() == ':') return false;
+    if (std::string("?:,[]{}#&*!|>'\"%@`").find(value.front()) != std::string::npos) return false;
+    if (value.front() == '-' && (value.size() == 1 || value[1] == ' ')) return false;
+    return value.find(": ") == std::string::npos && value.find(" #") == std::string::npos;
   }
 
 }    // namespace
@@ -84,8 +87,11 @@ void ReferenceFile::write(const std::string &path) const
   std::ostringstream out;
   out << "---\n";
   for (const auto &[key, value] : entries) {
-    if (is_plain(value)) {
-      out << key << ": " << value << "\n";
+    // one line (a literal block's keeps its newline): plain when YAML reads it back the same
+    const bool one_line = value.find('\n') == value.size() - 1;
+    const std::string single = one_line ? value.substr(0, value.size() - 1) : value;
+    if (is_plain(single)) {
+      out << key << ": " << single << "\n";
       continue;
     }
     out << key << ": |\n";

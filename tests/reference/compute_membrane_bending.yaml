@@ -1,6 +1,5 @@
 ---
-style: |
-  compute membrane/bending
+style: compute membrane/bending
 description: |
   A W = 6 square sheet made by membrane/sheet (spacing 1, noise 0.05) with its beams; its
   references taken as made, then a wave displaced along z and random velocities; 200 steps of
@@ -8,8 +7,7 @@ description: |
 epsilon: 1e-13
 consistency: 1e-12
 restart_consistency: 0
-checks: |
-  newton restart data
+checks: newton restart data
 newton: |
   on on
   on off
@@ -38,12 +36,10 @@ perturb: |
   velocity all create 0.02 4928459 loop geom
 run_steps: 200
 energy: ebond
-values: |
-  c_bend[1] c_bend[2] c_bend[3]
+values: c_bend[1] c_bend[2] c_bend[3]
 per_atom: x
 init_energy: 2952.0539187543113
-init_values: |
-  0.99095548361688857 0.9716334584433427 0.8928571428571429
+init_values: 0.99095548361688857 0.9716334584433427 0.8928571428571429
 init_x: |
   1 -2.6499999999999999 -1.9650635094610964 -0.10513086798846366
   2 -1.6499999999999999 -1.9650635094610964 -0.14346948371915563
@@ -82,8 +78,7 @@ init_x: |
   35 1.8500000000000001 2.3650635094610966 0.070557779451860342
   36 2.8500000000000001 2.3650635094610966 0.0026973785451751362
 run_energy: 1324.3840908546451
-run_values: |
-  0.99462248173061163 0.97421224350691826 0.7142857142857143
+run_values: 0.99462248173061163 0.97421224350691826 0.7142857142857143
 run_x: |
   1 -2.631945151199472 -1.9427882148054458 -0.15355173699784502
   2 -1.6458740577446902 -1.9652183268572061 -0.11508510046231524

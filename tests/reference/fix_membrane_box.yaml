@@ -1,6 +1,5 @@
 ---
-style: |
-  fix membrane/box
+style: fix membrane/box
 description: |
   Eight spheres (diameter 0.3) rattling inside a cube of hertz walls that shrinks from side
   1.1 to 0.97 over the first run (size X0 X1) and stays there in the continued run; 2000 steps
@@ -8,8 +7,7 @@ description: |
   vector (X, F, the six wall forces, E_ext, W_ext, phi, contacts, pressure).
 epsilon: 1e-13
 consistency: 0
-checks: |
-  newton restart data
+checks: newton restart data
 newton: |
   on on
   off off
@@ -31,20 +29,15 @@ post_commands: |
   fix nve all nve/bpm/sphere
   fix box all membrane/box 1.0e4 size 1.1 0.97 wall hertz
   timestep 1e-4
-perturb: |
-  velocity all create 0.5 4928459 loop geom
+perturb: velocity all create 0.5 4928459 loop geom
 run_steps: 2000
 energy: f_box
 fix_id: box
-values: |
-  f_box[1] f_box[2] f_box[3] f_box[4] f_box[5] f_box[6] f_box[7] f_box[8] f_box[9] f_box[10] f_box[11] f_box[12] f_box[13]
-per_atom: |
-  f x v
+values: f_box[1] f_box[2] f_box[3] f_box[4] f_box[5] f_box[6] f_box[7] f_box[8] f_box[9] f_box[10] f_box[11] f_box[12] f_box[13]
+per_atom: f x v
 init_energy: 0
-init_virial: |
-  0 0 0 0 0 0
-init_values: |
-  1.1000000000000001 0 0 0 0 0 0 0 0 0 0.084971702125644255 0 0
+init_virial: 0 0 0 0 0 0
+init_values: 1.1000000000000001 0 0 0 0 0 0 0 0 0 0.084971702125644255 0 0
 init_f: |
   1 0 0 0
   2 0 0 0
@@ -73,10 +66,8 @@ init_x: |
   7 0.27306205263503913 0.15391863710429454 -0.28946618812133845
   8 -0.058223755335539473 0.033344075588204014 -0.28612158905534146
 run_energy: 1.0678686938374347
-run_virial: |
-  0 0 0 0 0 0
-run_values: |
-  0.96999999999999997 99.977063738896106 0 10.191118404835002 0 32.290695252705632 22.465990890793172 35.029259190562307 1.0678686938374347 3.3231949065676103 0.12391879186656397 5 17.709473861709728
+run_virial: 0 0 0 0 0 0
+run_values: 0.96999999999999997 99.977063738896106 0 10.191118404835002 0 32.290695252705632 22.465990890793172 35.029259190562307 1.0678686938374347 3.3231949065676103 0.12391879186656397 5 17.709473861709728
 run_f: |
   1 0 0 -21.593270082507235
   2 0 0 0

@@ -1,14 +1,12 @@
 ---
-style: |
-  fix membrane/damping
+style: fix membrane/damping
 description: |
   Six free bpm/sphere atoms of different diameters and masses, moving and spinning, damped in
   translation and rotation (gamma_t 0.5, gamma_r 0.05); 500 steps of nve/bpm/sphere. The
   energy is the tally E_d (f_damp), the values its translational and rotational parts.
 epsilon: 1e-13
 consistency: 1e-12
-checks: |
-  newton restart data
+checks: newton restart data
 newton: |
   on on
   on off
@@ -40,13 +38,10 @@ perturb: |
 run_steps: 500
 energy: f_damp
 fix_id: damp
-values: |
-  f_damp[1] f_damp[2]
-per_atom: |
-  f torque v omega
+values: f_damp[1] f_damp[2]
+per_atom: f torque v omega
 init_energy: 0
-init_values: |
-  0 0
+init_values: 0 0
 init_f: |
   1 0.37362910288246798 -0.54166631649672059 0.63188032424716933
   2 0.21063576543487855 0.49200176428898867 -0.53506219927237608
@@ -76,8 +71,7 @@ init_v: |
   5 1.6244365142329198 -0.85195786772712956 0.29575644648326171
   6 -0.086758659167423063 1.1906439789004857 -0.84704601919479672
 run_energy: 3.6039293690802534
-run_values: |
-  3.0293217302611173 0.57460763881913623
+run_values: 3.0293217302611173 0.57460763881913623
 run_f: |
   1 0.28428289810960178 -0.41213724807320451 0.48077831317098285
   2 0.17771159515851323 0.41509768377693035 -0.4514274047686066

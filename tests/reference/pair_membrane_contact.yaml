@@ -1,6 +1,5 @@
 ---
-style: |
-  pair membrane/contact
+style: pair membrane/contact
 description: |
   30 spheres of two types and diameters 0.7 to 1.1 placed at random in a periodic box of side
   4 (many contacts, ghosts across the boundaries), hooke 1-1, hertz 2-2 and a mixed hertz 1-2;
@@ -8,8 +7,7 @@ description: |
 epsilon: 1e-13
 consistency: 1e-12
 restart_consistency: 0
-checks: |
-  newton restart data single extract
+checks: newton restart data single extract
 newton: |
   on on
   off off
@@ -28,8 +26,7 @@ deck: |
   pair_coeff 1 1 hooke 1.0e4
   pair_coeff 2 2 hertz 3.0e3
   pair_coeff 1 2 hertz 1.5e3
-write_data: |
-  pair ij
+write_data: pair ij
 data_commands: |
   atom_style sphere
   atom_modify sort 0 0.0
@@ -37,16 +34,13 @@ data_commands: |
 post_commands: |
   fix nve all nve/sphere
   timestep 1e-4
-perturb: |
-  velocity all create 0.5 4928459 loop geom
+perturb: velocity all create 0.5 4928459 loop geom
 run_steps: 100
 energy: evdwl
-per_atom: |
-  f x
+per_atom: f x
 extract: stiffness
 init_energy: 1374.1069327239138
-init_virial: |
-  2913.756069255302 1201.8084932658005 3570.4755353801393 171.61494779689656 -1162.1989213629004 -898.22401969915734
+init_virial: 2913.756069255302 1201.8084932658005 3570.4755353801393 171.61494779689656 -1162.1989213629004 -898.22401969915734
 init_f: |
   1 0 0 0
   2 0 0 0
@@ -110,8 +104,7 @@ init_x: |
   29 1.2377076192003245 2.1519558998532387 3.9228088333843316
   30 2.6480626904629463 1.9896386107381614 3.8561306762770426
 run_energy: 70.599648887546749
-run_virial: |
-  102.43946593570897 148.45920321562517 285.94832574795259 21.649549284528405 -15.932224267333936 -16.758887600884464
+run_virial: 102.43946593570897 148.45920321562517 285.94832574795259 21.649549284528405 -15.932224267333936 -16.758887600884464
 run_f: |
   1 0 0 0
   2 0 0 0

@@ -29,6 +29,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,7 @@ void expect_close(const std::vector<double> &got, const std::vector<double> &wan
                   const std::string &what)
 {
   ASSERT_EQ(got.size(), want.size()) << what;
+  if (want.empty()) return;
   double scale = 1e-300;
   for (double w : want) scale = std::max(scale, std::fabs(w));
   size_t worst = 0;
@@ -123,6 +125,7 @@ void expect_state(const State &got, const State &want, double eps, const std::st
 {
   expect_close({got.energy}, {want.energy}, eps, what + ", energy");
   expect_close(got.virial, want.virial, eps, what + ", virial");
+  ASSERT_EQ(got.values.size(), want.values.size()) << what;
   for (size_t k = 0; k < want.values.size(); ++k)
     expect_close({got.values[k]}, {want.values[k]}, eps,
                  what + ", value " + reference().words("values")[k]);

@@ -2,7 +2,8 @@
 # The sanitized test run behind the ctest test `sanitize.styles` (label `sanitize`):
 # configure and build a second build tree of the same source with
 # MEMBRANE_SANITIZE=address,undefined (ccache if present), then run its unit and style
-# test binaries; fail on a failing test or on any sanitizer report.
+# test binaries and the reference driver on every tests/reference/*.yaml; fail on a failing
+# test or on any sanitizer report.
 #
 #   run_sanitized.sh SOURCE_DIR BINARY_DIR LAMMPS_ROOT [ON|OFF]
 #
@@ -36,17 +37,20 @@ cmake -S "$src" -B "$bin" -D LAMMPS_ROOT="$lammps_root" -D MEMBRANE_SANITIZE="$s
   "${launcher[@]}" >"$bin.configure.log" 2>&1 || { cat "$bin.configure.log"; exit 1; }
 step "build (-j $jobs)"
 cmake --build "$bin" -j "$jobs" --target membrane_unit_tests membrane_style_tests \
+  membrane_reference_tests \
   >"$bin.build.log" 2>&1 || { tail -150 "$bin.build.log"; exit 1; }
 step "configured and built in ${SECONDS}s"
 
 status=0
 report='ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer'
-for exe in tests/unit/membrane_unit_tests tests/styles/membrane_style_tests; do
-  log="$bin/$(basename "$exe").log"
-  start=$SECONDS
-  (cd "$bin" && "./$exe") >"$log" 2>&1
+# run_one ARG...: run a test binary of the sanitized tree (path relative to it, then its
+# arguments), its output in $bin/<last argument>.log; status=1 on a failure or a report
+run_one() {
+  local log start=$SECONDS rc
+  log="$bin/$(basename "${!#}").log"
+  (cd "$bin" && "./$1" "${@:2}") >"$log" 2>&1
   rc=$?
-  step "$exe: exit $rc in $((SECONDS - start))s ($log)"
+  step "$*: exit $rc in $((SECONDS - start))s ($log)"
   if [ $rc -ne 0 ] || grep -Eq "$report" "$log"; then
     status=1
     grep -E '^\[  FAILED  \]' "$log" | sort -u
@@ -59,6 +63,12 @@ for exe in tests/unit/membrane_unit_tests tests/styles/membrane_style_tests; do
          want && /^ *#[0-9]+ / && !/libsanitizer|asan_|lsan_/{sub(/^ *#[0-9]+ 0x[0-9a-f]+ in /,""); print "  " kind " " $0; want=0}' \
       "$log" | sort | uniq -c | sort -rn | head -30
   fi
+}
+
+run_one tests/unit/membrane_unit_tests
+run_one tests/styles/membrane_style_tests
+for reference in "$src"/tests/reference/*.yaml; do
+  run_one tests/reference/membrane_reference_tests "$reference"
 done
 step "total ${SECONDS}s"
 exit $status
