@@ -179,8 +179,10 @@ class ReferenceTest : public LammpsTest {
     if (kind == "bond") return lmp->force->bond->virial;
     if (kind == "pair") return lmp->force->pair->virial;
     if (kind == "fix") {
+      // a fix tallies its virial only with fix_modify virial yes (Fix::virial is not even
+      // zeroed otherwise)
       auto *fix = lmp->modify->get_fix_by_id(ref.get("fix_id"));
-      return fix->virial_global_flag ? fix->virial : nullptr;
+      return fix->virial_global_flag && fix->thermo_virial ? fix->virial : nullptr;
     }
     return nullptr;
   }
