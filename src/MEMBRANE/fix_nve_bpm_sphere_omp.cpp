@@ -62,18 +62,9 @@ int FixNVEBPMSphereOMP::integrated_atoms() const
 
 void FixNVEBPMSphereOMP::initial_integrate(int /*vflag*/)
 {
-  const int nlocal = integrated_atoms();
-  const int nthreads = comm->nthreads;
-#if defined(_OPENMP)
-#pragma omp parallel num_threads(nthreads)
-#endif
-  {
-    int from = 0, to = nlocal;
-#if defined(_OPENMP)
-    membrane::thread_range(nlocal, nthreads, omp_get_thread_num(), from, to);
-#endif
+  membrane::thread_for(integrated_atoms(), comm->nthreads, [this](int from, int to) {
     initial_range(from, to);
-  }
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -99,8 +90,8 @@ void FixNVEBPMSphereOMP::initial_range(int from, int to)
   int count = 0;
   auto flush = [&]() {
     for (int l = count; l < kLanes; l++) {    // pad with lane 0 (results not used)
-      for (int k = 0; k < 4; k++) q[k][l] = q[k][0];
-      for (int k = 0; k < 3; k++) w[k][l] = w[k][0];
+      for (auto &column : q) column[l] = column[0];
+      for (auto &column : w) column[l] = column[0];
     }
     richardson_lanes(q, w, dtq);
     for (int l = 0; l < count; l++)

@@ -24,6 +24,22 @@ inline void thread_range(int n, int nthreads, int tid, int &from, int &to)
   to = std::min(n, from + chunk);
 }
 
+// body(from, to) on each of nthreads OpenMP threads' share of [0, n)
+template <class Body> void thread_for(int n, int nthreads, const Body &body)
+{
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthreads)
+  {
+    int from, to;
+    thread_range(n, nthreads, omp_get_thread_num(), from, to);
+    body(from, to);
+  }
+#else
+  (void) nthreads;
+  body(0, n);
+#endif
+}
+
 // body(from, to, partial) on each of nthreads OpenMP threads' share of [0, n), each into
 // its own Partial; the partials are then merged in thread order (Partial::merge), so that
 // the result depends on the thread count only, not on the threads' timing.

@@ -2,7 +2,7 @@
 
 import json
 
-from membrane import energy, report, wrinkles
+from membrane import energy, ensemble, report, wrinkles
 from synthetic import energy_log, wrinkle_log
 
 
@@ -20,6 +20,16 @@ def test_report_references_figures_and_numbers(tmp_path):
     (root / "fig5" / "full.lammps").write_text(energy_log(residual=0.02))
     assert energy.main([str(root / "fig5" / "full.lammps"), "--out",
                         str(root / "fig5" / "results" / "full")]) == 0
+    # and an ensemble of the quick variant (run_figure.sh --seeds: results/ensemble/)
+    members = []
+    for seed, residual in (("1", 0.01), ("2", 0.03)):
+        (root / "fig5" / f"seed{seed}.lammps").write_text(energy_log(residual=residual))
+        member = root / "fig5" / "seeds" / f"seed-{seed}" / "fig5"
+        assert energy.main([str(root / "fig5" / f"seed{seed}.lammps"), "--out",
+                            str(member)]) == 0
+        members.append(str(member / "fig5.json"))
+    assert ensemble.main(["fig5", *members, "--out",
+                          str(root / "fig5" / "results" / "ensemble")]) == 0
     (root / "fig6" / "results").mkdir(parents=True)
     (root / "fig6" / "results" / "fig6.json").write_text("{broken")
     out = tmp_path / "doc" / "REPRODUCTION.md"
@@ -31,8 +41,12 @@ def test_report_references_figures_and_numbers(tmp_path):
     assert "![fig5](../examples/fig5/results/fig5.png)" in text
     slope = json.loads((root / "fig2" / "results" / "fig2.json").read_text())[
         "numbers"]["slope s of A/λ = s√Δ"]
-    assert f"| slope s of A/λ = s√Δ | {slope['value']:.4g} [" in text
-    assert "| max \\|residual\\|/W_ext | 0.01 | 0.02 | 0 |" in text   # quick | full | paper
+    # paper | full | quick ensemble | quick, one run
+    assert f"|  |  | {slope['value']:.4g} [" in text    # fig2: only the quick run, no full
+    assert "| max \\|residual\\|/W_ext | 0 | 0.02 | 0.02 [" in text    # mean of 0.01, 0.03
+    assert "| 0.01 |" in text
+    assert "![fig5 quick ensemble](../examples/fig5/results/ensemble/fig5.png)" in text
+    assert "ensemble of 2 seeds" in text
     assert "![fig5 full](../examples/fig5/results/full/fig5.png)" in text
     assert "![fig2 full]" not in text
     assert "600 atoms" in text and "1800 atoms" in text

@@ -115,32 +115,42 @@ def _ours(n: Optional[dict]) -> str:
 
 def section(fig: str, folder: str, output_dir: str,
             remarks: Optional[str] = None) -> List[str]:
-    """One figure: the quick run's results (``folder/figN.json``) and, where there is one, the
-    full-size run's (``folder/full/figN.json``), side by side with the paper's numbers."""
+    """One figure: the paper's numbers beside the full-size run's (``folder/full/figN.json``),
+    the quick variant's seed ensemble (``folder/ensemble/figN.json``, mean and 95% CI of the
+    mean, :mod:`membrane.ensemble`) and the quick variant's single run (``folder/figN.json``),
+    each where there is one."""
     title, paper = FIGS[fig]
     lines = [f"## {fig[:3].capitalize()}. {fig[3:]}: {title}", "", f"Paper: {paper}.", ""]
     data, why = _load(os.path.join(folder, f"{fig}.json"), output_dir)
     if data is None:
         return lines + [why, ""]
     full, _ = _load(os.path.join(folder, "full", f"{fig}.json"), output_dir)
-    for label, sub, d in (("", "", data), (" full", "full", full)):
+    ens, _ = _load(os.path.join(folder, "ensemble", f"{fig}.json"), output_dir)
+    for label, sub, d in (("", "", data), (" full", "full", full),
+                          (" quick ensemble", "ensemble", ens)):
         png = os.path.join(folder, sub, f"{fig}.png")
         if d is not None and os.path.isfile(png):
             rel = os.path.relpath(png, output_dir).replace(os.sep, "/")
             lines += [f"![{fig}{label}]({rel})", ""]
-    lines += [f"Run size: quick {_size(data.get('inputs', {}))}" +
-              (f"; full {_size(full.get('inputs', {}))}" if full else "") + ".", ""]
-    numbers = data.get("numbers") or {}
-    fnumbers = (full or {}).get("numbers") or {}
-    names = list(numbers) + [k for k in fnumbers if k not in numbers]
+    size = f"Run size: quick {_size(data.get('inputs', {}))}"
+    if ens:
+        size += f", ensemble of {ens.get('ensemble', {}).get('n', '?')} seeds"
+    if full:
+        size += f"; full {_size(full.get('inputs', {}))}"
+    lines += [size + ".", ""]
+    columns = [(full or {}).get("numbers") or {}, (ens or {}).get("numbers") or {},
+               data.get("numbers") or {}]
+    names = []
+    for numbers in (columns[2], columns[0], columns[1]):
+        names += [k for k in numbers if k not in names]
     if names:
-        lines += ["| quantity | quick (95% CI) | full | paper | unit / note |",
-                  "|---|---|---|---|---|"]
+        lines += ["| quantity | paper | full | quick ensemble (mean [95% CI]) | quick, one run "
+                  "(fit's 95% CI) | unit / note |", "|---|---|---|---|---|---|"]
         for name in names:
-            n = numbers.get(name) or fnumbers.get(name)
+            n = next(c[name] for c in (columns[2], columns[0], columns[1]) if name in c)
             note = " ".join(x for x in (n.get("unit", ""), n.get("note", "")) if x)
-            lines.append(f"| {_fmt(name)} | {_ours(numbers.get(name))} | "
-                         f"{_ours(fnumbers.get(name))} | {_fmt(n.get('paper'))} | {_fmt(note)} |")
+            cells = " | ".join(_ours(c.get(name)) for c in columns)
+            lines.append(f"| {_fmt(name)} | {_fmt(n.get('paper'))} | {cells} | {_fmt(note)} |")
         lines.append("")
     for note in data.get("notes") or []:
         lines.append(f"- {note}")
