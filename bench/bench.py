@@ -55,7 +55,7 @@ FULL = {
     "scaling": {"sizes": [20, 40, 80, 160], "steps": 500},
     "parallel": {"sizes": [80, 160], "ranks": 2},
     # hybrid and costmodel use the crumple case's state
-    "costmodel": {"natoms": 20000, "W_sheet": 80, "ranks": [1, 2, 4]},
+    "costmodel": {"natoms": 20000, "W_sheet": 80, "ranks": [1, 2, 4], "ghost_steps": 200},
 }
 TINY = {
     "beam": {"W": 6, "steps": 20},
@@ -63,7 +63,7 @@ TINY = {
     "crumple": {"W": 6, "nprep": 100, "steps": 20, "ratio_X1": 0.6},
     "scaling": {"sizes": [6, 8], "steps": 20},
     "parallel": {"sizes": [6, 8], "ranks": 2},
-    "costmodel": {"natoms": 300, "W_sheet": 8, "ranks": [1, 2, 4]},
+    "costmodel": {"natoms": 300, "W_sheet": 8, "ranks": [1, 2, 4], "ghost_steps": 10},
 }
 # the performance issue's targets: beam <= 0.3 x bpm/rotational, the crumple step <= 0.25 x
 # the stock set-up and <= 130 ns per atom-step on one core, parallel efficiency >= 0.9 at
@@ -667,8 +667,16 @@ def main(argv=None):
                 cases["hybrid"] = bench_parallel.case_hybrid(
                     run, crumple_state(run, params["crumple"]), repeat, stats, ratio)
             elif name == "profile":
+                fastest = {}    # the unprofiled set-ups' times, where measured before
+                if "crumple" in cases:
+                    fastest["plain"] = cases["crumple"]["runs"]["MEMBRANE"][
+                        "ns_per_atom_step"]["min"]
+                if "hybrid" in cases:
+                    fastest["omp, 1 thread"] = cases["hybrid"]["runs"]["1 x 1 omp"][
+                        "ns_per_atom_step"]["min"]
                 cases["profile"] = bench_parallel.case_profile(
-                    run, crumple_state(run, params["crumple"]), os.environ.get("PERF", "perf"))
+                    run, crumple_state(run, params["crumple"]), os.environ.get("PERF", "perf"),
+                    fastest)
             elif name == "costmodel":
                 cases["costmodel"] = bench_parallel.case_costmodel(
                     run, crumple_state(run, params["crumple"]), params["costmodel"])

@@ -92,11 +92,15 @@ def case_costmodel(run, state, p, hybrid=None):
         checks.append({"state": "flat sheet W = %d" % p["W_sheet"], "ranks": ranks,
                        "grid": c["grid"], "measured": c["nghost"]["ave"], "model": model})
 
-    # t_atom, t_ghost from the crumple state (2 ranks: the machine's 2 cores)
+    # t_atom from the crumple state; t_ghost from the dense packing at 2 ranks (the machine's
+    # 2 cores), whose ~1e4 ghosts per rank make its Comm time the ghosts' (per-message
+    # latencies and waiting for the other rank are what the sheet's few hundred measure)
     one = _counts(run, "in.crumple.membrane", var, 1, "cost_np1")
     two = _counts(run, "in.crumple.membrane", var, 2, "cost_np2")
+    dense = _counts(run, "in.ghosts", {"natoms": p["natoms"], "cutoff": cutoff,
+                                       "steps": p["ghost_steps"]}, 2, "ghost_time_np2")
     t_atom = one["loop_ns_per_step"] / one["atoms"]
-    t_ghost = two["comm_ns_per_step"] / max(two["nghost"]["ave"], 1.0)
+    t_ghost = dense["comm_ns_per_step"] / max(dense["nghost"]["ave"], 1.0)
     imbalance = {str(two["ranks"]): two["nlocal"]["max"] / two["nlocal"]["ave"]}
 
     # predictions for the target size
@@ -120,7 +124,7 @@ def case_costmodel(run, state, p, hybrid=None):
                          "hours": mean_step * TARGET_STEPS * 1e-9 / 3600.0})
     return {"what": "cost model of a %.0e-DOF crumple" % TARGET_N_DOF, "checks": checks,
             "t_atom_ns": t_atom, "t_ghost_ns": t_ghost, "imbalance": imbalance,
-            "measured": {"np1": one, "np2": two},
+            "measured": {"np1": one, "np2": two, "dense_np2": dense},
             "prediction": {"W": W, "spheres": N_t, "steps": TARGET_STEPS, "alpha_ns": ALPHA_NS,
                            "beta_GB_per_s": BETA_BYTES_PER_NS, "phi": CRUMPLED_PHI},
             "rows": rows,
@@ -169,8 +173,10 @@ def markdown_costmodel(x):
          "of LAMMPS's processor grid (M3); T_net = latency per message and per allreduce "
          "round, plus %d bytes per ghost over the bandwidth (M4)." % cost_model.BYTES_PER_GHOST,
          "", "Measured here: t_atom = %.1f ns per atom-step (1 rank, crumple state); "
-         "t_ghost = %.1f ns per ghost and step (LAMMPS's Comm time per step and ghost, 2 ranks "
-         "on this machine's 2 cores: pack, copy, unpack in shared memory); load imbalance of LAMMPS's brick "
+         "t_ghost = %.1f ns per ghost and step (LAMMPS's Comm time per step and ghost of the "
+         "dense packing, about 1e4 ghosts per rank, 2 ranks on this machine's 2 cores: pack, "
+         "copy, unpack in shared memory; atom style sphere, 9 doubles forward and 6 back per "
+         "ghost against bpm/sphere's 13 and 6); load imbalance of LAMMPS's brick "
          "grid on the crumple state at 2 ranks (max / mean local atoms): %s." % (
              x["t_atom_ns"], x["t_ghost_ns"],
              ", ".join("%s ranks %.2f" % kv for kv in x["imbalance"].items())), "",
@@ -239,10 +245,12 @@ def perf_group_samples(report_text):
     return samples
 
 
-def case_profile(run, state, perf):
+def case_profile(run, state, perf, reference_ns=None):
     """perf record of the crumple state (1 rank; plain styles and -sf omp -pk omp 1), the
     loop's samples by PROFILE_GROUPS: a run of the same set-up with 0 steps is subtracted
-    (read_data and set-up), at the same sampling frequency."""
+    (read_data and set-up), at the same sampling frequency. The shares are scaled to
+    reference_ns[label] (the unprofiled runs' ns per atom-step: perf slows the recorded run),
+    or to the recorded run's own loop time where there is none."""
     import shutil
     import subprocess
     if not shutil.which(perf):
@@ -260,10 +268,15 @@ def case_profile(run, state, perf):
                                      "symbol", "--stdio", "--show-nr-samples"],
                                     capture_output=True, text=True).stdout
             samples[steps] = perf_group_samples(report)
-        atom_steps = r["atoms"] * var["steps"]
-        ns_per_sample = 1e9 / PROFILE_FREQUENCY
-        out["runs"][label] = {k: max(samples[var["steps"]][k] - samples[0][k], 0)
-                              * ns_per_sample / atom_steps for k in samples[0]}
+        # the loop's samples by part, as shares of the recorded run's own loop time (perf's
+        # sample count per second is only nominal in a virtual machine)
+        loop = {k: max(samples[var["steps"]][k] - samples[0][k], 0) for k in samples[0]}
+        total = max(sum(loop.values()), 1)
+        recorded = r["loop"] * 1e9 / (r["atoms"] * var["steps"])
+        ns = (reference_ns or {}).get(label) or recorded
+        out["runs"][label] = {k: v / total * ns for k, v in loop.items()}
+        out.setdefault("recorded_ns", {})[label] = recorded
+        out.setdefault("scaled_to_ns", {})[label] = ns
     return out
 
 
@@ -274,9 +287,13 @@ def markdown_profile(x):
     names = list(next(iter(x["runs"].values())))
     L = ["## Profile of the crumple step", "",
          "perf record (%d samples per second) of the crumple state's loop, 1 rank: the "
-         "samples of a 0-step run of the same set-up (read_data, set-up) subtracted, in ns "
-         "per atom-step by what they are spent on (perf's symbols, bench/bench_parallel.py "
-         "PROFILE_GROUPS)." % x["frequency"], "",
+         "samples of a 0-step run of the same set-up (read_data, set-up) subtracted, the "
+         "shares by what they are spent on (perf's symbols, bench/bench_parallel.py "
+         "PROFILE_GROUPS) times the unprofiled time per atom-step of the same set-up (the "
+         "fastest repeat of the crumple and hybrid cases: %s; the recorded runs took %s, perf "
+         "slows them), in ns per atom-step." % (
+             x["frequency"], ", ".join("%s %.1f" % kv for kv in x["scaled_to_ns"].items()),
+             ", ".join("%.1f" % v for v in x["recorded_ns"].values())), "",
          "| part | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]
     for name in names:
         L.append("| %s | %s |" % (name, " | ".join("%.1f" % x["runs"][lab][name]

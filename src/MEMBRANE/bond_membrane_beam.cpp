@@ -395,8 +395,9 @@ void BondMembraneBeam::store_new_bonds()
    largest strain of an untethered beam in the range (0 if none).
 ------------------------------------------------------------------------- */
 
-MEMBRANE_TARGET_CLONES double BondMembraneBeam::compute_bonds(int from, int to, Tally &tally)
+MEMBRANE_TARGET_CLONES double BondMembraneBeam::compute_bonds(int from, int to, Tally &into)
 {
+  Tally tally = into;    // a local copy: its pointers stay in registers across the stores
   int **bondlist = neighbor->bondlist;
   double **bondstore = fix_bond_history->bondstore;
   double **quat = atom->quat;

@@ -368,8 +368,9 @@ void FixMembraneBox::wall_atoms(WallSums &part)
   wall_range(0, atom->nlocal, part);
 }
 
-void FixMembraneBox::wall_range(int from, int to, WallSums &part)
+void FixMembraneBox::wall_range(int from, int to, WallSums &into)
 {
+  WallSums part;    // local: its sums stay in registers across the force stores
   double **x = atom->x;
   double **f = atom->f;
   const double *radius = atom->radius;
@@ -400,6 +401,7 @@ void FixMembraneBox::wall_range(int from, int to, WallSums &part)
       }
     }
   }
+  into.merge(part);
 }
 
 /* ----------------------------------------------------------------------
