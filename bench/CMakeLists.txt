@@ -1,7 +1,13 @@
 # Benchmarks: MEMBRANE styles side by side with the stock LAMMPS styles they replace, run by
 # bench/run.sh (./membrane bench, or the "bench" target), which writes bench/results.md and
 # bench/results.json. None is a timed test; tests/bench runs the harness with --tiny.
-#   bench.py             the harness: cases beam, contact, crumple, scaling, parallel
+#   bench.py             the command line (main): runs the cases, writes the results
+#   bench_harness.py     running decks (Runner), parsing logs, statistics, the machine
+#   bench_cases.py       cases beam, contact, crumple, scaling, parallel; sizes and targets
+#   bench_parallel.py    cases hybrid (MPI x OpenMP), costmodel, profile (perf)
+#   cost_model.py        the cluster cost model (M1-M4), tested in tests/bench
+#   bench_report.py      results.md
+#   in.ghosts            ghost counts and ghost communication time of a dense packing
 #   in.beam*             membrane/beam vs bpm/rotational, deformed W = 80 sheet
 #   in.contact.*         membrane/contact vs granular hertz/material and gran/hooke, 2e4 spheres
 #   in.crumple.*         the quickstart step mix vs the closest stock set-up, same crumpled state

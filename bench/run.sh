@@ -1,6 +1,6 @@
 #!/bin/sh
 # Run every MEMBRANE benchmark against the build in $1 (default: build) and write
-# bench/results.md and bench/results.json (see bench/bench.py for the cases).
+# bench/results.md and bench/results.json (the cases: bench/bench_cases.py, bench/bench_parallel.py).
 #   bench/run.sh [build-dir] [bench.py options: --repeat N, --only CASES, --out DIR, --tiny]
 # REPEAT (default 3) sets the repeats per set-up. Uses /usr/bin/python3 (standard library only).
 set -e

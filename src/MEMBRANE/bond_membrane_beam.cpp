@@ -395,7 +395,7 @@ void BondMembraneBeam::store_new_bonds()
    largest strain of an untethered beam in the range (0 if none).
 ------------------------------------------------------------------------- */
 
-MEMBRANE_TARGET_CLONES double BondMembraneBeam::compute_bonds(int from, int to, Tally &into)
+MEMBRANE_TARGET_CLONES double BondMembraneBeam::compute_bonds(int from, int to, const Tally &into)
 {
   Tally tally = into;    // a local copy: its pointers stay in registers across the stores
   int **bondlist = neighbor->bondlist;

@@ -72,7 +72,7 @@ class BondMembraneBeam : public BondBPM {
   bool begin_compute(int eflag, int vflag);
   void end_compute(bool first);
   void store_new_bonds();
-  double compute_bonds(int from, int to, Tally &);
+  double compute_bonds(int from, int to, const Tally &);
   double evaluate_lanes(membrane::BeamLanes &, const LaneBond *, int count, Tally &);
   double apply(const LaneBond &, const membrane::BeamResult &, Tally &);
   void tally_bond(Tally &, int i1, int i2, int nlocal, int newton_bond,

@@ -76,83 +76,9 @@ FixMembraneBox::FixMembraneBox(LAMMPS *lmp, int narg, char **arg) :
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix membrane/box", error);
   Yw = utils::numeric(FLERR, arg[3], false, lmp);
   if (Yw <= 0.0) error->all(FLERR, "Fix membrane/box wall stiffness Yw must be > 0, got {}", Yw);
-
-  int nmodes = 0;
-  int iarg = 4;
-  while (iarg < narg) {
-    if (strcmp(arg[iarg], "size") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box size", error);
-      ++nmodes;
-      if (utils::strmatch(arg[iarg + 1], "^v_")) {
-        mode = Mode::variable;
-        vname = utils::strdup(arg[iarg + 1] + 2);
-        iarg += 2;
-      } else {
-        if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box size", error);
-        mode = Mode::ramp;
-        X0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        X1 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-        if (X0 <= 0.0 || X1 <= 0.0)
-          error->all(FLERR, "Fix membrane/box size X0 X1 must be > 0, got {} {}", X0, X1);
-        iarg += 3;
-      }
-    } else if (strcmp(arg[iarg], "rate") == 0) {
-      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box rate", error);
-      ++nmodes;
-      mode = Mode::rate;
-      X0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      dXdt = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (X0 <= 0.0) error->all(FLERR, "Fix membrane/box rate X0 must be > 0, got {}", X0);
-      iarg += 3;
-    } else if (strcmp(arg[iarg], "pressure") == 0) {
-      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box pressure", error);
-      ++nmodes;
-      mode = Mode::pressure;
-      P_target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      X0 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      tau = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-      if (P_target <= 0.0)
-        error->all(FLERR, "Fix membrane/box pressure P must be > 0, got {}", P_target);
-      if (X0 <= 0.0) error->all(FLERR, "Fix membrane/box pressure X0 must be > 0, got {}", X0);
-      if (tau <= 0.0) error->all(FLERR, "Fix membrane/box pressure tau must be > 0, got {}", tau);
-      iarg += 4;
-    } else if (strcmp(arg[iarg], "center") == 0) {
-      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box center", error);
-      for (int k = 0; k < 3; k++) center[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
-      center_given = true;
-      iarg += 4;
-    } else if (strcmp(arg[iarg], "wall") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box wall", error);
-      if (strcmp(arg[iarg + 1], "hooke") == 0)
-        law = membrane::ContactLaw::hooke;
-      else if (strcmp(arg[iarg + 1], "hertz") == 0)
-        law = membrane::ContactLaw::hertz;
-      else
-        error->all(FLERR, "Fix membrane/box wall law must be hooke or hertz, got {}",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else
-      error->all(FLERR, "Unknown fix membrane/box keyword: {}", arg[iarg]);
-  }
-  if (nmodes != 1)
-    error->all(FLERR,
-               "Fix membrane/box needs exactly one of the keywords size, rate, pressure; got {}",
-               nmodes);
-
-  if (domain->dimension != 3) error->all(FLERR, "Fix membrane/box requires a 3d simulation");
-  if (domain->triclinic) error->all(FLERR, "Fix membrane/box requires an orthogonal box");
-  if (!atom->radius_flag)
-    error->all(FLERR, "Fix membrane/box requires atoms with a radius (e.g. atom_style bpm/sphere)");
-  if (!center_given) {
-    // a shrink-wrapped box follows the atoms from the first run on: its centre is then the
-    // sheet's, not that of the cube the user set up
-    for (const auto &side : domain->boundary)
-      if (update->first_update && (is_shrink_wrapped(side[0]) || is_shrink_wrapped(side[1])))
-        error->all(FLERR,
-                   "Fix membrane/box needs the center keyword when defined after a run with a "
-                   "shrink-wrapped boundary (the box then follows the atoms, not the cube)");
-    for (int k = 0; k < 3; k++) center[k] = 0.5 * (domain->boxlo[k] + domain->boxhi[k]);
-  }
+  parse_keywords(narg, arg);
+  check_system();
+  if (!center_given) default_center();
 
   scalar_flag = 1;
   vector_flag = 1;
@@ -168,6 +94,113 @@ FixMembraneBox::FixMembraneBox(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   time_depend = 1;
   dynamic_group_allow = 1;
+}
+
+/* ----------------------------------------------------------------------
+   fix ID group membrane/box Yw keyword values ...: exactly one of size,
+   rate, pressure (the cube's mode), optional center and wall
+------------------------------------------------------------------------- */
+
+void FixMembraneBox::parse_keywords(int narg, char **arg)
+{
+  int nmodes = 0;
+  int iarg = 4;
+  while (iarg < narg) {
+    const char *key = arg[iarg];
+    if (strcmp(key, "size") == 0) {
+      ++nmodes;
+      iarg = parse_size(iarg, narg, arg);
+    } else if (strcmp(key, "rate") == 0) {
+      ++nmodes;
+      iarg = parse_rate(iarg, narg, arg);
+    } else if (strcmp(key, "pressure") == 0) {
+      ++nmodes;
+      iarg = parse_pressure(iarg, narg, arg);
+    } else if (strcmp(key, "center") == 0) {
+      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box center", error);
+      for (int k = 0; k < 3; k++) center[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+      center_given = true;
+      iarg += 4;
+    } else if (strcmp(key, "wall") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box wall", error);
+      if (strcmp(arg[iarg + 1], "hooke") == 0)
+        law = membrane::ContactLaw::hooke;
+      else if (strcmp(arg[iarg + 1], "hertz") == 0)
+        law = membrane::ContactLaw::hertz;
+      else
+        error->all(FLERR, "Fix membrane/box wall law must be hooke or hertz, got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Unknown fix membrane/box keyword: {}", key);
+  }
+  if (nmodes != 1)
+    error->all(FLERR,
+               "Fix membrane/box needs exactly one of the keywords size, rate, pressure; got {}",
+               nmodes);
+}
+
+// size X0 X1 (a ramp over the run) or size v_name (a variable); returns the next argument
+int FixMembraneBox::parse_size(int iarg, int narg, char **arg)
+{
+  if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box size", error);
+  if (utils::strmatch(arg[iarg + 1], "^v_")) {
+    mode = Mode::variable;
+    vname = utils::strdup(arg[iarg + 1] + 2);
+    return iarg + 2;
+  }
+  if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box size", error);
+  mode = Mode::ramp;
+  X0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+  X1 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+  if (X0 <= 0.0 || X1 <= 0.0)
+    error->all(FLERR, "Fix membrane/box size X0 X1 must be > 0, got {} {}", X0, X1);
+  return iarg + 3;
+}
+
+// rate X0 dX/dt
+int FixMembraneBox::parse_rate(int iarg, int narg, char **arg)
+{
+  if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box rate", error);
+  mode = Mode::rate;
+  X0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+  dXdt = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+  if (X0 <= 0.0) error->all(FLERR, "Fix membrane/box rate X0 must be > 0, got {}", X0);
+  return iarg + 3;
+}
+
+// pressure P X0 tau
+int FixMembraneBox::parse_pressure(int iarg, int narg, char **arg)
+{
+  if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix membrane/box pressure", error);
+  mode = Mode::pressure;
+  P_target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+  X0 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+  tau = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+  if (P_target <= 0.0)
+    error->all(FLERR, "Fix membrane/box pressure P must be > 0, got {}", P_target);
+  if (X0 <= 0.0) error->all(FLERR, "Fix membrane/box pressure X0 must be > 0, got {}", X0);
+  if (tau <= 0.0) error->all(FLERR, "Fix membrane/box pressure tau must be > 0, got {}", tau);
+  return iarg + 4;
+}
+
+void FixMembraneBox::check_system()
+{
+  if (domain->dimension != 3) error->all(FLERR, "Fix membrane/box requires a 3d simulation");
+  if (domain->triclinic) error->all(FLERR, "Fix membrane/box requires an orthogonal box");
+  if (!atom->radius_flag)
+    error->all(FLERR, "Fix membrane/box requires atoms with a radius (e.g. atom_style bpm/sphere)");
+}
+
+// the centre of the simulation box, unless a shrink-wrapped box has followed the atoms in a run
+void FixMembraneBox::default_center()
+{
+  for (const auto &side : domain->boundary)
+    if (update->first_update && (is_shrink_wrapped(side[0]) || is_shrink_wrapped(side[1])))
+      error->all(FLERR,
+                 "Fix membrane/box needs the center keyword when defined after a run with a "
+                 "shrink-wrapped boundary (the box then follows the atoms, not the cube)");
+  for (int k = 0; k < 3; k++) center[k] = 0.5 * (domain->boxlo[k] + domain->boxhi[k]);
 }
 
 FixMembraneBox::~FixMembraneBox()

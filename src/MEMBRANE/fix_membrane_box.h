@@ -98,6 +98,13 @@ class FixMembraneBox : public Fix {
     }
   };
 
+  void parse_keywords(int narg, char **arg);
+  int parse_size(int iarg, int narg, char **arg);
+  int parse_rate(int iarg, int narg, char **arg);
+  int parse_pressure(int iarg, int narg, char **arg);
+  void check_system();
+  void default_center();
+
   enum class Stage { setup, step, minimize };
   void apply(Stage stage);
   // the walls on every local atom (the /omp style: over threads)

@@ -1,0 +1,248 @@
+"""The benchmark cases against stock LAMMPS (beam, contact, crumple, scaling, parallel), their
+sizes and the performance targets; the parallel ones (hybrid, costmodel, profile) are in
+bench_parallel.py."""
+
+import os
+import re
+
+from bench_harness import cpu_scaled, ratio, stats, _div
+
+CASES = ["beam", "contact", "crumple", "scaling", "parallel", "hybrid", "costmodel", "profile"]
+
+FULL = {
+    "beam": {"W": 80, "steps": 1000},
+    "contact": {"natoms": 20000, "steps": 500},
+    "crumple": {"W": 80, "nprep": 4000, "steps": 1000, "ratio_X1": 0.6},
+    # every size runs the same steps: the same stage of the same ramp (see the table text)
+    "scaling": {"sizes": [20, 40, 80, 160], "steps": 500},
+    "parallel": {"sizes": [80, 160], "ranks": 2},
+    # hybrid and costmodel use the crumple case's state
+    "costmodel": {"natoms": 20000, "W_sheet": 80, "ranks": [1, 2, 4], "ghost_steps": 200},
+}
+TINY = {
+    "beam": {"W": 6, "steps": 20},
+    "contact": {"natoms": 200, "steps": 20},
+    "crumple": {"W": 6, "nprep": 100, "steps": 20, "ratio_X1": 0.6},
+    "scaling": {"sizes": [6, 8], "steps": 20},
+    "parallel": {"sizes": [6, 8], "ranks": 2},
+    "costmodel": {"natoms": 300, "W_sheet": 8, "ranks": [1, 2, 4], "ghost_steps": 10},
+}
+# the performance issue's targets: beam <= 0.3 x bpm/rotational, the crumple step <= 0.25 x
+# the stock set-up and <= 130 ns per atom-step on one core, parallel efficiency >= 0.9 at
+# W = 160; contact and scaling from the first benchmarks
+TARGETS = {"beam": 0.3, "contact": 0.8, "crumple": 0.25, "scaling": 0.2, "parallel": 0.9,
+           "crumple_ns": 130.0}
+
+
+def case_beam(run, p, repeat):
+    setups = [("bpm/rotational", {"style": "bpm"}), ("membrane/beam", {"style": "membrane"})]
+    times = {name: [] for name, _ in setups}
+    cpu = {name: [] for name, _ in setups}
+    info = {}
+    for _ in range(repeat):
+        for name, var in setups:
+            r = run.run("in.beam", dict(var, W=p["W"], steps=p["steps"]), name.replace("/", "_"))
+            bonds = r["bonds"]
+            times[name].append(r["sections"]["Bond"] * 1e9 / (bonds * r["steps"]))
+            cpu[name].append(cpu_scaled(times[name][-1], r))
+            info = {"atoms": r["atoms"], "bonds": bonds, "steps": r["steps"]}
+    res = {name: {"ns_per_bond_step": stats(v), "cpu_ns_per_bond_step": stats(cpu[name])}
+           for name, v in times.items()}
+    return {"what": "Bond time per bond and step (ns)", **info, "runs": res,
+            "compared": "membrane/beam / bpm/rotational",
+            "ratio": ratio(res["membrane/beam"]["ns_per_bond_step"],
+                           res["bpm/rotational"]["ns_per_bond_step"]),
+            "ratio_cpu": ratio(res["membrane/beam"]["cpu_ns_per_bond_step"],
+                               res["bpm/rotational"]["cpu_ns_per_bond_step"]),
+            "target": "<= %g" % TARGETS["beam"],
+            "holds": None}
+
+
+def case_contact(run, p, repeat):
+    setups = [("granular hertz/material", "in.contact.granular", {}),
+              ("membrane/contact hertz", "in.contact.membrane", {"law": "hertz"}),
+              ("gran/hooke", "in.contact.granhooke", {}),
+              ("membrane/contact hooke", "in.contact.membrane", {"law": "hooke"})]
+    times = {s[0]: [] for s in setups}
+    cpu = {s[0]: [] for s in setups}
+    info = {}
+    for _ in range(repeat):
+        for name, deck, var in setups:
+            r = run.run(deck, dict(var, natoms=p["natoms"], steps=p["steps"]),
+                        re.sub(r"\W", "_", name))
+            times[name].append(r["sections"]["Pair"] * 1e9 / (r["atoms"] * r["steps"]))
+            cpu[name].append(cpu_scaled(times[name][-1], r))
+            info = {"atoms": r["atoms"], "steps": r["steps"], "neighbors": r.get("neighbors")}
+    res = {name: {"ns_per_atom_step": stats(v), "cpu_ns_per_atom_step": stats(cpu[name])}
+           for name, v in times.items()}
+    key = "ns_per_atom_step"
+    return {"what": "Pair time per atom and step (ns)", **info, "runs": res,
+            "compared": "membrane/contact hertz / granular hertz/material; "
+                        "membrane/contact hooke / gran/hooke",
+            "ratio": ratio(res["membrane/contact hertz"][key],
+                           res["granular hertz/material"][key]),
+            "ratio_hooke": ratio(res["membrane/contact hooke"][key], res["gran/hooke"][key]),
+            "ratio_cpu": ratio(res["membrane/contact hertz"]["cpu_" + key],
+                               res["granular hertz/material"]["cpu_" + key]),
+            "ratio_hooke_cpu": ratio(res["membrane/contact hooke"]["cpu_" + key],
+                                     res["gran/hooke"]["cpu_" + key]),
+            "target": "<= %g" % TARGETS["contact"]}
+
+
+def crumple_state(run, p):
+    """The crumple case's state, made once per bench run: the W sheet crumpled from X0 to X1
+    (write_data), and the variables of in.crumple.membrane that continue the compression
+    at the same rate (mode time)."""
+    key = ("crumple", p["W"], p["nprep"], p["steps"])
+    if key not in run.states:
+        data = os.path.join(run.workdir, "crumple.W%d.data" % p["W"])
+        prep = run.run("in.crumple.membrane", {"mode": "prep", "W": p["W"],
+                                               "nprep": p["nprep"], "data": data},
+                       "crumple_prep")
+        X1, cx, cy, cz = prep["crumple"]
+        X0 = p["W"] + 2.0
+        X2 = X1 - (X0 - X1) * p["steps"] / p["nprep"]    # the same compression rate
+        var = {"mode": "time", "data": data, "steps": p["steps"], "X1": X1, "X2": X2,
+               "cx": cx, "cy": cy, "cz": cz}
+        run.states[key] = (prep, X0, var)
+    return run.states[key]
+
+
+def case_crumple(run, p, repeat):
+    prep, X0, var = crumple_state(run, p)
+    X1, X2 = var["X1"], var["X2"]
+    setups = [("stock", "in.crumple.stock"), ("MEMBRANE", "in.crumple.membrane")]
+    times = {name: [] for name, _ in setups}
+    cpu = {name: [] for name, _ in setups}
+    sections = {name: [] for name, _ in setups}
+    info = {}
+    for _ in range(repeat):
+        for name, deck in setups:
+            r = run.run(deck, var, "crumple_" + name)
+            n = r["atoms"] * r["steps"]
+            times[name].append(r["loop"] * 1e9 / n)
+            cpu[name].append(cpu_scaled(times[name][-1], r))
+            sections[name].append({k: v * 1e9 / n for k, v in r["sections"].items()})
+            info = {"atoms": r["atoms"], "bonds": r.get("bonds"), "steps": r["steps"],
+                    "neighbors": r.get("neighbors")}
+    res = {}
+    for name in times:
+        best = min(range(len(times[name])), key=times[name].__getitem__)
+        res[name] = {"ns_per_atom_step": stats(times[name]),
+                     "cpu_ns_per_atom_step": stats(cpu[name]),
+                     "sections_ns_per_atom_step_of_fastest": sections[name][best]}
+    return {"what": "Loop time per atom and step (ns)", **info,
+            "prep": {"steps": prep["steps"], "X0": X0, "X1": X1, "X2": X2},
+            "runs": res, "compared": "MEMBRANE / stock",
+            "ratio": ratio(res["MEMBRANE"]["ns_per_atom_step"],
+                           res["stock"]["ns_per_atom_step"]),
+            "ratio_cpu": ratio(res["MEMBRANE"]["cpu_ns_per_atom_step"],
+                               res["stock"]["cpu_ns_per_atom_step"]),
+            "target": "<= %g" % TARGETS["crumple"]}
+
+
+def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
+    sizes = sorted(set((ps["sizes"] if do_scaling else []) + (pp["sizes"] if do_parallel else [])))
+    ranks = pp["ranks"]
+    t1 = {W: [] for W in sizes}
+    c1 = {W: [] for W in sizes}
+    t2 = {W: [] for W in pp["sizes"]} if do_parallel else {}
+    c2 = {W: [] for W in t2}
+    info = {}
+    for _ in range(repeat):
+        for W in sizes:
+            steps = ps["steps"]
+            var = {"mode": "flat", "W": W, "steps": steps}
+            r = run.run("in.crumple.membrane", var, "mix_W%d_np1" % W)
+            t1[W].append(r["loop"] * 1e9 / (r["atoms"] * r["steps"]))
+            c1[W].append(cpu_scaled(t1[W][-1], r))
+            old = info.get(W, {})
+            rss = max(old.get("maxrss_kb", 0), r["maxrss_kb"] or 0)
+            info[W] = {"atoms": r["atoms"], "bonds": r.get("bonds"), "steps": r["steps"],
+                       "maxrss_kb": rss, "lammps_mb": r.get("lammps_mb"),
+                       "neighbor_bins": r.get("bins", 0)}
+            if W in t2:
+                r = run.run("in.crumple.membrane", var, "mix_W%d_np%d" % (W, ranks), ranks)
+                t2[W].append(r["loop"] * 1e9 / (r["atoms"] * r["steps"]))
+                c2[W].append(cpu_scaled(t2[W][-1], r))
+    out = {}
+    if do_scaling:
+        rows = {}
+        for W in ps["sizes"]:
+            rss = info[W]["maxrss_kb"] * 1024.0
+            bins = 4.0 * info[W]["neighbor_bins"]
+            rows[str(W)] = dict(info[W], ns_per_atom_step=stats(t1[W]),
+                                cpu_ns_per_atom_step=stats(c1[W]),
+                                rss_bytes_per_atom=rss / info[W]["atoms"],
+                                bins_bytes=bins,
+                                rss_without_bins_bytes_per_atom=(rss - bins) / info[W]["atoms"],
+                                alloc_without_bins_bytes_per_atom=(
+                                    (info[W]["lammps_mb"] or 0) * 2.0 ** 20 - bins)
+                                / info[W]["atoms"])
+        mins = [rows[str(W)]["ns_per_atom_step"]["min"] for W in ps["sizes"]]
+        cmins = [rows[str(W)]["cpu_ns_per_atom_step"]["min"] for W in ps["sizes"]]
+        big, small = ps["sizes"][-1], ps["sizes"][-2]
+        marginal = ((info[big]["maxrss_kb"] - info[small]["maxrss_kb"]) * 1024.0
+                    / (info[big]["atoms"] - info[small]["atoms"]))
+        marginal_alloc = ((info[big]["lammps_mb"] - info[small]["lammps_mb"]) * 2.0 ** 20
+                          - 4.0 * (info[big]["neighbor_bins"] - info[small]["neighbor_bins"])) / (
+                              info[big]["atoms"] - info[small]["atoms"])
+        marginal_nobins = marginal - 4.0 * (info[big]["neighbor_bins"] - info[small][
+            "neighbor_bins"]) / (info[big]["atoms"] - info[small]["atoms"])
+        out["scaling"] = {
+            "what": "MEMBRANE step mix on the deformed flat sheet in the cube, 1 rank: loop "
+                    "time per atom and step (ns), peak RSS",
+            "runs": rows, "spread": max(mins) / min(mins) - 1.0,
+            "ratio": {"min": max(mins) / min(mins)},
+            "ratio_cpu": {"min": _div(max(cmins), min(cmins))},
+            "compared": "largest / smallest time per atom-step (min over repeats)",
+            "marginal_rss_bytes_per_atom": marginal,
+            "marginal_rss_without_bins_bytes_per_atom": marginal_nobins,
+            "marginal_alloc_without_bins_bytes_per_atom": marginal_alloc,
+            "target": "spread <= %g" % TARGETS["scaling"]}
+    if do_parallel:
+        rows = {}
+        for W in pp["sizes"]:
+            s1, s2 = stats(t1[W]), stats(t2[W])
+            k1, k2 = stats(c1[W]), stats(c2[W])
+            # per atom-step times: t_loop(n ranks) = s * N * steps, efficiency t1 / (n t_n)
+            rows[str(W)] = {"atoms": info[W]["atoms"], "steps": info[W]["steps"],
+                            "ns_per_atom_step_np1": s1,
+                            "ns_per_atom_step_np%d" % ranks: s2,
+                            "efficiency": {"min": s1["min"] / (ranks * s2["min"]),
+                                           "median": s1["median"] / (ranks * s2["median"])},
+                            # CPU time instead of wall time: total work of the ranks, blind to
+                            # waiting for a descheduled rank (a cross-check on a shared machine)
+                            "efficiency_cpu": {"min": _div(k1["min"], ranks * k2["min"]),
+                                               "median": _div(k1["median"],
+                                                              ranks * k2["median"])}}
+        big = str(pp["sizes"][-1])
+        out["parallel"] = {
+            "what": "MEMBRANE step mix, 1 and %d MPI ranks: efficiency t1 / (%d t%d)"
+                    % (ranks, ranks, ranks),
+            "ranks": ranks, "runs": rows, "ratio": rows[big]["efficiency"],
+            "ratio_cpu": rows[big]["efficiency_cpu"],
+            "compared": "parallel efficiency at W = %s" % big,
+            "target": ">= %g" % TARGETS["parallel"]}
+    return out
+
+
+def judge(cases):
+    for name, c in cases.items():
+        if name in ("hybrid", "costmodel", "profile"):    # measured and modelled, no target
+            continue
+        r = c["ratio"]["min"]
+        if name == "scaling":
+            c["holds"] = c["spread"] <= TARGETS[name]
+        elif name == "parallel":
+            c["holds"] = r >= TARGETS[name]
+        else:
+            c["holds"] = r <= TARGETS[name]
+            if name == "contact":
+                c["holds_hooke"] = c["ratio_hooke"]["min"] <= TARGETS[name]
+            if name == "crumple":
+                c["holds_ns"] = (c["runs"]["MEMBRANE"]["ns_per_atom_step"]["min"]
+                                 <= TARGETS["crumple_ns"])
+    if "hybrid" in cases:
+        h = cases["hybrid"]
+        h["holds_ns"] = h["runs"]["1 x 1 omp"]["ns_per_atom_step"]["min"] <= TARGETS["crumple_ns"]

@@ -1,0 +1,178 @@
+"""The benchmark harness: running LAMMPS decks (Runner), parsing their logs, the statistics
+of repeats and the machine's description. Used by bench.py and its cases."""
+
+import os
+import platform
+import re
+import statistics
+import subprocess
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+
+class RunError(RuntimeError):
+    pass
+
+
+# ----------------------------------------------------------------------------- running LAMMPS
+
+class Runner:
+    def __init__(self, lmp, workdir, mpiexec):
+        self.lmp = lmp
+        self.workdir = workdir
+        self.mpiexec = mpiexec
+        self.count = 0
+        self.version = None
+        self.cpu_use = []    # LAMMPS's "% CPU use" of each run since the last reset
+        self.states = {}     # prepared states (data files) shared by the cases
+
+    def run(self, deck, variables, tag, ranks=1, threads=0, wrapper=()):
+        """Run one deck; return the parsed log (timings, counts) plus peak RSS (1 rank).
+        threads > 0: the /omp styles on that many OpenMP threads per rank (-sf omp -pk omp);
+        wrapper: a command that runs lmp (e.g. perf record ...)."""
+        self.count += 1
+        log = os.path.join(self.workdir, "log.%03d.%s" % (self.count, tag))
+        cmd = [self.lmp, "-nocite", "-screen", "none", "-log", log,
+               "-in", os.path.join(HERE, deck), "-var", "bdir", HERE]
+        for name, value in variables.items():
+            cmd += ["-var", name, str(value)]
+        if threads:
+            cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
+        cmd = list(wrapper) + cmd
+        if ranks > 1:
+            cmd = self.mpiexec + ["-np", str(ranks)] + cmd
+        env = dict(os.environ, OMP_NUM_THREADS=str(max(threads, 1)))
+        proc = subprocess.Popen(cmd, cwd=self.workdir, stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, env=env)
+        output = proc.stdout.read().decode(errors="replace")
+        _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        text = open(log, errors="replace").read() if os.path.exists(log) else ""
+        if proc.returncode != 0 or "ERROR" in text:
+            tail = "\n".join((text or output).splitlines()[-25:])
+            raise RunError("%s failed (exit %d): %s\n%s" % (tag, proc.returncode,
+                                                           " ".join(cmd), tail))
+        result = parse_log(text)
+        result["log"] = log
+        if "cpu_use" in result:
+            self.cpu_use.append(result["cpu_use"])
+        result["maxrss_kb"] = usage.ru_maxrss if ranks == 1 else None
+        if self.version is None:
+            self.version = result.get("lammps_version")
+        return result
+
+
+def parse_log(text):
+    """Loop time, steps, atoms, procs, the avg column of the timing breakdown (last run)."""
+    out = {}
+    m = re.search(r"^LAMMPS \((.*?)\)", text, re.M)
+    if m:
+        out["lammps_version"] = m.group(1)
+    loops = re.findall(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms",
+                       text, re.M)
+    if not loops:
+        raise RunError("no Loop time line in the log")
+    loop, procs, steps, atoms = loops[-1]
+    out.update(loop=float(loop), procs=int(procs), steps=int(steps), atoms=int(atoms))
+    last = text[text.rfind("Loop time of"):]
+    sections = {}
+    for name, avg in re.findall(r"^(\w+)\s+\|\s*\S+\s*\|\s*(\S+)\s*\|", last, re.M):
+        if name != "Section":
+            sections[name] = float(avg)
+    out["sections"] = sections
+    m = re.findall(r"^Added (\d+) bonds", text, re.M)
+    if m:
+        out["bonds"] = int(m[-1])
+    m = re.findall(r"^\s*(\d+) bonds\s*$", text, re.M)    # read_data
+    if "bonds" not in out and m:
+        out["bonds"] = int(m[-1])
+    m = re.findall(r"binsize = \S+, bins = +(\d+) +(\d+) +(\d+)", text)
+    if m:    # the bins of the last run's neighbor list: one int per bin (NBinStandard binhead)
+        out["bins"] = int(m[-1][0]) * int(m[-1][1]) * int(m[-1][2])
+    m = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \|", text)
+    if m:
+        out["lammps_mb"] = float(m[-1])
+    m = re.findall(r"^(\S+)% CPU use with", last, re.M)
+    if m:
+        out["cpu_use"] = float(m[-1])
+    m = re.findall(r"^Total # of neighbors = (\d+)", last, re.M)
+    if m:
+        out["neighbors"] = int(m[-1])
+    for name in ("Nlocal", "Nghost"):    # per-rank counts of the last run: ave, max, min
+        m = re.findall(r"^%s:\s+(\S+) ave\s+(\S+) max\s+(\S+) min" % name, last, re.M)
+        if m:
+            out[name.lower()] = {k: float(v) for k, v in zip(("ave", "max", "min"), m[-1])}
+    m = re.findall(r"(\d+) by (\d+) by (\d+) MPI processor grid", text)
+    if m:
+        out["grid"] = [int(v) for v in m[-1]]
+    m = re.findall(r"^Neighbor list builds = (\d+)", last, re.M)
+    if m:
+        out["neighbor_builds"] = int(m[-1])
+    m = re.search(r"^GHOSTS BOX (\S+) (\S+) (\S+) ATOMS (\d+)", text, re.M)
+    if m:
+        out["ghost_box"] = [float(v) for v in m.groups()]
+    m = re.search(r"^CRUMPLE X1 (\S+) CENTER (\S+) (\S+) (\S+)", text, re.M)
+    if m:
+        out["crumple"] = [float(v) for v in m.groups()]
+    return out
+
+
+def cpu_scaled(value, r):
+    """value x LAMMPS's CPU use / 100: the time the run was actually on a core (a shared
+    machine deschedules it); only a load-robust cross-check of the wall-clock value."""
+    return value * min(r.get("cpu_use", 100.0), 100.0) / 100.0
+
+
+def stats(values):
+    return {"min": min(values), "median": statistics.median(values), "max": max(values),
+            "n": len(values)}
+
+
+def _div(x, y):
+    """x / y, or None where y is 0 (a CPU-scaled time of a run shorter than LAMMPS's CPU
+    clock resolves: it prints "0.0% CPU use", as bench --tiny can)."""
+    return x / y if y else None
+
+
+def ratio(a, b):
+    """Ratio of two stats dicts: of the minima (the headline) and of the medians."""
+    return {"min": _div(a["min"], b["min"]), "median": _div(a["median"], b["median"])}
+
+
+def machine_info():
+    info = {"nproc": os.cpu_count(), "platform": platform.platform(),
+            "hostname": platform.node()}
+    try:
+        info["nproc"] = int(subprocess.check_output(["nproc"], text=True).strip())
+    except (OSError, subprocess.CalledProcessError, ValueError):
+        pass
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                info["cpu"] = line.split(":", 1)[1].strip()
+                break
+        for line in open("/proc/meminfo"):
+            if line.startswith("MemTotal"):
+                info["memory_gb"] = round(int(line.split()[1]) / 1024.0 ** 2, 1)
+    except OSError:
+        pass
+    return info
+
+
+def git_commit():
+    try:
+        commit = subprocess.check_output(["git", "-C", ROOT, "rev-parse", "HEAD"], text=True,
+                                         stderr=subprocess.DEVNULL).strip()
+        dirty = subprocess.check_output(["git", "-C", ROOT, "status", "--porcelain",
+                                         "--untracked-files=no"], text=True).strip()
+        return commit + ("+dirty" if dirty else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def loadavg():
+    try:
+        return [float(v) for v in open("/proc/loadavg").read().split()[:3]]
+    except OSError:
+        return None
