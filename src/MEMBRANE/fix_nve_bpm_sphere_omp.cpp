@@ -76,12 +76,8 @@ void FixNVEBPMSphereOMP::initial_range(int from, int to)
 {
   double **x = atom->x;
   double **v = atom->v;
-  double **f = atom->f;
   double **omega = atom->omega;
-  double **torque = atom->torque;
   double **quat = atom->quat;
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
   const int *mask = atom->mask;
   const double dtq = 0.5 * dtv;
 
@@ -100,14 +96,8 @@ void FixNVEBPMSphereOMP::initial_range(int from, int to)
   };
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / rmass[i];
-    for (int k = 0; k < 3; k++) {
-      v[i][k] += dtfm * f[i][k];
-      x[i][k] += dtv * v[i][k];
-    }
-    const double particle_inertia = inertia * (radius[i] * radius[i] * rmass[i]);
-    const double dtirotate = dtf / particle_inertia;
-    for (int k = 0; k < 3; k++) omega[i][k] += dtirotate * torque[i][k];
+    half_kick(i);
+    for (int k = 0; k < 3; k++) x[i][k] += dtv * v[i][k];
     for (int k = 0; k < 4; k++) q[k][count] = quat[i][k];
     for (int k = 0; k < 3; k++) w[k][count] = omega[i][k];
     lane_atom[count++] = i;
@@ -118,24 +108,24 @@ void FixNVEBPMSphereOMP::initial_range(int from, int to)
 
 void FixNVEBPMSphereOMP::final_integrate()
 {
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
   const int *mask = atom->mask;
   const int nlocal = integrated_atoms();
-
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / rmass[i];
-    for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
-    const double particle_inertia = inertia * (radius[i] * radius[i] * rmass[i]);
-    const double dtirotate = dtf / particle_inertia;
-    for (int k = 0; k < 3; k++) omega[i][k] += dtirotate * torque[i][k];
-  }
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) half_kick(i);
+}
+
+// the stock fix's half step of v (force) and omega (torque, I = inertia m r^2) of atom i
+void FixNVEBPMSphereOMP::half_kick(int i) const
+{
+  double *v = atom->v[i], *omega = atom->omega[i];
+  const double *f = atom->f[i], *torque = atom->torque[i];
+  const double m = atom->rmass[i], r = atom->radius[i];
+  const double dtfm = dtf / m;
+  for (int k = 0; k < 3; k++) v[k] += dtfm * f[k];
+  const double particle_inertia = inertia * (r * r * m);
+  const double dtirotate = dtf / particle_inertia;
+  for (int k = 0; k < 3; k++) omega[k] += dtirotate * torque[k];
 }

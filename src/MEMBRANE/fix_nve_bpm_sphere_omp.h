@@ -32,6 +32,7 @@ class FixNVEBPMSphereOMP : public FixNVEBPMSphere {
  private:
   int integrated_atoms() const;
   void initial_range(int from, int to);
+  void half_kick(int i) const;
 };
 
 }    // namespace LAMMPS_NS
