@@ -42,7 +42,7 @@ import bench_parallel
 from bench_cases import (CASES, FULL, TINY, case_beam, case_contact, case_crumple,
                          case_scaling_parallel, crumple_state, judge)
 from bench_harness import ROOT, HERE, RunError, Runner, git_commit, loadavg, machine_info
-from bench_harness import ratio, stats  # noqa: F401  (bench.ratio: tests/bench)
+from bench_harness import stats
 from bench_report import write_markdown
 
 
@@ -95,7 +95,7 @@ def main(argv=None):
                 cases["crumple"] = case_crumple(run, params["crumple"], repeat)
             elif name == "hybrid":
                 cases["hybrid"] = bench_parallel.case_hybrid(
-                    run, crumple_state(run, params["crumple"]), repeat, stats, ratio)
+                    run, crumple_state(run, params["crumple"]), repeat)
             elif name == "profile":
                 fastest = {}    # the unprofiled set-ups' times, where measured before
                 if "crumple" in cases:

@@ -3,9 +3,8 @@ sizes and the performance targets; the parallel ones (hybrid, costmodel, profile
 bench_parallel.py."""
 
 import os
-import re
 
-from bench_harness import cpu_scaled, ratio, stats, _div
+from bench_harness import _div, compared, cpu_scaled, measure, stats
 
 CASES = ["beam", "contact", "crumple", "scaling", "parallel", "hybrid", "costmodel", "profile"]
 
@@ -35,58 +34,40 @@ TARGETS = {"beam": 0.3, "contact": 0.8, "crumple": 0.25, "scaling": 0.2, "parall
 
 
 def case_beam(run, p, repeat):
-    setups = [("bpm/rotational", {"style": "bpm"}), ("membrane/beam", {"style": "membrane"})]
-    times = {name: [] for name, _ in setups}
-    cpu = {name: [] for name, _ in setups}
-    info = {}
-    for _ in range(repeat):
-        for name, var in setups:
-            r = run.run("in.beam", dict(var, W=p["W"], steps=p["steps"]), name.replace("/", "_"))
-            bonds = r["bonds"]
-            times[name].append(r["sections"]["Bond"] * 1e9 / (bonds * r["steps"]))
-            cpu[name].append(cpu_scaled(times[name][-1], r))
-            info = {"atoms": r["atoms"], "bonds": bonds, "steps": r["steps"]}
-    res = {name: {"ns_per_bond_step": stats(v), "cpu_ns_per_bond_step": stats(cpu[name])}
-           for name, v in times.items()}
-    return {"what": "Bond time per bond and step (ns)", **info, "runs": res,
-            "compared": "membrane/beam / bpm/rotational",
-            "ratio": ratio(res["membrane/beam"]["ns_per_bond_step"],
-                           res["bpm/rotational"]["ns_per_bond_step"]),
-            "ratio_cpu": ratio(res["membrane/beam"]["cpu_ns_per_bond_step"],
-                               res["bpm/rotational"]["cpu_ns_per_bond_step"]),
-            "target": "<= %g" % TARGETS["beam"],
-            "holds": None}
+    var = {"W": p["W"], "steps": p["steps"]}
+    setups = [("bpm/rotational", "in.beam", dict(var, style="bpm")),
+              ("membrane/beam", "in.beam", dict(var, style="membrane"))]
+    key = "ns_per_bond_step"
+    res, r = measure(run, setups, repeat,
+                     lambda r: r["sections"]["Bond"] * 1e9 / (r["bonds"] * r["steps"]), key)
+    return {"what": "Bond time per bond and step (ns)", "atoms": r["atoms"], "bonds": r["bonds"],
+            "steps": r["steps"], "runs": res, "compared": "membrane/beam / bpm/rotational",
+            **compared(res, "membrane/beam", "bpm/rotational", key),
+            "target": "<= %g" % TARGETS["beam"], "holds": None}
 
 
 def case_contact(run, p, repeat):
-    setups = [("granular hertz/material", "in.contact.granular", {}),
-              ("membrane/contact hertz", "in.contact.membrane", {"law": "hertz"}),
-              ("gran/hooke", "in.contact.granhooke", {}),
-              ("membrane/contact hooke", "in.contact.membrane", {"law": "hooke"})]
-    times = {s[0]: [] for s in setups}
-    cpu = {s[0]: [] for s in setups}
-    info = {}
-    for _ in range(repeat):
-        for name, deck, var in setups:
-            r = run.run(deck, dict(var, natoms=p["natoms"], steps=p["steps"]),
-                        re.sub(r"\W", "_", name))
-            times[name].append(r["sections"]["Pair"] * 1e9 / (r["atoms"] * r["steps"]))
-            cpu[name].append(cpu_scaled(times[name][-1], r))
-            info = {"atoms": r["atoms"], "steps": r["steps"], "neighbors": r.get("neighbors")}
-    res = {name: {"ns_per_atom_step": stats(v), "cpu_ns_per_atom_step": stats(cpu[name])}
-           for name, v in times.items()}
+    var = {"natoms": p["natoms"], "steps": p["steps"]}
+    setups = [("granular hertz/material", "in.contact.granular", var),
+              ("membrane/contact hertz", "in.contact.membrane", dict(var, law="hertz")),
+              ("gran/hooke", "in.contact.granhooke", var),
+              ("membrane/contact hooke", "in.contact.membrane", dict(var, law="hooke"))]
     key = "ns_per_atom_step"
-    return {"what": "Pair time per atom and step (ns)", **info, "runs": res,
+    res, r = measure(run, setups, repeat,
+                     lambda r: r["sections"]["Pair"] * 1e9 / (r["atoms"] * r["steps"]), key)
+    hooke = compared(res, "membrane/contact hooke", "gran/hooke", key)
+    return {"what": "Pair time per atom and step (ns)", "atoms": r["atoms"], "steps": r["steps"],
+            "neighbors": r.get("neighbors"), "runs": res,
             "compared": "membrane/contact hertz / granular hertz/material; "
                         "membrane/contact hooke / gran/hooke",
-            "ratio": ratio(res["membrane/contact hertz"][key],
-                           res["granular hertz/material"][key]),
-            "ratio_hooke": ratio(res["membrane/contact hooke"][key], res["gran/hooke"][key]),
-            "ratio_cpu": ratio(res["membrane/contact hertz"]["cpu_" + key],
-                               res["granular hertz/material"]["cpu_" + key]),
-            "ratio_hooke_cpu": ratio(res["membrane/contact hooke"]["cpu_" + key],
-                                     res["gran/hooke"]["cpu_" + key]),
+            **compared(res, "membrane/contact hertz", "granular hertz/material", key),
+            "ratio_hooke": hooke["ratio"], "ratio_hooke_cpu": hooke["ratio_cpu"],
             "target": "<= %g" % TARGETS["contact"]}
+
+
+def loop_ns_per_atom_step(r):
+    """The loop time per atom and step of a parsed log (ns)."""
+    return r["loop"] * 1e9 / (r["atoms"] * r["steps"])
 
 
 def crumple_state(run, p):
@@ -110,35 +91,14 @@ def crumple_state(run, p):
 
 def case_crumple(run, p, repeat):
     prep, X0, var = crumple_state(run, p)
-    X1, X2 = var["X1"], var["X2"]
-    setups = [("stock", "in.crumple.stock"), ("MEMBRANE", "in.crumple.membrane")]
-    times = {name: [] for name, _ in setups}
-    cpu = {name: [] for name, _ in setups}
-    sections = {name: [] for name, _ in setups}
-    info = {}
-    for _ in range(repeat):
-        for name, deck in setups:
-            r = run.run(deck, var, "crumple_" + name)
-            n = r["atoms"] * r["steps"]
-            times[name].append(r["loop"] * 1e9 / n)
-            cpu[name].append(cpu_scaled(times[name][-1], r))
-            sections[name].append({k: v * 1e9 / n for k, v in r["sections"].items()})
-            info = {"atoms": r["atoms"], "bonds": r.get("bonds"), "steps": r["steps"],
-                    "neighbors": r.get("neighbors")}
-    res = {}
-    for name in times:
-        best = min(range(len(times[name])), key=times[name].__getitem__)
-        res[name] = {"ns_per_atom_step": stats(times[name]),
-                     "cpu_ns_per_atom_step": stats(cpu[name]),
-                     "sections_ns_per_atom_step_of_fastest": sections[name][best]}
-    return {"what": "Loop time per atom and step (ns)", **info,
-            "prep": {"steps": prep["steps"], "X0": X0, "X1": X1, "X2": X2},
+    setups = [("stock", "in.crumple.stock", var), ("MEMBRANE", "in.crumple.membrane", var)]
+    key = "ns_per_atom_step"
+    res, r = measure(run, setups, repeat, loop_ns_per_atom_step, key)
+    return {"what": "Loop time per atom and step (ns)", "atoms": r["atoms"],
+            "bonds": r.get("bonds"), "steps": r["steps"], "neighbors": r.get("neighbors"),
+            "prep": {"steps": prep["steps"], "X0": X0, "X1": var["X1"], "X2": var["X2"]},
             "runs": res, "compared": "MEMBRANE / stock",
-            "ratio": ratio(res["MEMBRANE"]["ns_per_atom_step"],
-                           res["stock"]["ns_per_atom_step"]),
-            "ratio_cpu": ratio(res["MEMBRANE"]["cpu_ns_per_atom_step"],
-                               res["stock"]["cpu_ns_per_atom_step"]),
-            "target": "<= %g" % TARGETS["crumple"]}
+            **compared(res, "MEMBRANE", "stock", key), "target": "<= %g" % TARGETS["crumple"]}
 
 
 def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):

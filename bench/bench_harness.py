@@ -135,6 +135,38 @@ def _div(x, y):
     return x / y if y else None
 
 
+def measure(run, setups, repeat, per, key):
+    """Every set-up of `setups` (name, deck, variables[, run() keywords: ranks, threads]) run
+    `repeat` times, interleaved; per(r) is the time per unit (ns) of a run's parsed log. Returns
+    ({name: {key: stats, "cpu_" + key: stats of the CPU-scaled times,
+    "sections_ns_per_atom_step_of_fastest": LAMMPS's timer sections of the fastest repeat}},
+    the last run's parsed log)."""
+    times = {s[0]: [] for s in setups}
+    cpu = {s[0]: [] for s in setups}
+    sections = {s[0]: [] for s in setups}
+    last = None
+    for _ in range(repeat):
+        for name, deck, variables, *options in setups:
+            r = run.run(deck, variables, re.sub(r"\W", "_", name), **(options[0] if options else {}))
+            times[name].append(per(r))
+            cpu[name].append(cpu_scaled(times[name][-1], r))
+            n = r["atoms"] * max(r["steps"], 1)
+            sections[name].append({k: v * 1e9 / n for k, v in r["sections"].items()})
+            last = r
+    res = {}
+    for name in times:
+        best = min(range(len(times[name])), key=times[name].__getitem__)
+        res[name] = {key: stats(times[name]), "cpu_" + key: stats(cpu[name]),
+                     "sections_ns_per_atom_step_of_fastest": sections[name][best]}
+    return res, last
+
+
+def compared(res, a, b, key):
+    """The ratios of set-up a to set-up b: of the times and of the CPU-scaled times."""
+    return {"ratio": ratio(res[a][key], res[b][key]),
+            "ratio_cpu": ratio(res[a]["cpu_" + key], res[b]["cpu_" + key])}
+
+
 def ratio(a, b):
     """Ratio of two stats dicts: of the minima (the headline) and of the medians."""
     return {"min": _div(a["min"], b["min"]), "median": _div(a["median"], b["median"])}

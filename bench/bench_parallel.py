@@ -7,6 +7,8 @@ import os
 import re
 
 import cost_model
+from bench_cases import loop_ns_per_atom_step
+from bench_harness import measure, ratio
 
 POTENTIALS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "potentials")
 
@@ -32,28 +34,17 @@ CUTOFF_POTENTIALS = ["paper", "paper-tethered"]    # their ghost cutoffs (beams 
 CRUMPLED_PHI = [0.5, 0.8]
 
 
-def case_hybrid(run, state, repeat, stats, ratio):
+def case_hybrid(run, state, repeat):
     """ns per atom-step of the crumple state for each of HYBRID_SETUPS (wall time)."""
     _, _, var = state
-    times = {label: [] for label, _, _ in HYBRID_SETUPS}
-    sections = {label: [] for label, _, _ in HYBRID_SETUPS}
-    info = {}
-    for _ in range(repeat):
-        for label, ranks, threads in HYBRID_SETUPS:
-            r = run.run("in.crumple.membrane", var, "hybrid_%dx%d" % (ranks, threads), ranks,
-                        threads)
-            n = r["atoms"] * r["steps"]
-            times[label].append(r["loop"] * 1e9 / n)
-            sections[label].append({k: v * 1e9 / n for k, v in r["sections"].items()})
-            info = {"atoms": r["atoms"], "steps": r["steps"]}
-    runs = {}
-    for label in times:
-        best = min(range(len(times[label])), key=times[label].__getitem__)
-        runs[label] = {"ns_per_atom_step": stats(times[label]),
-                       "sections_ns_per_atom_step_of_fastest": sections[label][best]}
-    t = {label: r["ns_per_atom_step"] for label, r in runs.items()}
-    return {"what": "crumple state, loop time per atom-step (ns) by ranks x threads", **info,
-            "runs": runs, "compared": "1 x 2 omp / 2 x 1 plain (time)",
+    setups = [(label, "in.crumple.membrane", var, {"ranks": ranks, "threads": threads})
+              for label, ranks, threads in HYBRID_SETUPS]
+    key = "ns_per_atom_step"
+    runs, r = measure(run, setups, repeat, loop_ns_per_atom_step, key)
+    t = {label: x[key] for label, x in runs.items()}
+    return {"what": "crumple state, loop time per atom-step (ns) by ranks x threads",
+            "atoms": r["atoms"], "steps": r["steps"], "runs": runs,
+            "compared": "1 x 2 omp / 2 x 1 plain (time)",
             "ratio": ratio(t["1 x 2 omp"], t["2 x 1 plain"]),
             "omp_overhead": ratio(t["1 x 1 omp"], t["1 x 1 plain"]),
             "thread_speedup": ratio(t["1 x 1 plain"], t["1 x 2 omp"]),

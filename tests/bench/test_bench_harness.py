@@ -86,13 +86,10 @@ def test_tiny_harness_writes_every_case(tmp_path):
 
 def test_ratio_of_a_time_below_the_cpu_clock_is_none():
     # a --tiny run can print "0.0% CPU use": its CPU-scaled time is 0 (a CI run divided by it)
-    import importlib.util
     import sys
     sys.path.insert(0, str(SOURCE / "bench"))    # bench.py's own modules
-    spec = importlib.util.spec_from_file_location("bench_module", SOURCE / "bench" / "bench.py")
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
-    assert bench.ratio({"min": 1.0, "median": 3.0}, {"min": 0.0, "median": 2.0}) == \
+    import bench_harness
+    assert bench_harness.ratio({"min": 1.0, "median": 3.0}, {"min": 0.0, "median": 2.0}) == \
         {"min": None, "median": 1.5}
 
 
