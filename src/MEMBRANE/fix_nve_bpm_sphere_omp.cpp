@@ -62,7 +62,7 @@ int FixNVEBPMSphereOMP::integrated_atoms() const
 
 void FixNVEBPMSphereOMP::initial_integrate(int /*vflag*/)
 {
-  membrane::thread_for(integrated_atoms(), comm->nthreads, [this](int from, int to) {
+  membrane::thread_for(integrated_atoms(), comm->nthreads, [this](int from, int to, int) {
     initial_range(from, to);
   });
 }
@@ -109,12 +109,10 @@ void FixNVEBPMSphereOMP::initial_range(int from, int to)
 void FixNVEBPMSphereOMP::final_integrate()
 {
   const int *mask = atom->mask;
-  const int nlocal = integrated_atoms();
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static)
-#endif
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) half_kick(i);
+  membrane::thread_for(integrated_atoms(), comm->nthreads, [&](int from, int to, int) {
+    for (int i = from; i < to; i++)
+      if (mask[i] & groupbit) half_kick(i);
+  });
 }
 
 // the stock fix's half step of v (force) and omega (torque, I = inertia m r^2) of atom i

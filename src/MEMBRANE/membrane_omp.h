@@ -24,19 +24,20 @@ inline void thread_range(int n, int nthreads, int tid, int &from, int &to)
   to = std::min(n, from + chunk);
 }
 
-// body(from, to) on each of nthreads OpenMP threads' share of [0, n)
+// body(from, to, tid) on each of nthreads OpenMP threads' share [from, to) of [0, n)
 template <class Body> void thread_for(int n, int nthreads, const Body &body)
 {
 #if defined(_OPENMP)
 #pragma omp parallel num_threads(nthreads)
   {
     int from, to;
-    thread_range(n, nthreads, omp_get_thread_num(), from, to);
-    body(from, to);
+    const int tid = omp_get_thread_num();
+    thread_range(n, nthreads, tid, from, to);
+    body(from, to, tid);
   }
 #else
   (void) nthreads;
-  body(0, n);
+  body(0, n, 0);
 #endif
 }
 
@@ -46,16 +47,9 @@ template <class Body> void thread_for(int n, int nthreads, const Body &body)
 template <class Partial, class Body> Partial thread_sum(int n, int nthreads, const Body &body)
 {
   std::vector<Partial> partial(std::max(nthreads, 1));
-#if defined(_OPENMP)
-#pragma omp parallel num_threads(nthreads)
-  {
-    int from, to;
-    thread_range(n, nthreads, omp_get_thread_num(), from, to);
-    body(from, to, partial[omp_get_thread_num()]);
-  }
-#else
-  body(0, n, partial[0]);
-#endif
+  thread_for(n, nthreads, [&](int from, int to, int tid) {
+    body(from, to, partial[tid]);
+  });
   for (std::size_t t = 1; t < partial.size(); t++) partial[0].merge(partial[t]);
   return partial[0];
 }
