@@ -65,6 +65,9 @@ def case_contact(run, p, repeat):
             "target": "<= %g" % TARGETS["contact"]}
 
 
+EVERY4 = "MEMBRANE, beams every 4"
+
+
 def loop_ns_per_atom_step(r):
     """The loop time per atom and step of a parsed log (ns)."""
     return r["loop"] * 1e9 / (r["atoms"] * r["steps"])
@@ -91,14 +94,17 @@ def crumple_state(run, p):
 
 def case_crumple(run, p, repeat):
     prep, X0, var = crumple_state(run, p)
-    setups = [("stock", "in.crumple.stock", var), ("MEMBRANE", "in.crumple.membrane", var)]
+    # every 4: the beams on the outer level of multiple time stepping (bond_style keyword every)
+    setups = [("stock", "in.crumple.stock", var), ("MEMBRANE", "in.crumple.membrane", var),
+              (EVERY4, "in.crumple.membrane", {**var, "membrane_beam_every": 4})]
     key = "ns_per_atom_step"
     res, r = measure(run, setups, repeat, loop_ns_per_atom_step, key)
     return {"what": "Loop time per atom and step (ns)", "atoms": r["atoms"],
             "bonds": r.get("bonds"), "steps": r["steps"], "neighbors": r.get("neighbors"),
             "prep": {"steps": prep["steps"], "X0": X0, "X1": var["X1"], "X2": var["X2"]},
             "runs": res, "compared": "MEMBRANE / stock",
-            **compared(res, "MEMBRANE", "stock", key), "target": "<= %g" % TARGETS["crumple"]}
+            **compared(res, "MEMBRANE", "stock", key), "target": "<= %g" % TARGETS["crumple"],
+            "every4": compared(res, EVERY4, "stock", key)}
 
 
 def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
@@ -203,6 +209,9 @@ def judge(cases):
             if name == "crumple":
                 c["holds_ns"] = (c["runs"]["MEMBRANE"]["ns_per_atom_step"]["min"]
                                  <= TARGETS["crumple_ns"])
+                c["every4"]["holds"] = c["every4"]["ratio"]["min"] <= TARGETS[name]
+                c["every4"]["holds_ns"] = (c["runs"][EVERY4]["ns_per_atom_step"]["min"]
+                                           <= TARGETS["crumple_ns"])
     if "hybrid" in cases:
         h = cases["hybrid"]
         h["holds_ns"] = h["runs"]["1 x 1 omp"]["ns_per_atom_step"]["min"] <= TARGETS["crumple_ns"]

@@ -1,7 +1,7 @@
 """bench/results.md from the cases' results (bench.py writes results.json beside it)."""
 
 import bench_parallel
-from bench_cases import CASES, FULL, TARGETS, TINY
+from bench_cases import CASES, EVERY4, FULL, TARGETS, TINY
 
 
 def fmt(s):
@@ -47,6 +47,13 @@ def write_markdown(path, res):
             L.append("| crumple (time) | MEMBRANE ns per atom-step, 1 rank | %.1f (%.1f) | <= %g "
                      "| %s | - | %s |" % (t["min"], t["median"], TARGETS["crumple_ns"],
                                          yes(x["holds_ns"]), cpu))
+            e, t4 = x["every4"], x["runs"][EVERY4]["ns_per_atom_step"]
+            L.append("| crumple, beams every 4 | MEMBRANE every 4 / stock | %.3f (%.3f) | %s "
+                     "| %s | - | %s |" % (e["ratio"]["min"], e["ratio"]["median"], x["target"],
+                                         yes(e["holds"]), cpu))
+            L.append("| crumple (time), beams every 4 | MEMBRANE every 4 ns per atom-step, "
+                     "1 rank | %.1f (%.1f) | <= %g | %s | - | %s |" % (
+                         t4["min"], t4["median"], TARGETS["crumple_ns"], yes(e["holds_ns"]), cpu))
         if name == "hybrid":
             t = x["runs"]["1 x 1 omp"]["ns_per_atom_step"]
             L.append("| crumple (time, -sf omp) | MEMBRANE ns per atom-step, 1 rank x 1 thread "
@@ -97,8 +104,10 @@ def write_markdown(path, res):
         L += ["", "stock = bpm/rotational + granular hooke (zero damping, no friction) + fix "
               "wall/harmonic (six faces, variable positions) + fix viscous + fix viscous/sphere; "
               "MEMBRANE = membrane/beam + membrane/contact + fix membrane/box + fix "
-              "membrane/damping; both with fix nve/bpm/sphere. Section columns: ns per "
-              "atom-step of the fastest repeat.", ""]
+              "membrane/damping; both with fix nve/bpm/sphere. \"%s\": the MEMBRANE set-up with "
+              "bond_style membrane/beam every 4 (multiple time stepping, "
+              "doc/bond_membrane_beam.rst). Section columns: ns per atom-step of the fastest "
+              "repeat." % EVERY4, ""]
     if "scaling" in c:
         x = c["scaling"]
         L += ["## Scaling with size (1 rank)", "",

@@ -52,15 +52,17 @@ const double kFrameWarnCos = std::cos(30.0 * 3.14159265358979323846 / 180.0);
 constexpr int kFrameFallback = 1, kFrameTilted = 2;
 // Steps between the reductions that decide the one-time strain warning.
 constexpr bigint kStrainCheckEvery = 100;
+// restart files: bits of the theory flag below the every of multiple time stepping
+constexpr int kEveryShift = 8;
 
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 BondMembraneBeam::BondMembraneBeam(LAMMPS *_lmp) :
-    BondBPM(_lmp), theory(BeamTheory::euler), youngs(nullptr), poisson(nullptr), width(nullptr),
-    thickness(nullptr), tether(nullptr), section(nullptr), warned_frame(false),
-    warned_strain(false), local_frame_flags(0), local_max_strain(0.0)
+    BondBPM(_lmp), theory(BeamTheory::euler), every(1), force_scale(1.0), youngs(nullptr),
+    poisson(nullptr), width(nullptr), thickness(nullptr), tether(nullptr), section(nullptr),
+    warned_frame(false), warned_strain(false), local_frame_flags(0), local_max_strain(0.0)
 {
   nhistory = kHistorySize;
   update_flag = 1;    // the twist (BeamHistory::twist) evolves; the reference does not
@@ -103,12 +105,13 @@ void BondMembraneBeam::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   bond_style membrane/beam [theory euler|timoshenko]
+   bond_style membrane/beam [theory euler|timoshenko] [every k]
 ------------------------------------------------------------------------- */
 
 void BondMembraneBeam::settings(int narg, char **arg)
 {
   theory = BeamTheory::euler;
+  every = 1;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "theory") == 0) {
@@ -119,6 +122,15 @@ void BondMembraneBeam::settings(int narg, char **arg)
         theory = BeamTheory::timoshenko;
       else
         error->all(FLERR, "Bond style membrane/beam theory must be euler or timoshenko, not {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "every") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "bond_style membrane/beam every", error);
+      every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (every < 1)
+        error->all(FLERR,
+                   "Bond style membrane/beam every must be a number of steps >= 1, not {} "
+                   "(1: the beams act at every step)",
                    arg[iarg + 1]);
       iarg += 2;
     } else {
@@ -339,9 +351,34 @@ MEMBRANE_INLINE void BondMembraneBeam::bond_vector(int i1, int i2, double *dx) c
 void BondMembraneBeam::compute(int eflag, int vflag)
 {
   const bool first = begin_compute(eflag, vflag);
-  Tally tally{atom->f, atom->torque, energy, virial, eatom, vatom};
-  local_max_strain = std::max(local_max_strain, compute_bonds(0, neighbor->nbondlist, tally));
+  if (!skip_bonds()) {
+    Tally tally{atom->f, atom->torque, energy, virial, eatom, vatom};
+    local_max_strain = std::max(local_max_strain, compute_bonds(0, neighbor->nbondlist, tally));
+  }
   end_compute(first);
+}
+
+/* ----------------------------------------------------------------------
+   multiple time stepping (every k > 1): impulse r-RESPA in velocity Verlet.
+   The force computed at x(n) gives the half kicks of steps n and n+1, so k F
+   at every step n = 0 mod k (and no beam force between) is the outer kick
+   k dt/2 F of r-RESPA on either side of that step. Off during minimization.
+------------------------------------------------------------------------- */
+
+double BondMembraneBeam::impulse_scale() const
+{
+  if (every == 1 || update->whichflag != 1) return 1.0;
+  return update->ntimestep % every == 0 ? static_cast<double>(every) : 0.0;
+}
+
+// A step between impulses evaluates the bonds only when energy or virial are asked for (the
+// tallies are exact at every step, the forces not applied); new bonds get their reference then
+// too, as at an impulse step.
+bool BondMembraneBeam::skip_bonds()
+{
+  if (force_scale != 0.0 || evflag) return false;
+  if (neighbor->ago == 0) store_new_bonds();
+  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -359,6 +396,7 @@ bool BondMembraneBeam::begin_compute(int eflag, int vflag)
   }
   if (hybrid_flag) fix_bond_history->compress_history();
   ev_init(eflag, vflag);
+  force_scale = impulse_scale();
   return first;
 }
 
@@ -464,15 +502,16 @@ MEMBRANE_INLINE double BondMembraneBeam::apply(const LaneBond &bond, const BeamR
   double **torque = tally.torque;
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
+  const double scale = force_scale;    // 1 without multiple time stepping (exact)
   if (newton_bond || i1 < nlocal)
     for (int k = 0; k < 3; k++) {
-      f[i1][k] += result.f1[k];
-      torque[i1][k] += result.t1[k];
+      f[i1][k] += scale * result.f1[k];
+      torque[i1][k] += scale * result.t1[k];
     }
   if (newton_bond || i2 < nlocal)
     for (int k = 0; k < 3; k++) {
-      f[i2][k] += result.f2[k];
-      torque[i2][k] += result.t2[k];
+      f[i2][k] += scale * result.f2[k];
+      torque[i2][k] += scale * result.t2[k];
     }
   if (evflag) tally_bond(tally, i1, i2, nlocal, newton_bond, result);
   return strain;
@@ -637,7 +676,8 @@ double BondMembraneBeam::single(int type, double rsq, int i, int j, double &ffor
 void BondMembraneBeam::write_restart(FILE *fp)
 {
   BondBPM::write_restart(fp);
-  const int theory_flag = static_cast<int>(theory);
+  // the theory in the low byte, every above it (files written before every existed: 0)
+  const int theory_flag = static_cast<int>(theory) | (every << kEveryShift);
   fwrite(&theory_flag, sizeof(int), 1, fp);
   fwrite(&youngs[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&poisson[1], sizeof(double), atom->nbondtypes, fp);
@@ -665,7 +705,8 @@ void BondMembraneBeam::read_restart(FILE *fp)
   MPI_Bcast(&width[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
   MPI_Bcast(&thickness[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
   MPI_Bcast(&tether[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
-  theory = static_cast<BeamTheory>(theory_flag);
+  theory = static_cast<BeamTheory>(theory_flag & ((1 << kEveryShift) - 1));
+  every = std::max(1, theory_flag >> kEveryShift);
   for (int i = 1; i <= atom->nbondtypes; i++) setflag[i] = 1;    // sections: init_style()
 }
 

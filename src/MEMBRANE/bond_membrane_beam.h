@@ -39,6 +39,11 @@ class BondMembraneBeam : public BondBPM {
 
  protected:
   membrane::BeamTheory theory;
+  // Multiple time stepping (bond_style keyword every k): the beams act every k-th step
+  // (ntimestep a multiple of k) with k times their force and torque, an r-RESPA impulse
+  // (doc/bond_membrane_beam.rst, "Multiple time stepping"); 1: every step.
+  int every;
+  double force_scale;    // this step's factor on forces and torques: 1, k, or 0 (skipped)
   // Per bond type: the coefficients (the one source: bond_coeff, restart, data file,
   // extract() for fix adapt) and what init_style() derives from them.
   double *youngs, *poisson, *width, *thickness;
@@ -70,6 +75,8 @@ class BondMembraneBeam : public BondBPM {
   void warn_once(bool now);
   void bond_vector(int i1, int i2, double *dx) const;
   bool begin_compute(int eflag, int vflag);
+  double impulse_scale() const;
+  bool skip_bonds();
   void end_compute(bool first);
   void store_new_bonds();
   double compute_bonds(int from, int to, const Tally &);

@@ -13,7 +13,8 @@
 
 using namespace LAMMPS_NS;
 
-BondMembraneBeamOMP::BondMembraneBeamOMP(LAMMPS *lmp) : BondMembraneBeam(lmp), ThrOMP(lmp, THR_BOND)
+BondMembraneBeamOMP::BondMembraneBeamOMP(LAMMPS *lmp) :
+    BondMembraneBeam(lmp), MembraneThrOMP(lmp, THR_BOND)
 {
   suffix_flag |= Suffix::OMP;
 }
@@ -27,40 +28,33 @@ BondMembraneBeamOMP::BondMembraneBeamOMP(LAMMPS *lmp) : BondMembraneBeam(lmp), T
 void BondMembraneBeamOMP::compute(int eflag, int vflag)
 {
   const bool first = begin_compute(eflag, vflag);
+  // between the impulses of every k no bond is evaluated (skip_bonds() takes new references),
+  // but the threads still meet in reduce_thr(): as the last /omp style of the step it sums
+  // the other styles' per-thread forces
+  const bool skip = skip_bonds();
   // a bond can be new only in a rebuilt bond list (neighbor->ago 0: this step's build)
-  if (neighbor->ago == 0) store_new_bonds();
+  if (!skip && neighbor->ago == 0) store_new_bonds();
 
   const int nall = atom->nlocal + atom->nghost;
-  const int nthreads = comm->nthreads;
-  const int nbonds = neighbor->nbondlist;
-  // each thread's energy and virial (ThrData keeps its own private), summed in thread order
-  thread_sums.assign(nthreads, ThreadSums{});
-  double max_strain = local_max_strain;
-#if defined(_OPENMP)
-#pragma omp parallel reduction(max : max_strain)
-#endif
-  {
-    int ifrom, ito, tid;
-    loop_setup_thr(ifrom, ito, tid, nbonds, nthreads);
-    ThrData *thr = fix->get_thr(tid);
-    thr->timer(Timer::START);
-    ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
-    // the thread's per-atom copies: ev_setup_thr's offsets into this style's arrays
-    ThreadSums &own = thread_sums[tid];
-    Tally tally{thr->get_f(),
-                thr->get_torque(),
-                own.energy,
-                own.virial,
-                eflag_atom ? eatom + static_cast<bigint>(tid) * nall : nullptr,
-                vflag_atom ? vatom + static_cast<bigint>(tid) * nall : nullptr};
-    if (ito > ifrom) max_strain = std::max(max_strain, compute_bonds(ifrom, ito, tally));
-    thr->timer(Timer::BOND);
-    reduce_thr(this, eflag, vflag, thr);
-  }
+  // each thread's energy, virial and largest strain (ThrData keeps its own private), summed
+  // in thread order
+  thread_sums.assign(comm->nthreads, ThreadSums{});
+  thread_loop(this, eflag, vflag, neighbor->nbondlist, comm->nthreads, nall, eatom, vatom,
+              Timer::BOND, [&](int ifrom, int ito, int tid, ThrData *thr) {
+                // the thread's per-atom copies: ev_setup_thr's offsets into this style's arrays
+                ThreadSums &own = thread_sums[tid];
+                Tally tally{thr->get_f(),
+                            thr->get_torque(),
+                            own.energy,
+                            own.virial,
+                            eflag_atom ? eatom + static_cast<bigint>(tid) * nall : nullptr,
+                            vflag_atom ? vatom + static_cast<bigint>(tid) * nall : nullptr};
+                if (!skip && ito > ifrom) own.max_strain = compute_bonds(ifrom, ito, tally);
+              });
   for (const ThreadSums &own : thread_sums) {
     energy += own.energy;
     for (int k = 0; k < 6; k++) virial[k] += own.virial[k];
+    local_max_strain = std::max(local_max_strain, own.max_strain);
   }
-  local_max_strain = max_strain;
   end_compute(first);
 }

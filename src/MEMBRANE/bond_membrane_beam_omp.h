@@ -17,13 +17,13 @@ BondStyle(membrane/beam/omp,BondMembraneBeamOMP);
 #define LMP_BOND_MEMBRANE_BEAM_OMP_H
 
 #include "bond_membrane_beam.h"
-#include "thr_omp.h"
+#include "membrane_thr_omp.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class BondMembraneBeamOMP : public BondMembraneBeam, public ThrOMP {
+class BondMembraneBeamOMP : public BondMembraneBeam, public MembraneThrOMP {
  public:
   BondMembraneBeamOMP(class LAMMPS *);
   void compute(int, int) override;
@@ -32,6 +32,7 @@ class BondMembraneBeamOMP : public BondMembraneBeam, public ThrOMP {
   struct ThreadSums {
     double energy = 0.0;
     double virial[6] = {};
+    double max_strain = 0.0;
   };
   std::vector<ThreadSums> thread_sums;
 };

@@ -12,7 +12,7 @@
 using namespace LAMMPS_NS;
 
 PairMembraneContactOMP::PairMembraneContactOMP(LAMMPS *lmp) :
-    PairMembraneContact(lmp), ThrOMP(lmp, THR_PAIR)
+    PairMembraneContact(lmp), MembraneThrOMP(lmp, THR_PAIR)
 {
   suffix_flag |= Suffix::OMP;
 }
@@ -21,22 +21,10 @@ void PairMembraneContactOMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  const int nall = atom->nlocal + atom->nghost;
-  const int nthreads = comm->nthreads;
-  const int inum = list->inum;
-#if defined(_OPENMP)
-#pragma omp parallel
-#endif
-  {
-    int ifrom, ito, tid;
-    loop_setup_thr(ifrom, ito, tid, inum, nthreads);
-    ThrData *thr = fix->get_thr(tid);
-    thr->timer(Timer::START);
-    ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
-    eval(ifrom, ito, thr->get_f(), thr);
-    thr->timer(Timer::PAIR);
-    reduce_thr(this, eflag, vflag, thr);
-  }
+  thread_loop(this, eflag, vflag, list->inum, comm->nthreads, atom->nlocal + atom->nghost, eatom,
+              vatom, Timer::PAIR, [&](int ifrom, int ito, int, ThrData *thr) {
+                eval(ifrom, ito, thr->get_f(), thr);
+              });
 }
 
 void PairMembraneContactOMP::tally_contact(ThrData *thr, int i, int j, int nlocal, int newton_pair,

@@ -15,12 +15,12 @@ PairStyle(membrane/contact/omp,PairMembraneContactOMP);
 #ifndef LMP_PAIR_MEMBRANE_CONTACT_OMP_H
 #define LMP_PAIR_MEMBRANE_CONTACT_OMP_H
 
+#include "membrane_thr_omp.h"
 #include "pair_membrane_contact.h"
-#include "thr_omp.h"
 
 namespace LAMMPS_NS {
 
-class PairMembraneContactOMP : public PairMembraneContact, public ThrOMP {
+class PairMembraneContactOMP : public PairMembraneContact, public MembraneThrOMP {
  public:
   PairMembraneContactOMP(class LAMMPS *);
   void compute(int, int) override;

@@ -59,7 +59,8 @@ def test_tiny_harness_writes_every_case(tmp_path):
                                     "gran/hooke", "membrane/contact hooke"}
     assert contact["atoms"] == 200 and contact["steps"] == 20
     crumple = res["cases"]["crumple"]
-    assert set(crumple["runs"]) == {"stock", "MEMBRANE"}
+    assert set(crumple["runs"]) == {"stock", "MEMBRANE", "MEMBRANE, beams every 4"}
+    assert isinstance(crumple["every4"]["holds"], bool)
     assert crumple["prep"]["X2"] < crumple["prep"]["X1"] < crumple["prep"]["X0"]
     for row in res["cases"]["scaling"]["runs"].values():
         assert row["maxrss_kb"] > 0 and row["rss_bytes_per_atom"] > 0

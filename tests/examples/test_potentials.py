@@ -63,3 +63,22 @@ def test_parameter_set(lmp, tmp_path, name, h, lmax, dt, gamma, s):
     assert table["Dt"][-1] == pytest.approx(dt)
     damping = [line.split()[1:] for line in out.splitlines() if line.startswith("DAMPING ")]
     assert [float(v) for v in damping[-1]] == pytest.approx(gamma)
+
+
+@pytest.mark.parametrize("law", ["hooke", "hertz"])
+def test_contact_law(lmp, tmp_path, law):
+    """-var membrane_contact hertz switches paper.membrane's contacts to Hertz with
+    E* = 10 Y_s: the tangent stiffness E* sqrt(delta) (R* = d/4) equals Y_s at delta = 0.01 d."""
+    delta = 2e-3
+    deck = DECK.format(potentials=POTENTIALS, name="paper.membrane", s=1e-3, touch=1.0 - delta)
+    out = run_lmp([lmp, "-log", "none", "-var", "membrane_contact", law], tmp_path,
+                  stdin=deck).stdout
+    energy = parse_thermo(out)[-1]["E_vdwl"][-1]
+    ys = 1.0e7
+    if law == "hooke":
+        assert energy == pytest.approx(0.5 * ys * delta**2, rel=1e-8)
+    else:
+        estar, rstar = 10.0 * ys, 0.25
+        assert energy == pytest.approx(8.0 / 15.0 * estar * rstar**0.5 * delta**2.5, rel=1e-8)
+        # the stiffness matches Hooke's at 1% overlap
+        assert estar * rstar**0.5 * 2.0 * 0.01**0.5 == pytest.approx(ys)

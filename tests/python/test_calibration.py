@@ -176,3 +176,13 @@ def test_continuation_joined(tmp_path):
     assert r["frac_p06_t500"] == pytest.approx(0.02)
     assert r["cost_core_s"] == pytest.approx(3.0 + 4.0)
     assert r["last_t"] == pytest.approx(600.0)
+
+
+@pytest.mark.parametrize("echo, expected", [
+    ("", None),                                     # an old log: no pair_coeff echoed
+    ("  pair_coeff   * * hooke 10000000", "hooke"),
+    ("  pair_coeff   * * hertz 100000000", "hertz"),  # paper.membrane's if ... then echo
+])
+def test_contact_law_from_the_log(tmp_path, echo, expected):
+    (tmp_path / "log.lammps").write_text(echo + "\n" + make_log(MINP, RATIO, STRAIN))
+    assert row(str(tmp_path))["contact"] == expected

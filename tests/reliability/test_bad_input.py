@@ -59,6 +59,11 @@ CASES = [
      "theory must be euler or timoshenko, not bernoulli"),
     ("bond", "theory_missing", {"bond": "bond_style membrane/beam theory"},
      "bond_style membrane/beam theory"),
+    ("bond", "every_zero", {"bond": "bond_style membrane/beam every 0\n"
+                                    "bond_coeff * 5e3 0.3 1 1"},
+     "every must be a number of steps >= 1, not 0"),
+    ("bond", "every_missing", {"bond": "bond_style membrane/beam every"},
+     "bond_style membrane/beam every"),
     ("bond", "unknown_keyword", {"bond": "bond_style membrane/beam stiff 2\n"
                                          "bond_coeff * 5e3 0.3 1 1"},
      "Unknown bond_style membrane/beam keyword stiff"),

@@ -413,10 +413,10 @@ TEST_F(DeformedBeamTest, UndeformedRotatedSheetIsStressFree)
 namespace {
 
 std::string vibrating_sheet(const std::string &newton, const std::string &extra = "",
-                            double dt = 1e-3)
+                            double dt = 1e-3, const std::string &style = "euler")
 {
   return "newton " + newton + "\n" + beam_box(-8, 8) + beam_sheet(4, 4, 1.0, -1.5) +
-      beam_style("euler") +
+      beam_style(style) +
       "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
       "velocity all create 0.02 4928459 loop geom\n"
       "set group all omega 0.3 -0.2 0.5\n"
@@ -445,6 +445,117 @@ TEST_F(BeamTest, NveConservesEnergy)
   }
   EXPECT_GT(max_ebond, 0.05 * e0);    // energy does flow through the beams
   EXPECT_LT(max_drift / e0, 1e-4);
+}
+
+// ---------------------------------------------------------------- every k (impulse r-RESPA)
+
+TEST_F(BeamTest, EveryKActsAtEveryKthStepWithKTimesTheForce)
+{
+  constexpr int k = 3;
+  const std::string every = "euler every " + std::to_string(k);
+  // references at rest (run 0), then a deformed state, the same in every run below
+  const std::string deform = "run 0\n"
+                             "displace_atoms all random 0.05 0.05 0.1 734987\n"
+                             "set group all quat/random 8371\n"
+                             "compute bl all bond/local engpot\n"
+                             "compute sum all reduce sum c_bl inputs local\n"
+                             "thermo_style custom step ebond c_sum press\n"
+                             "thermo_modify norm no\n";
+  commands(vibrating_sheet("on off", deform));
+  run(0);
+  const double ebond1 = equal("ebond"), press1 = equal("press");
+  const auto f1 = gather("f", 3), t1 = gather("torque", 3);
+  reopen();
+  commands(vibrating_sheet("on off", deform, 1e-3, every));
+  run(0);    // step 0: an impulse, k times the force and torque of every step
+  const auto fk = gather("f", 3), tk = gather("torque", 3);
+  double fmax = 0.0, tmax = 0.0;
+  for (size_t i = 0; i < f1.size(); i++) {
+    fmax = std::max(fmax, std::fabs(f1[i]));
+    tmax = std::max(tmax, std::fabs(t1[i]));
+  }
+  ASSERT_GT(fmax, 1.0);
+  ASSERT_GT(tmax, 1.0);
+  for (size_t i = 0; i < f1.size(); i++) {    // k (a + b) against k a + k b: round-off only
+    EXPECT_NEAR(fk[i], k * f1[i], 1e-14 * k * fmax);
+    EXPECT_NEAR(tk[i], k * t1[i], 1e-14 * k * tmax);
+  }
+  // energy and virial are the beams' own, not k times them
+  EXPECT_EQ(equal("ebond"), ebond1);
+  EXPECT_EQ(equal("press"), press1);
+
+  for (int step = 1; step <= 2 * k; step++) {
+    run(1);
+    const auto f = gather("f", 3), t = gather("torque", 3);
+    double largest = 0.0;
+    for (size_t i = 0; i < f.size(); i++)
+      largest = std::max({largest, std::fabs(f[i]), std::fabs(t[i])});
+    if (step % k == 0)
+      EXPECT_GT(largest, 1.0) << "step " << step;
+    else
+      EXPECT_EQ(largest, 0.0) << "step " << step;    // no beam force between the impulses
+    // the energy asked for at every step is exact: the sum of single() over the bonds
+    EXPECT_GT(equal("c_sum"), 0.0);
+    EXPECT_LT(rel_diff(equal("ebond"), equal("c_sum")), 1e-12) << "step " << step;
+  }
+}
+
+TEST_F(BeamTest, EveryKConvergesAtSecondOrderInKDt)
+{
+  // impulse r-RESPA is second order in the outer step k dt: the energy error and the distance
+  // from the every-1 trajectory grow as k^2 (a force scaled wrongly, or an impulse at the
+  // wrong step, gives a first-order or O(1) error instead)
+  const double dt = 1e-4;
+  auto trajectory = [&](int k, double &drift) {
+    reopen();
+    commands(vibrating_sheet("on off", "", dt, "euler every " + std::to_string(k)));
+    run(0);
+    const double e0 = equal("v_etot");
+    drift = 0.0;
+    for (int chunk = 0; chunk < 20; chunk++) {
+      run(2400);    // a multiple of every k: the energies are read at impulse steps
+      drift = std::max(drift, std::fabs(equal("v_etot") - e0) / e0);
+    }
+    return gather("x", 3);
+  };
+  double d1 = 0.0, d2 = 0.0, d4 = 0.0;
+  const auto x1 = trajectory(1, d1);
+  const auto x2 = trajectory(2, d2);
+  const auto x4 = trajectory(4, d4);
+  double e2 = 0.0, e4 = 0.0;
+  for (size_t i = 0; i < x1.size(); i++) {
+    e2 = std::max(e2, std::fabs(x2[i] - x1[i]));
+    e4 = std::max(e4, std::fabs(x4[i] - x1[i]));
+  }
+  ASSERT_GT(e2, 0.0);
+  EXPECT_GT(e4 / e2, 3.0);    // 4 for exact second order
+  EXPECT_LT(e4 / e2, 5.5);
+  // measured: position error 2.2e-5 (k = 2) and 1.0e-4 (k = 4); energy error 4.0e-5, 1.6e-4
+  // and 6.5e-4 at k = 1, 2, 4 (Verlet's own dt^2 error times k^2)
+  EXPECT_GT(d2 / d1, 3.0);
+  EXPECT_LT(d2 / d1, 5.5);
+  EXPECT_GT(d4 / d2, 3.0);
+  EXPECT_LT(d4 / d2, 5.5);
+}
+
+TEST_F(BeamTest, EveryKSurvivesRestart)
+{
+  // every k is a setting of the style, kept in restart files (run 5: step 5 is between the
+  // impulses of every 5 only if it was restored; with every 1 the beams act there)
+  const std::string restart = ::testing::TempDir() + "membrane_beam_every.restart";
+  commands(vibrating_sheet("on off", "", 1e-3, "euler every 5"));
+  run(4);
+  command("write_restart " + restart);
+  reopen();
+  commands("read_restart " + restart + "\ncomm_modify vel yes\nfix nve all nve/bpm/sphere\n");
+  run(1);    // step 5: an impulse
+  double largest = 0.0;
+  for (double v : gather("f", 3)) largest = std::max(largest, std::fabs(v));
+  EXPECT_GT(largest, 0.0);
+  run(1);    // step 6: none
+  largest = 0.0;
+  for (double v : gather("f", 3)) largest = std::max(largest, std::fabs(v));
+  EXPECT_EQ(largest, 0.0);
 }
 
 TEST_F(BeamTest, NewBondCoeffTakesEffectAtTheNextRun)

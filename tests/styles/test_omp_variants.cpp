@@ -61,7 +61,8 @@ double array_rel_diff(const std::vector<double> &a, const std::vector<double> &b
 class OmpVariantsTest : public LammpsTest {
  protected:
   // threads = 0: the plain styles; otherwise package omp <threads> and suffix omp
-  Snapshot crumple(int threads, const std::string &newton, bool after_steps)
+  Snapshot crumple(int threads, const std::string &newton, bool after_steps,
+                   const std::string &beam_keywords = "")
   {
     reopen();
     std::string lines = "units lj\natom_style bpm/sphere\nboundary f f f\n"
@@ -76,7 +77,7 @@ membrane/sheet 1 1 shape square 10 center 0 0 0
 displace_atoms all random 0.04 0.04 0.3 734987
 set group all quat/random 8371
 velocity all create 0.5 4928459 loop geom
-bond_style membrane/beam
+bond_style membrane/beam BEAM_KEYWORDS
 bond_coeff * 5e3 0.333333333333333 1 1
 pair_style membrane/contact
 pair_coeff * * hooke 1e7
@@ -89,6 +90,7 @@ compute pea all pe/atom bond pair
 compute sa all stress/atom NULL bond pair fix
 timestep 1e-4
 )";
+    lines.replace(lines.find("BEAM_KEYWORDS"), 13, beam_keywords);
     lines += "thermo_style custom step";
     for (const char *g : kGlobals) lines += std::string(" ") + g;
     for (const char *p : kPressure) lines += std::string(" ") + p;
@@ -162,4 +164,17 @@ TEST_F(OmpVariantsTest, TrajectoryEqualsThePlainStyles)
                        std::to_string(kSteps) + " steps",
                    threads == 1 ? 0.0 : kTolerance);
   }
+}
+
+// bond_style membrane/beam every 3: between impulses the beam/omp style evaluates nothing but
+// must still reduce the other /omp styles' per-thread forces (it is the last /omp style);
+// kSteps = 50 ends between impulses, where the energies are tallied without forces
+TEST_F(OmpVariantsTest, EveryKTrajectoryEqualsThePlainStyles)
+{
+  const Snapshot plain = crumple(0, "on", true, "every 3");
+  ASSERT_NE(kSteps % 3, 0);
+  for (int threads : {1, 2})
+    expect_equal(crumple(threads, "on", true, "every 3"), plain,
+                 "every 3, " + std::to_string(threads) + " thread(s)",
+                 threads == 1 ? 0.0 : kTolerance);
 }

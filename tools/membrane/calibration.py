@@ -5,8 +5,10 @@ line, its thermo table and its ``FIG1 STAGE`` lines), the logs ``log.resume*.lam
 continuations (``-var resume a|b``), if any, and, optionally, ``dump.shape`` (``-var ndump N``).
 One row per run, lengths in d, times (step times dt) in the units of the deck (lj):
 
-- parameters: W, gamma_t, gamma_r, Y_b, w, h, beam theory, parameter set, noise, seed, dt and
-  the schedule length T = nsteps dt (X linear from X0 = W + 2 to X3 over T);
+- parameters: W, gamma_t, gamma_r, Y_b, w, h, beam theory, parameter set, contact law, noise,
+  seed, dt and the schedule length T = nsteps dt (X linear from X0 = W + 2 to X3 over T); the
+  contact law is read from the pair_coeff line the log echoes (decks before it was in
+  ``FIG1 PARAMS`` set it through ``-var membrane_contact`` only);
 - ``rate_damping`` = gamma_t * 700 / T: the damping that a run on the paper's schedule
   (T = 700) with the same X(t/T) would need to be this run in the overdamped limit, where only
   gamma_t / T matters (gamma xdot = F(x) is unchanged by t -> k t, gamma -> gamma / k);
@@ -60,6 +62,7 @@ SITE_RADIUS = 0.5        # sphere radius (d = 1): a centre this close to a wall 
 
 _PARAMS = re.compile(r"^FIG1 PARAMS (.*)$", re.M)
 _STAGE = re.compile(r"^FIG1 STAGE (\w+) step (\d+) X (\S+) .* reached (\d)", re.M)
+_PAIR_LAW = re.compile(r"^\s*pair_coeff\s+\S+\s+\S+\s+(hooke|hertz)\b", re.M)
 
 
 def parse_params(text: str) -> Dict[str, object]:
@@ -100,6 +103,8 @@ def row(folder: str) -> Dict[str, object]:
         with open(log, encoding="utf-8", errors="replace") as handle:
             text += handle.read()
     params = parse_params(text)
+    laws = set(_PAIR_LAW.findall(text))
+    params["contact"] = "/".join(sorted(laws)) if laws else params.get("contact")
     runs: List[dict] = []
     table = folder_series(folder, runs)
     dt = float(params["dt"])
@@ -234,6 +239,8 @@ def sheet_scales(W: float, Yb: float = 5.0e3, nu: float = 1.0 / 3.0, w: float = 
 
 COLUMNS = [("run", "run", "{}"), ("W", "W", "{:g}"), ("gamma_t", "γ_t", "{:g}"),
            ("gamma_r", "γ_r", "{:g}"), ("h", "h", "{:g}"), ("theory", "beam", "{}"),
+           ("potential", "set", "{}"), ("contact", "contact", "{}"), ("noise", "noise", "{:g}"),
+           ("seed", "seed", "{:.0f}"),
            ("T", "T", "{:g}"), ("rate_damping", "γ_t·700/T", "{:g}"),
            ("cost_core_s", "core-s", "{:.0f}"),
            ("lambda_t200", "λ at 2/7 T", "{:.1f}"), ("ratio_t200", "A/λ", "{:.3f}"),
