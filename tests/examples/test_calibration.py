@@ -15,7 +15,12 @@ at 60% of it:
    and A/lambda at 60% below 0.1, and the lowest p reached is below every one of
    gamma_t = 0.5's, whose sheets have taken their lowest mode (lambda = W, A/lambda > 0.15)
    (measured: lambda 7.3-8.3 against 16.5, A/lambda 0.04-0.08 against 0.20-0.24, lowest p
-   0.57-0.72 against 0.87-0.92).
+   0.57-0.72 against 0.87-0.92);
+3. the sharp folds (p < 0.6) of the paper's beams (h = d) are the sheet's free edge folding
+   against the walls: at gamma_t = 50, on the whole schedule (to X = 0.70 W), no interior site
+   (six bonded partners) gets below 0.6 on any of three seeds, while with beams half as thick
+   (h = 0.5 d) interior sites do on every seed (measured: 7-15 at most, from X = 0.89-0.93 W;
+   doc/CALIBRATION.md, "Edge folds and interior folds").
 """
 
 import pytest
@@ -27,16 +32,20 @@ W = 16.0
 SEEDS = (4928459, 11, 22)
 
 
-def crumple(lmp, tmp_path_factory, gamma_t, nsteps, seed):
-    """The fig1 quick sheet on a schedule of nsteps, stopped at 60% of it: its thermo series."""
-    out = tmp_path_factory.mktemp(f"g{gamma_t}-n{nsteps}-s{seed}")
+def crumple(lmp, tmp_path_factory, gamma_t, nsteps, seed, stop=0.6, h=1.0):
+    """The fig1 quick sheet on a schedule of nsteps, stopped at `stop` of it, with dump.shape
+    (every nsteps/20 steps): its thermo series, and its folder."""
+    out = tmp_path_factory.mktemp(f"g{gamma_t}-n{nsteps}-s{seed}-h{h}")
     run_lmp([lmp, "-in", str(SOURCE / "examples" / "fig1" / "in.fig1"),
              "-var", "membrane_dir", str(SOURCE / "potentials"), "-log", "log.lammps",
              "-screen", "none", "-var", "nsteps", str(nsteps),
-             "-var", "nstop", str(int(0.6 * nsteps)), "-var", "seed", str(seed),
-             "-var", "membrane_gamma_t", str(gamma_t),
+             "-var", "nstop", str(int(stop * nsteps)), "-var", "seed", str(seed),
+             "-var", "membrane_gamma_t", str(gamma_t), "-var", "membrane_h", str(h),
+             "-var", "ndump", str(nsteps // 20),
              "-var", "membrane_gamma_r", str(gamma_t / 10.0)], cwd=out)
-    return read_series(str(out / "log.lammps"))
+    series = read_series(str(out / "log.lammps"))
+    series["folder"] = str(out)
+    return series
 
 
 def at(series, nsteps, fraction, column):
@@ -48,27 +57,44 @@ def at(series, nsteps, fraction, column):
 
 @pytest.fixture(scope="module")
 def runs(lmp, tmp_path_factory):
-    return {(g, n, s): crumple(lmp, tmp_path_factory, g, n, s)
-            for g, n, seeds in ((50.0, 100000, SEEDS), (0.5, 100000, SEEDS),
-                                (100.0, 200000, SEEDS[:2]))
-            for s in seeds}
+    # (gamma_t, nsteps, seed, h), run to 60% of the schedule, or all of it (stop 1)
+    plan = [((g, n, s, 1.0), stop) for g, n, seeds, stop in
+            ((50.0, 100000, SEEDS, 1.0), (0.5, 100000, SEEDS, 0.6), (100.0, 200000, SEEDS[:2], 0.6))
+            for s in seeds]
+    plan += [((50.0, 100000, s, 0.5), 1.0) for s in SEEDS]
+    return {key: crumple(lmp, tmp_path_factory, *key[:3], stop=stop, h=key[3])
+            for key, stop in plan}
 
 
 @pytest.mark.parametrize("seed", SEEDS[:2])
 def test_overdamped_runs_depend_on_damping_over_time_only(runs, seed):
-    a, b = runs[(50.0, 100000, seed)], runs[(100.0, 200000, seed)]
+    a, b = runs[(50.0, 100000, seed, 1.0)], runs[(100.0, 200000, seed, 1.0)]
     assert at(a, 100000, 0.4, "c_wrinkle[1]") == pytest.approx(at(b, 200000, 0.4, "c_wrinkle[1]"))
     assert at(a, 100000, 0.4, "c_wrinkle[3]") == pytest.approx(at(b, 200000, 0.4, "c_wrinkle[3]"),
                                                                rel=0.1)
 
 
 def test_strong_damping_keeps_short_wrinkles_and_folds_sharper(runs):
-    strong = [runs[(50.0, 100000, s)] for s in SEEDS]
-    weak = [runs[(0.5, 100000, s)] for s in SEEDS]
+    strong = [runs[(50.0, 100000, s, 1.0)] for s in SEEDS]
+    weak = [runs[(0.5, 100000, s, 1.0)] for s in SEEDS]
     for r in strong:
         assert at(r, 100000, 0.4, "c_wrinkle[1]") <= 0.55 * W
         assert at(r, 100000, 0.6, "c_wrinkle[3]") < 0.1
     for r in weak:
         assert at(r, 100000, 0.4, "c_wrinkle[1]") >= 0.95 * W     # the lowest mode
         assert at(r, 100000, 0.6, "c_wrinkle[3]") > 0.15
-    assert max(min(r["c_bend[2]"]) for r in strong) < min(min(r["c_bend[2]"]) for r in weak)
+    # over the same 60% of the schedule (the strong runs go on to its end)
+    steps = [k for k, step in enumerate(strong[0]["Step"]) if step <= 60000]
+    lowest = [min(r["c_bend[2]"][k] for k in steps) for r in strong]
+    assert max(lowest) < min(min(r["c_bend[2]"]) for r in weak)
+
+
+def test_sharp_folds_inside_the_sheet_need_thinner_beams(runs):
+    from membrane.calibration import shape
+    for s in SEEDS:
+        thick = shape(runs[(50.0, 100000, s, 1.0)]["folder"])
+        thin = shape(runs[(50.0, 100000, s, 0.5)]["folder"])
+        assert thick["X"][-1] == pytest.approx(0.70 * W, abs=0.05)    # the whole schedule
+        assert max(thick["low_p_edge"]) > 0, s          # the edge does fold sharply
+        assert max(thick["low_p_interior"]) == 0, s     # the interior does not
+        assert max(thin["low_p_interior"]) >= 3, s

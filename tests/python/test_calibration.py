@@ -107,7 +107,23 @@ def test_cli(run, tmp_path, capsys):
     assert main([str(run), "--out", str(tmp_path / "out")]) == 0
     assert "| 40 |" in capsys.readouterr().out
     assert (tmp_path / "out" / "calibration.json").is_file()
+    assert (tmp_path / "out" / "calibration_variants.png").is_file()
     assert main([str(tmp_path / "missing")]) == 2
+
+
+@pytest.mark.parametrize("changes, expected", [
+    ({}, ""),
+    ({"theory": "timoshenko"}, "theory timoshenko"),
+    ({"h": 0.5, "noise": 0.2}, "h 0.5, noise 0.2"),
+    ({"contact": "hertz"}, "contact hertz"),
+    ({"potential": "paper-tethered"}, "tether"),
+    ({"contact": None}, ""),              # an old log: the law not known, not a change
+])
+def test_variant_names_what_a_row_changes(changes, expected):
+    from membrane.calibration import variant
+    base = {"theory": "euler", "h": 1.0, "contact": "hooke", "noise": 0.05,
+            "potential": "calibrated"}
+    assert variant({**base, **changes}) == expected
 
 
 @pytest.mark.parametrize("damping, closed_form", [

@@ -34,11 +34,13 @@ of spheres touching a wall (centre within one radius, 0.5 d, of a wall at +-X/2)
 
 Command line::
 
-    python3 -m membrane.calibration RUN_DIR [RUN_DIR ...] [--out DIR] [--shape]
+    python3 -m membrane.calibration RUN_DIR [RUN_DIR ...] [--out DIR] [--shape [RUN ...]]
 
 prints the table (markdown) and writes ``DIR/calibration.json`` and ``DIR/calibration.png/.svg``
-(stage X/W against rate_damping, the paper's X/W at t = 200 and t = 500 marked); with
-``--shape`` also ``DIR/calibration_shape.png/.svg`` (dominant lambda and A against t 700/T).
+(stage X/W against rate_damping, the paper's X/W at t = 200 and t = 500 marked) and
+``DIR/calibration_variants.png/.svg`` (the first ridge of every run, grouped by size, rate and
+what the run changes); with ``--shape [RUN ...]`` also ``DIR/calibration_shape.png/.svg``
+(dominant lambda and A against t 700/T, of the named runs or of all).
 """
 
 from __future__ import annotations
@@ -163,13 +165,53 @@ def shape(folder: str, grid: Optional[Sequence[int]] = None) -> Dict[str, List[f
     wr = Wrinkles(u.atoms, grid=grid, axis="both").run()
     steps = np.asarray(wr.results.steps, float)
     X = np.interp(steps * dt, table["Time"], table["f_box[1]"])
-    touching = []
+    interior = coordination(u) == 6
+    touching, low_interior, low_edge = [], [], []
     for ts, x in zip(u.trajectory, X):
         pos = u.atoms.positions
         touching.append(int(np.sum(np.any(np.abs(pos) > 0.5 * x - SITE_RADIUS, axis=1))))
+        if "c_bend" in ts.data:
+            low = np.asarray(ts.data["c_bend"]) < RIDGE_P
+            low_interior.append(int(np.sum(low & interior)))
+            low_edge.append(int(np.sum(low & ~interior)))
     return {"t": (steps * dt).tolist(), "X": X.tolist(),
             "wavelength": wr.results.wavelength.tolist(),
-            "amplitude": wr.results.amplitude.tolist(), "touching": touching}
+            "amplitude": wr.results.amplitude.tolist(), "touching": touching,
+            "interior_sites": int(np.sum(interior)),
+            "low_p_interior": low_interior, "low_p_edge": low_edge}
+
+
+def coordination(u) -> np.ndarray:
+    """Bonded partners of every atom of ``u`` (the first frame's lattice: 6 inside the sheet,
+    2-4 on its edge)."""
+    count = np.zeros(len(u.atoms), int)
+    if len(u.bonds):
+        index = {int(a): k for k, a in enumerate(u.atoms.indices)}
+        for a, b in u.bonds.indices:
+            count[index[int(a)]] += 1
+            count[index[int(b)]] += 1
+    return count
+
+
+def interior_ridge(r: Dict[str, object], sh: Dict[str, List[float]]) -> None:
+    """Add to row ``r`` the first dump frame with an interior site (six bonded partners) of
+    p < 0.6, t and X/W there (``iridge_*``, paper-schedule time too), and the interior sites
+    of p < 0.6 at the frames nearest 4/7 and 5/7 of the schedule (``iridge_n400/500``). An
+    edge site's p is the mean over the one or two lattice lines it has (compute
+    membrane/bending), so it passes 0.6 at a smaller bend than an interior site, and the
+    first sites below 0.6 are mostly edge sites folding against the walls."""
+    t, n = np.asarray(sh["t"]), np.asarray(sh.get("low_p_interior", []))
+    if n.size != t.size or t.size == 0:
+        return
+    k = first_crossing(t, n > 0)
+    r["iridge_t"] = float(t[k]) if k is not None else None
+    r["iridge_t_paper"] = r["iridge_t"] * PAPER_T / r["T"] if k is not None else None
+    r["iridge_X_W"] = float(sh["X"][k]) / r["W"] if k is not None else None
+    for tp in (400, 500):
+        target = tp / PAPER_T * r["T"]
+        ok = t[-1] >= target - 1e-9 * r["T"]
+        r[f"iridge_n{tp}"] = int(n[int(np.argmin(np.abs(t - target)))]) if ok else None
+    r["iridge_max"] = int(n.max())
 
 
 def first_wrinkle_stress(D: float, rho: float, damping: float, target: float) -> float:
@@ -248,7 +290,11 @@ COLUMNS = [("run", "run", "{}"), ("W", "W", "{:g}"), ("gamma_t", "γ_t", "{:g}")
            ("wrinkle_lambda", "λ", "{:.1f}"),
            ("ridge_t", "t ridge", "{:.1f}"), ("ridge_X_W", "X/W", "{:.3f}"),
            ("frac_p06_t400", "p<0.6 at 4/7 T", "{:.4f}"), ("frac_p06_t500", "at 5/7 T", "{:.4f}"),
-           ("min_p", "lowest p", "{:.2f}"), ("longest_beam", "longest beam", "{:.2f}"),
+           ("min_p", "lowest p", "{:.2f}"),
+           ("iridge_t", "t interior p<0.6", "{:.1f}"), ("iridge_X_W", "X/W", "{:.3f}"),
+           ("iridge_n400", "interior p<0.6 at 4/7 T", "{:d}"), ("iridge_n500", "at 5/7 T", "{:d}"),
+           ("iridge_max", "most", "{:d}"),
+           ("longest_beam", "longest beam", "{:.2f}"),
            ("last_X_W", "end X/W", "{:.3f}")]
 
 
@@ -292,6 +338,59 @@ def figure(rows: Sequence[Dict[str, object]], out: str, name: str = "calibration
     return save_figure(fig, out, name)
 
 
+BASELINE = {"theory": "euler", "h": 1.0, "contact": "hooke", "noise": 0.05}
+
+
+def variant(r: Dict[str, object]) -> str:
+    """What a row changes from the paper's beams and contacts ("" for none): beam theory,
+    h, contact law, noise amplitude, tether (the parameter set paper-tethered)."""
+    parts = [f"{k} {r.get(k)}" for k, v in BASELINE.items()
+             if r.get(k) is not None and r.get(k) != v]
+    if r.get("potential") == "paper-tethered":
+        parts.append("tether")
+    return ", ".join(parts)
+
+
+def variants_figure(rows: Sequence[Dict[str, object]], out: str,
+                    name: str = "calibration_variants") -> List[str]:
+    """The first ridge (min p < 0.6) in paper-schedule time, t 700/T, of every row, grouped by
+    (W, rate_damping) and by what it changes (:func:`variant`): one column per group, one dot
+    per seed: the first site of any kind (thermo, squares) and the first interior site (dump
+    frames, triangles; rows that have :func:`interior_ridge`'s fields); a run without one is
+    drawn open at the end of its schedule (t 700/T = 700)."""
+    groups: Dict[tuple, List[Dict[str, object]]] = {}
+    for r in rows:
+        groups.setdefault((r["W"], r["rate_damping"], variant(r) or "paper's beams"), []).append(r)
+    keys = sorted(groups, key=lambda k: (k[0], k[1], k[2] != "paper's beams", k[2]))
+    fig, ax = plt.subplots(figsize=(max(6.0, 0.45 * len(keys) + 2.0), 4.2))
+    for x, key in enumerate(keys):
+        for r in groups[key]:
+            for k, (field, marker, colour, dx) in enumerate(
+                    (("ridge_t_paper", "s", "C0", -0.12), ("iridge_t_paper", "^", "C2", 0.12))):
+                if field not in r:    # no dump.shape: no interior count
+                    continue
+                label = ("any site (thermo)", "interior site (dump)")[k] if x == 0 else None
+                if r[field] is None:
+                    ax.scatter(x + dx, PAPER_T, marker=marker, facecolors="none",
+                               edgecolors=colour)
+                else:
+                    ax.scatter(x + dx, r[field], marker=marker, c=colour, label=label)
+    for tp, label in ((400.0, "paper: p < 0.6 at t = 400 (Fig. 3)"),
+                      (500.0, "paper: ridges at t = 500 (Fig. 1)")):
+        ax.axhline(tp, ls=":", color="grey")
+        ax.text(len(keys) - 0.5, tp, label, fontsize=7, ha="right", va="bottom")
+    ax.set_xticks(range(len(keys)))
+    ax.set_xticklabels([f"W {k[0]:g}, rate {k[1]:g}\n{k[2]}" for k in keys], rotation=70,
+                       fontsize=6, ha="right")
+    ax.set_ylabel("first p < 0.6 at t 700/T (open: none by 700)")
+    handles, labels = ax.get_legend_handles_labels()
+    if handles:
+        ax.legend(handles, labels, fontsize=7, loc="lower right")
+    ax.set_ylim(0, PAPER_T * 1.05)
+    fig.tight_layout()
+    return save_figure(fig, out, name)
+
+
 def shape_figure(rows: Sequence[Dict[str, object]], shapes: Dict[str, Dict[str, List[float]]],
                  out: str, name: str = "calibration_shape") -> List[str]:
     """The dominant wavelength and amplitude of each run's height field (``shape``) against the
@@ -318,21 +417,30 @@ def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("runs", nargs="+", help="run folders (log.lammps of examples/fig1)")
     parser.add_argument("--out", default=None, help="folder for calibration.json/.png/.svg")
-    parser.add_argument("--shape", action="store_true", help="also the dump.shape series")
+    parser.add_argument("--shape", nargs="*", default=None, metavar="RUN",
+                        help="also the dump.shape series (of the named runs only, if any)")
 
     def body():
         rows = [row(folder) for folder in args.runs]
-        print(markdown(rows))
+        if not args.out:
+            print(markdown(rows))
         if args.out:
             os.makedirs(args.out, exist_ok=True)
             data = {"rows": rows}
-            if args.shape:
+            if args.shape is not None:
                 data["shape"] = {r["run"]: shape(f) for r, f in zip(rows, args.runs)
                                  if os.path.isfile(os.path.join(f, "dump.shape"))}
+                for r in rows:
+                    if r["run"] in data["shape"]:
+                        interior_ridge(r, data["shape"][r["run"]])
+            print(markdown(rows))
             write_json(data, args.out, "calibration")
             figure(rows, args.out)
-            if args.shape:
-                shape_figure(rows, data["shape"], args.out)
+            variants_figure(rows, args.out)
+            if args.shape is not None:
+                shape_figure([r for r in rows if r["run"] in data["shape"]
+                              and (not args.shape or r["run"] in args.shape)], data["shape"],
+                             args.out)
 
     args = parser.parse_args(argv)
     return run_cli(body)
