@@ -40,7 +40,8 @@ print "DAMPING ${{membrane_gamma_t}} ${{membrane_gamma_r}}"
      ("thin.membrane", 0.4, None, 1e-4, (0.5, 0.05)),
      ("paper-tethered.membrane", 1.0, 3.0 ** 0.5, 5e-5, (0.5, 0.05)),
      # doc/CALIBRATION.md; rotations relax as fast as translations: I/gamma_r = m/gamma_t
-     ("calibrated.membrane", 1.0, None, 1e-4, (500.0, 50.0))],
+     # and beams half as thick (h = 0.5): interior folds (doc/CALIBRATION.md)
+     ("calibrated.membrane", 0.5, None, 1e-4, (500.0, 50.0))],
 )
 @pytest.mark.parametrize("s", [1e-3, 0.5])
 def test_parameter_set(lmp, tmp_path, name, h, lmax, dt, gamma, s):
