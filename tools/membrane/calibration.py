@@ -363,13 +363,17 @@ def variants_figure(rows: Sequence[Dict[str, object]], out: str,
         groups.setdefault((r["W"], r["rate_damping"], variant(r) or "paper's beams"), []).append(r)
     keys = sorted(groups, key=lambda k: (k[0], k[1], k[2] != "paper's beams", k[2]))
     fig, ax = plt.subplots(figsize=(max(6.0, 0.45 * len(keys) + 2.0), 4.2))
+    labelled = set()
     for x, key in enumerate(keys):
         for r in groups[key]:
             for k, (field, marker, colour, dx) in enumerate(
                     (("ridge_t_paper", "s", "C0", -0.12), ("iridge_t_paper", "^", "C2", 0.12))):
                 if field not in r:    # no dump.shape: no interior count
                     continue
-                label = ("any site (thermo)", "interior site (dump)")[k] if x == 0 else None
+                label = None
+                if r[field] is not None and k not in labelled:
+                    label = ("any site (thermo)", "interior site (dump)")[k]
+                    labelled.add(k)
                 if r[field] is None:
                     ax.scatter(x + dx, PAPER_T, marker=marker, facecolors="none",
                                edgecolors=colour)
