@@ -77,8 +77,9 @@ membrane/sheet 1 1 shape square 10 center 0 0 0
 displace_atoms all random 0.04 0.04 0.3 734987
 set group all quat/random 8371
 velocity all create 0.5 4928459 loop geom
-bond_style membrane/beam BEAM_KEYWORDS
-bond_coeff * 5e3 0.333333333333333 1 1
+)";
+    lines += "bond_style membrane/beam " + beam_keywords + "\n";
+    lines += R"(bond_coeff * 5e3 0.333333333333333 1 1
 pair_style membrane/contact
 pair_coeff * * hooke 1e7
 neighbor 0.3 bin
@@ -90,7 +91,6 @@ compute pea all pe/atom bond pair
 compute sa all stress/atom NULL bond pair fix
 timestep 1e-4
 )";
-    lines.replace(lines.find("BEAM_KEYWORDS"), 13, beam_keywords);
     lines += "thermo_style custom step";
     for (const char *g : kGlobals) lines += std::string(" ") + g;
     for (const char *p : kPressure) lines += std::string(" ") + p;

@@ -183,14 +183,9 @@ def shape(folder: str, grid: Optional[Sequence[int]] = None) -> Dict[str, List[f
 
 def coordination(u) -> np.ndarray:
     """Bonded partners of every atom of ``u`` (the first frame's lattice: 6 inside the sheet,
-    2-4 on its edge)."""
-    count = np.zeros(len(u.atoms), int)
-    if len(u.bonds):
-        index = {int(a): k for k, a in enumerate(u.atoms.indices)}
-        for a, b in u.bonds.indices:
-            count[index[int(a)]] += 1
-            count[index[int(b)]] += 1
-    return count
+    2-4 on its edge), from :func:`membrane.bending.partners`."""
+    from .bending import partners
+    return np.array([len(p) for p in partners(u)], int)
 
 
 def interior_ridge(r: Dict[str, object], sh: Dict[str, List[float]]) -> None:
@@ -208,9 +203,8 @@ def interior_ridge(r: Dict[str, object], sh: Dict[str, List[float]]) -> None:
     r["iridge_t_paper"] = r["iridge_t"] * PAPER_T / r["T"] if k is not None else None
     r["iridge_X_W"] = float(sh["X"][k]) / r["W"] if k is not None else None
     for tp in (400, 500):
-        target = tp / PAPER_T * r["T"]
-        ok = t[-1] >= target - 1e-9 * r["T"]
-        r[f"iridge_n{tp}"] = int(n[int(np.argmin(np.abs(t - target)))]) if ok else None
+        count = at_fraction({"Time": t, "n": n}, r["T"], tp / PAPER_T, "n")
+        r[f"iridge_n{tp}"] = int(count) if count is not None else None
     r["iridge_max"] = int(n.max())
 
 
@@ -426,18 +420,16 @@ def main(argv: List[str] | None = None) -> int:
 
     def body():
         rows = [row(folder) for folder in args.runs]
-        if not args.out:
-            print(markdown(rows))
+        data = {"rows": rows}
+        if args.out and args.shape is not None:
+            data["shape"] = {r["run"]: shape(f) for r, f in zip(rows, args.runs)
+                             if os.path.isfile(os.path.join(f, "dump.shape"))}
+            for r in rows:
+                if r["run"] in data["shape"]:
+                    interior_ridge(r, data["shape"][r["run"]])
+        print(markdown(rows))
         if args.out:
             os.makedirs(args.out, exist_ok=True)
-            data = {"rows": rows}
-            if args.shape is not None:
-                data["shape"] = {r["run"]: shape(f) for r, f in zip(rows, args.runs)
-                                 if os.path.isfile(os.path.join(f, "dump.shape"))}
-                for r in rows:
-                    if r["run"] in data["shape"]:
-                        interior_ridge(r, data["shape"][r["run"]])
-            print(markdown(rows))
             write_json(data, args.out, "calibration")
             figure(rows, args.out)
             variants_figure(rows, args.out)
