@@ -6,7 +6,7 @@
 #   bench_cases.py       cases beam, contact, crumple, scaling, parallel; sizes and targets
 #   bench_parallel.py    cases hybrid (MPI x OpenMP), costmodel, profile (perf)
 #   cost_model.py        the cluster cost model (M1-M4), tested in tests/bench
-#   bench_report.py      results.md
+#   bench_report.py      results.md: the numbers and rows of the template results.md.in (the prose)
 #   in.ghosts            ghost counts and ghost communication time of a dense packing
 #   in.beam*             membrane/beam vs bpm/rotational, deformed W = 80 sheet
 #   in.contact.*         membrane/contact vs granular hertz/material and gran/hooke, 2e4 spheres

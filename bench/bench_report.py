@@ -1,7 +1,15 @@
-"""bench/results.md from the cases' results (bench.py writes results.json beside it)."""
+"""bench/results.md from the cases' results (bench.py writes results.json beside it).
 
-import bench_parallel
+The prose is bench/results.md.in, one block per case ("@@ name" lines); this module only
+formats the numbers and the table rows of each block (Python str.format fields)."""
+
+import os
+
+import cost_model
 from bench_cases import CASES, EVERY4, FULL, TARGETS, TINY
+from bench_parallel import CUTOFF_POTENTIALS, SECTIONS, TARGET_N_DOF, ghost_cutoff
+
+TEMPLATE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results.md.in")
 
 
 def fmt(s):
@@ -12,24 +20,35 @@ def yes(flag):
     return "-" if flag is None else ("yes" if flag else "**no**")
 
 
-def write_markdown(path, res):
-    m = res["machine"]
-    L = ["# MEMBRANE benchmarks", "",
-         "Written by `bench/run.sh` (bench/bench.py%s). Times are min / median / max over %d "
-         "repeat(s), interleaved between the compared set-ups; ratios are of the minima "
-         "(median ratio in brackets)." % (" --tiny" if res["tiny"] else "", res["repeat"]), "",
-         "| | |", "|---|---|",
-         "| machine | %s, %s cores, %s GB |" % (m.get("cpu", "?"), m.get("nproc"),
-                                               m.get("memory_gb", "?")),
-         "| LAMMPS | %s |" % res["lammps_version"],
-         "| date | %s |" % res["date"],
-         "| git commit | %s |" % res["git_commit"],
-         "| load average before / after | %s / %s |" % (res["load_before"], res["load_after"]),
-         "| wall time of the benchmark | %.0f s |" % res["wall_s"], ""]
-    c = res["cases"]
-    L += ["## Summary", "",
-          "| case | compared | ratio | target | holds | ratio of CPU-scaled times | LAMMPS CPU "
-          "use % (min / median / max) |", "|---|---|---|---|---|---|---|"]
+def blocks(path=TEMPLATE):
+    """The template's blocks: name -> text (each ends with the blank line before the next)."""
+    out, name = {}, None
+    with open(path) as f:
+        for line in f:
+            if line.startswith("@@ "):
+                name = line[3:].strip()
+                out[name] = ""
+            elif name is not None:
+                out[name] += line
+    return out
+
+
+def section_table(first_column, runs):
+    """Rows of a set-up's time per atom-step and its LAMMPS timer sections (of the fastest
+    repeat), one per entry of runs."""
+    L = ["| %s | ns per atom-step (min / median / max) | %s | Output + Other |"
+         % (first_column, " | ".join(SECTIONS)), "|---|---|" + "---|" * (len(SECTIONS) + 1)]
+    for label, r in runs.items():
+        s = r["sections_ns_per_atom_step_of_fastest"]
+        L.append("| %s | %s | %s | %.1f |" % (
+            label, fmt(r["ns_per_atom_step"]), " | ".join("%.1f" % s.get(k, 0) for k in SECTIONS),
+            s.get("Output", 0) + s.get("Other", 0)))
+    return "\n".join(L)
+
+
+def summary_rows(c):
+    """The summary table's rows: each case's ratio and verdict, and the time targets."""
+    L = []
     for name in CASES:
         if name not in c or "ratio" not in c[name]:
             continue
@@ -65,106 +84,136 @@ def write_markdown(path, res):
                      "| %s | %.3f | %s |" % (rh["min"], rh["median"], x["target"],
                                              yes(x["holds_hooke"]),
                                              x["ratio_hooke_cpu"]["min"], cpu))
-    L += ["", "CPU use is LAMMPS's own figure per run (CPU time / wall time of the loop, per "
-          "rank): below 100 the run was sharing its core with other processes. The "
-          "CPU-scaled ratio multiplies each time by its run's CPU use / 100 before taking the "
-          "minima: a cross-check that is less sensitive to that load (the headline ratio and "
-          "the verdict use the wall-clock times, as LAMMPS reports them).", ""]
-    def style_table(title, intro, column, unit, runs, key):
-        """A section with one row per compared style: its time per step (min/median/max)."""
-        rows = ["| %s | %s |" % (name, fmt(r[key])) for name, r in runs.items()]
-        return ["## " + title, "", intro, "",
-                "| %s | %s (min / median / max) |" % (column, unit), "|---|---|", *rows, ""]
+    return "\n".join(L)
 
-    if "beam" in c:
-        x = c["beam"]
-        L += style_table(
-            "Beam: Bond time per bond-step",
-            "W = %d sheet after a small random deformation: %d spheres, %d bonds, %d steps, "
-            "1 rank." % (FULL_OR(res, "beam")["W"], x["atoms"], x["bonds"], x["steps"]),
-            "bond style", "ns per bond-step", x["runs"], "ns_per_bond_step")
-    if "contact" in c:
-        x = c["contact"]
-        L += style_table(
-            "Contact: Pair time per atom-step",
-            "Dense random packing of %d polydisperse spheres (d = 0.8 .. 1.2), %d steps, "
-            "1 rank, zero damping and friction." % (x["atoms"], x["steps"]),
-            "pair style", "ns per atom-step", x["runs"], "ns_per_atom_step")
-    if "crumple" in c:
-        x = c["crumple"]
-        pr = x["prep"]
-        L += ["## Crumple: loop time per atom-step", "",
-              "The MEMBRANE set-up crumples the W = %d sheet (%d spheres, %d bonds) from cube "
-              "side %.1f to %.1f in %d steps (write_data); both set-ups then read that state and "
-              "continue the compression to %.2f in %d steps, 1 rank. Both take the read state "
-              "as the bonds' reference state." % (FULL_OR(res, "crumple")["W"], x["atoms"],
-                                                  x["bonds"] or 0, pr["X0"], pr["X1"],
-                                                  pr["steps"], pr["X2"], x["steps"]), ""]
-        L += bench_parallel.section_table("set-up", x["runs"], fmt)
-        L += ["", "stock = bpm/rotational + granular hooke (zero damping, no friction) + fix "
-              "wall/harmonic (six faces, variable positions) + fix viscous + fix viscous/sphere; "
-              "MEMBRANE = membrane/beam + membrane/contact + fix membrane/box + fix "
-              "membrane/damping; both with fix nve/bpm/sphere. \"%s\": the MEMBRANE set-up with "
-              "bond_style membrane/beam every 4 (multiple time stepping, "
-              "doc/bond_membrane_beam.rst). Section columns: ns per atom-step of the fastest "
-              "repeat." % EVERY4, ""]
-    if "scaling" in c:
-        x = c["scaling"]
-        L += ["## Scaling with size (1 rank)", "",
-              "MEMBRANE step mix on the deformed flat sheet in the cube (ramping from W + 2 to "
-              "0.99 (W + 2)). Every size runs the same steps, so each is timed at the same stage "
-              "of the same ramp: the first steps after the random deformation move the spheres "
-              "fastest and rebuild the neighbor lists most often (measured: every 12 steps in "
-              "the first 200 at W = 160, every 38 over 5000 at W = 20), which equal atom-steps "
-              "per size would mix into the comparison.", "",
-              "| W | spheres | bonds | steps | ns per atom-step (min / median / max) | peak RSS "
-              "[MB] | LAMMPS alloc. [MB] | neighbor bins [MB] | peak RSS per atom [kB] | "
-              "(RSS - bins) per atom [kB] | (LAMMPS alloc. - bins) per atom [kB] |",
-              "|---|---|---|---|---|---|---|---|---|---|---|"]
-        for W, r in x["runs"].items():
-            L.append("| %s | %d | %s | %d | %s | %.1f | %s | %.1f | %.2f | %.2f | %.2f |" % (
-                W, r["atoms"], r["bonds"], r["steps"], fmt(r["ns_per_atom_step"]),
-                r["maxrss_kb"] / 1024.0, r["lammps_mb"], r["bins_bytes"] / 2.0 ** 20,
-                r["rss_bytes_per_atom"] / 1024.0, r["rss_without_bins_bytes_per_atom"] / 1024.0,
-                r["alloc_without_bins_bytes_per_atom"] / 1024.0))
-        L += ["", "Spread of the time per atom-step (largest / smallest - 1): %.1f %% (target "
-              "<= 20 %%). Marginal memory between the two largest sheets: %.0f bytes per atom, "
-              "%.0f bytes per atom without the neighbor bins; LAMMPS's allocation without the "
-              "bins: %.0f bytes per atom. Peak RSS includes the fixed cost "
-              "of LAMMPS, MPI and the plugin, and the neighbor bins (one int per bin of the "
-              "simulation box, at the start of the run; boundary s s m: the box is the sheet's "
-              "bounding box, so they grow as the atoms do, W^2, not as the cube, W^3) and, "
-              "as a peak, the set-up (create_bonds builds its own binned list). LAMMPS alloc. is "
-              "LAMMPS's own estimate for the run (\"Per MPI rank memory allocation\")."
-              % (100 * x["spread"], x["marginal_rss_bytes_per_atom"],
-                 x["marginal_rss_without_bins_bytes_per_atom"],
-                 x["marginal_alloc_without_bins_bytes_per_atom"]), ""]
-    if "parallel" in c:
-        x = c["parallel"]
-        n = x["ranks"]
-        L += ["## Parallel (MPI)", "",
-              "Same step mix, 1 and %d ranks (mpirun); OpenMP: the next section." % n, "",
-              "| W | spheres | steps | ns per atom-step, 1 rank | ns per atom-step, %d ranks | "
-              "efficiency t1/(%d t%d) | same with CPU-scaled times |" % (n, n, n),
-              "|---|---|---|---|---|---|---|"]
-        for W, r in x["runs"].items():
-            cpu = r["efficiency_cpu"]
-            cpu = ("%.2f (%.2f)" % (cpu["min"], cpu["median"])
-                   if None not in (cpu["min"], cpu["median"]) else "-")
-            L.append("| %s | %d | %d | %s | %s | %.2f (%.2f) | %s |" % (
-                W, r["atoms"], r["steps"], fmt(r["ns_per_atom_step_np1"]),
-                fmt(r["ns_per_atom_step_np%d" % n]), r["efficiency"]["min"],
-                r["efficiency"]["median"], cpu))
-        L.append("")
-    if "hybrid" in c:
-        L += bench_parallel.markdown_hybrid(c["hybrid"], fmt)
-    if "profile" in c:
-        L += bench_parallel.markdown_profile(c["profile"])
-    if "costmodel" in c:
-        L += bench_parallel.markdown_costmodel(c["costmodel"])
+
+def style_rows(runs, key):
+    return "\n".join("| %s | %s |" % (name, fmt(r[key])) for name, r in runs.items())
+
+
+def header(res):
+    m = res["machine"]
+    return {"tiny": " --tiny" if res["tiny"] else "", "repeat": res["repeat"],
+            "cpu": m.get("cpu", "?"), "nproc": m.get("nproc"),
+            "memory_gb": m.get("memory_gb", "?"), "lammps_version": res["lammps_version"],
+            "date": res["date"], "git_commit": res["git_commit"],
+            "load_before": res["load_before"], "load_after": res["load_after"],
+            "wall_s": res["wall_s"], "summary": summary_rows(res["cases"])}
+
+
+def beam(x, size):
+    return {"W": size["W"], "atoms": x["atoms"], "bonds": x["bonds"], "steps": x["steps"],
+            "rows": style_rows(x["runs"], "ns_per_bond_step")}
+
+
+def contact(x, size):
+    return {"atoms": x["atoms"], "steps": x["steps"],
+            "rows": style_rows(x["runs"], "ns_per_atom_step")}
+
+
+def crumple(x, size):
+    pr = x["prep"]
+    return {"W": size["W"], "atoms": x["atoms"], "bonds": x["bonds"] or 0, "X0": pr["X0"],
+            "X1": pr["X1"], "prep_steps": pr["steps"], "X2": pr["X2"], "steps": x["steps"],
+            "sections": section_table("set-up", x["runs"]), "every4": EVERY4}
+
+
+def scaling(x, size):
+    rows = ["| %s | %d | %s | %d | %s | %.1f | %s | %.1f | %.2f | %.2f | %.2f |" % (
+        W, r["atoms"], r["bonds"], r["steps"], fmt(r["ns_per_atom_step"]),
+        r["maxrss_kb"] / 1024.0, r["lammps_mb"], r["bins_bytes"] / 2.0 ** 20,
+        r["rss_bytes_per_atom"] / 1024.0, r["rss_without_bins_bytes_per_atom"] / 1024.0,
+        r["alloc_without_bins_bytes_per_atom"] / 1024.0) for W, r in x["runs"].items()]
+    return {"rows": "\n".join(rows), "spread": 100 * x["spread"],
+            "rss": x["marginal_rss_bytes_per_atom"],
+            "rss_without_bins": x["marginal_rss_without_bins_bytes_per_atom"],
+            "alloc_without_bins": x["marginal_alloc_without_bins_bytes_per_atom"]}
+
+
+def parallel(x, size):
+    n = x["ranks"]
+    rows = []
+    for W, r in x["runs"].items():
+        cpu = r["efficiency_cpu"]
+        cpu = ("%.2f (%.2f)" % (cpu["min"], cpu["median"])
+               if None not in (cpu["min"], cpu["median"]) else "-")
+        rows.append("| %s | %d | %d | %s | %s | %.2f (%.2f) | %s |" % (
+            W, r["atoms"], r["steps"], fmt(r["ns_per_atom_step_np1"]),
+            fmt(r["ns_per_atom_step_np%d" % n]), r["efficiency"]["min"],
+            r["efficiency"]["median"], cpu))
+    return {"n": n, "rows": "\n".join(rows)}
+
+
+def hybrid(x, size):
+    return {"atoms": x["atoms"], "steps": x["steps"],
+            "sections": section_table("ranks x threads", x["runs"]),
+            "ratio": x["ratio"]["min"], "ratio_median": x["ratio"]["median"],
+            "omp_overhead": x["omp_overhead"]["min"],
+            "thread_speedup": x["thread_speedup"]["min"]}
+
+
+def profile(x, size):
+    labels = list(x["runs"])
+    names = list(next(iter(x["runs"].values())))
+    L = ["| part | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]
+    for name in names:
+        L.append("| %s | %s |" % (name, " | ".join("%.1f" % x["runs"][lab][name]
+                                                   for lab in labels)))
+    L.append("| total | %s |" % " | ".join("%.1f" % sum(x["runs"][lab].values())
+                                           for lab in labels))
+    return {"frequency": x["frequency"],
+            "scaled_to": ", ".join("%s %.1f" % kv for kv in x["scaled_to_ns"].items()),
+            "recorded": ", ".join("%.1f" % v for v in x["recorded_ns"].values()),
+            "table": "\n".join(L)}
+
+
+def costmodel(x, size):
+    t = x["prediction"]
+    checks = ["| %s | %d | %s | %.0f | %.0f | %.2f |" % (
+        c["state"], c["ranks"], " x ".join(str(g) for g in c["grid"]), c["measured"],
+        c["model"], c["model"] / c["measured"] if c["measured"] else float("nan"))
+        for c in x["checks"]]
+    rows = []
+    for row in x["rows"]:
+        for i, s in enumerate(row["states"]):
+            rows.append("| %s | %d | %s | %s | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.2f | %s |"
+                        % (row["cutoff"], row["cores"], s["state"],
+                           " x ".join(str(g) for g in s["grid"]), s["local"], s["ghosts"],
+                           s["atoms_ns"] / 1e3, s["ghosts_ns"] / 1e3, s["network_ns"] / 1e3,
+                           s["step_ns"] / 1e3, s["efficiency"],
+                           "%.1f" % row["hours"] if i == 0 else ""))
+    return {"bytes_per_ghost": cost_model.BYTES_PER_GHOST, "t_atom_ns": x["t_atom_ns"],
+            "t_ghost_ns": x["t_ghost_ns"],
+            "imbalance": ", ".join("%s ranks %.2f" % kv for kv in x["imbalance"].items()),
+            "checks": "\n".join(checks), "n_dof": TARGET_N_DOF, "W": t["W"],
+            "spheres": t["spheres"], "steps": t["steps"], "alpha_us": t["alpha_ns"] / 1000.0,
+            "beta": t["beta_GB_per_s"], "phi": " and ".join("%.1f" % v for v in t["phi"]),
+            "rows": "\n".join(rows),
+            "cutoffs": ", ".join("%g for %s" % (ghost_cutoff(n), n) for n in CUTOFF_POTENTIALS)}
+
+
+# the template's blocks after the header, in order: case -> its fields
+BLOCKS = [("beam", beam), ("contact", contact), ("crumple", crumple), ("scaling", scaling),
+          ("parallel", parallel), ("hybrid", hybrid), ("profile", profile),
+          ("costmodel", costmodel)]
+
+
+def render(res, path=TEMPLATE):
+    """results.md's text: the header, then the block of every case that was measured."""
+    text = blocks(path)
+    c = res["cases"]
+    size = TINY if res["tiny"] else FULL
+    out = [text["header"].format(**header(res))]
+    for name, fields in BLOCKS:
+        if name not in c:
+            continue
+        if name == "profile" and not c[name].get("available"):
+            out.append(text["profile_missing"].format(what=c[name]["what"]))
+            continue
+        out.append(text[name].format(**fields(c[name], size.get(name, {}))))
+    return "".join(out).rstrip("\n") + "\n"
+
+
+def write_markdown(path, res):
     with open(path, "w") as f:
-        f.write("\n".join(L))
-
-
-def FULL_OR(res, name):
-    return (TINY if res["tiny"] else FULL)[name]
+        f.write(render(res))

@@ -11,6 +11,9 @@
 #   --figures "A B"   the figures to make from this run (default: figN; fig6's run also makes
 #                     fig4's W = 40 curve and fig5, the same schedule)
 #   --out DIR         long runs: the figures go to DIR/<fig>/ (default examples/<fig>/results/<mode>)
+#   --with RUN        long runs: the figures also read the stitched log of the run folder RUN (a
+#                     path, or a name under the runs folder below) as a further width: fig4 of
+#                     W = 80 with --with fig6-full adds the W = 40 curve of the fig6 run
 #   --seeds "S1 S2.." an ensemble: one run per seed (-var seed S, each in its own folder, no
 #                     checkpoints), each member's figure in OUT/seeds/seed-S/<fig>/, and the
 #                     ensemble's numbers (mean, 95% CI; python3 -m membrane.ensemble) in OUT/
@@ -31,7 +34,7 @@
 set -e
 examples=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$examples/.." && pwd)
-usage="usage: run_figure.sh figN [quick|full] [ranks] [--resume] [--checkpoint N] [--figures \"figA figB\"] [--out DIR] [--seeds \"S1 S2 ...\"] [-var NAME VALUE]..."
+usage="usage: run_figure.sh figN [quick|full] [ranks] [--resume] [--checkpoint N] [--figures \"figA figB\"] [--out DIR] [--with RUN]... [--seeds \"S1 S2 ...\"] [-var NAME VALUE]..."
 fig=${1:?$usage}
 shift
 mode=quick
@@ -43,6 +46,7 @@ checkpoint=
 figures=$fig
 outroot=
 seeds=
+with=
 vars=
 tag=
 while [ $# -gt 0 ]; do
@@ -52,6 +56,7 @@ while [ $# -gt 0 ]; do
     --figures) figures=${2:?--figures needs a list of figures}; shift ;;
     --out) outroot=${2:?--out needs a folder}; shift ;;
     --seeds) seeds=${2:?--seeds needs a list of seeds}; shift ;;
+    --with) with="$with ${2:?--with needs a run folder}"; shift ;;
     -var)
       [ $# -ge 3 ] || { echo "run_figure.sh: -var needs a name and a value" >&2; exit 1; }
       vars="$vars -var $2 $3"
@@ -172,11 +177,18 @@ fi
 
 say "making the figures ($figures) from the stitched logs and dumps"
 py -m membrane.runs stitch . stitched >/dev/null
+also=
+for r in $with; do
+  case "$r" in /*) ;; *) r="$runs/$r" ;; esac
+  [ -f "$r/log.lammps" ] || { say "--with $r: no run folder there (no log.lammps)"; exit 1; }
+  also="$also --also $r"
+done
 for f in $figures; do
   out=${outroot:+$outroot/$f}
   out=${out:-$examples/$f/results/$mode}
   mkdir -p "$out"
-  py -m membrane.runs figure "$f" . "$examples/$f" "$out" --variant "$mode"
+  # shellcheck disable=SC2086 # also is a list of words
+  py -m membrane.runs figure "$f" . "$examples/$f" "$out" --variant "$mode" $also
   gzip -9 -n -c stitched/log.lammps >"$out/log.lammps.gz"
   cp cmd.txt "$out/cmd.txt"
 done

@@ -10,3 +10,7 @@ add_test(NAME bench.cost_model
          COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_cost_model.py)
 set_tests_properties(bench.cost_model PROPERTIES LABELS "bench" ENVIRONMENT "${_env}")
+add_test(NAME bench.report
+         COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_report.py)
+set_tests_properties(bench.report PROPERTIES LABELS "bench" ENVIRONMENT "${_env}")

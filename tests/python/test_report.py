@@ -20,6 +20,10 @@ def test_report_references_figures_and_numbers(tmp_path):
     (root / "fig5" / "full.lammps").write_text(energy_log(residual=0.02))
     assert energy.main([str(root / "fig5" / "full.lammps"), "--out",
                         str(root / "fig5" / "results" / "full")]) == 0
+    # a variant of the full run (results/full-<name>/: its own column, after full's)
+    (root / "fig5" / "hertz.lammps").write_text(energy_log(residual=0.05))
+    assert energy.main([str(root / "fig5" / "hertz.lammps"), "--out",
+                        str(root / "fig5" / "results" / "full-hertz")]) == 0
     # and an ensemble of the quick variant (run_figure.sh --seeds: results/ensemble/)
     members = []
     for seed, residual in (("1", 0.01), ("2", 0.03)):
@@ -43,7 +47,10 @@ def test_report_references_figures_and_numbers(tmp_path):
         "numbers"]["slope s of A/λ = s√Δ"]
     # paper | full | quick ensemble | quick, one run
     assert f"|  |  | {slope['value']:.4g} [" in text    # fig2: only the quick run, no full
-    assert "| max \\|residual\\|/W_ext | 0 | 0.02 | 0.02 [" in text    # mean of 0.01, 0.03
+    # fig5: paper | full | full (hertz) | quick ensemble (mean of 0.01, 0.03) | quick, one run
+    assert "| quantity | paper | full | full (hertz) | quick ensemble" in text
+    assert "| max \\|residual\\|/W_ext | 0 | 0.02 | 0.05 | 0.02 [" in text
+    assert "![fig5 full (hertz)](../examples/fig5/results/full-hertz/fig5.png)" in text
     assert "| 0.01 |" in text
     assert "![fig5 quick ensemble](../examples/fig5/results/ensemble/fig5.png)" in text
     assert "ensemble of 2 seeds" in text

@@ -4,14 +4,16 @@ The restart header is built here byte by byte after LAMMPS's WriteRestart::heade
 2025); tests/examples/test_run_figure.py reads files that LAMMPS wrote.
 """
 
+import json
 import struct
 
 import numpy as np
 import pytest
 
-from membrane.runs import (RestartFormatError, newest_checkpoint, next_log, prepare,
+from membrane.runs import (RestartFormatError, figure, newest_checkpoint, next_log, prepare,
                            restart_step, stages_done, stitch, stitch_logs, truncate_dump)
 from membrane.thermo import read_series
+from synthetic import stiffness_log
 
 
 def restart_bytes(step, size=200, version="4 Feb 2025", units="lj"):
@@ -146,3 +148,39 @@ def test_prepare_without_checkpoint_says_what_to_do(tmp_path):
     (tmp_path / "log.lammps").write_text("")
     with pytest.raises(FileNotFoundError, match="without --resume"):
         prepare(str(tmp_path))
+
+
+def _width_run(folder, W, **kw):
+    """A run folder of fig4's deck at width W: its log prints the width as the deck does."""
+    folder.mkdir()
+    (folder / "log.lammps").write_text(f"fig4: mode full, W = {W}, nsteps = 7000000\n" +
+                                       stiffness_log(W=float(W), **kw))
+    return str(folder)
+
+
+def test_figure_takes_further_widths_from_other_run_folders(tmp_path):
+    # fig4's W = 40 curve comes from the fig6 run, W = 80 from a run of its own (issue 15)
+    run40 = _width_run(tmp_path / "fig6-full", 40)
+    run80 = _width_run(tmp_path / "fig4-full-W-80", 80, Xc=40.0, seed=2)
+    deck = tmp_path / "deck"
+    deck.mkdir()
+    (deck / "analysis.json").write_text(json.dumps(
+        {"logs": [["results/log.W40.lammps", 40], ["results/log.W80.lammps", 80]],
+         "args": ["--Ys", "1e7"]}))
+    figure("fig4", run40, str(deck), str(tmp_path / "out"), "full", also=[run80])
+    data = json.loads((tmp_path / "out" / "fig4.json").read_text())
+    logs = {log["W"]: log["log"] for log in data["inputs"]["logs"]}
+    assert logs == {40.0: "fig6-full/log.W40.lammps", 80.0: "fig4-full-W-80/log.W80.lammps"}
+    alone = tmp_path / "alone"
+    figure("fig4", run40, str(deck), str(alone), "full")
+    assert [log["W"] for log in json.loads((alone / "fig4.json").read_text())["inputs"]["logs"]] \
+        == [40.0]
+
+
+def test_figure_refuses_two_runs_of_one_width(tmp_path):
+    run = _width_run(tmp_path / "a", 40)
+    other = _width_run(tmp_path / "b", 40)
+    deck = tmp_path / "deck"
+    deck.mkdir()
+    with pytest.raises(ValueError, match="W = 40 is there already"):
+        figure("fig4", run, str(deck), str(tmp_path / "out"), "full", also=[other])

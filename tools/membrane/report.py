@@ -113,21 +113,36 @@ def _ours(n: Optional[dict]) -> str:
     return ours
 
 
+def _full_variants(folder: str) -> List[str]:
+    """The full-size runs of a figure: ``full/`` first, then ``full-<name>/`` (a variant of the
+    full run, e.g. ``full-hertz``: its column is headed ``full (hertz)``), each with figN.json."""
+    if not os.path.isdir(folder):
+        return []
+    subs = [d for d in os.listdir(folder) if d == "full" or d.startswith("full-")]
+    return sorted(subs, key=lambda d: (d != "full", d))
+
+
+def _heading(sub: str) -> str:
+    return "full" if sub == "full" else f"full ({sub[len('full-'):]})"
+
+
 def section(fig: str, folder: str, output_dir: str,
             remarks: Optional[str] = None) -> List[str]:
-    """One figure: the paper's numbers beside the full-size run's (``folder/full/figN.json``),
-    the quick variant's seed ensemble (``folder/ensemble/figN.json``, mean and 95% CI of the
-    mean, :mod:`membrane.ensemble`) and the quick variant's single run (``folder/figN.json``),
-    each where there is one."""
+    """One figure: the paper's numbers beside the full-size runs' (``folder/full/figN.json`` and
+    each variant ``folder/full-<name>/figN.json``), the quick variant's seed ensemble
+    (``folder/ensemble/figN.json``, mean and 95% CI of the mean, :mod:`membrane.ensemble`) and
+    the quick variant's single run (``folder/figN.json``), each where there is one."""
     title, paper = FIGS[fig]
     lines = [f"## {fig[:3].capitalize()}. {fig[3:]}: {title}", "", f"Paper: {paper}.", ""]
     data, why = _load(os.path.join(folder, f"{fig}.json"), output_dir)
     if data is None:
         return lines + [why, ""]
-    full, _ = _load(os.path.join(folder, "full", f"{fig}.json"), output_dir)
+    fulls = [(sub, _load(os.path.join(folder, sub, f"{fig}.json"), output_dir)[0])
+             for sub in _full_variants(folder)]
+    fulls = [(sub, d) for sub, d in fulls if d is not None]
     ens, _ = _load(os.path.join(folder, "ensemble", f"{fig}.json"), output_dir)
-    for label, sub, d in (("", "", data), (" full", "full", full),
-                          (" quick ensemble", "ensemble", ens)):
+    for label, sub, d in [("", "", data)] + [(f" {_heading(s)}", s, d) for s, d in fulls] + \
+            [(" quick ensemble", "ensemble", ens)]:
         png = os.path.join(folder, sub, f"{fig}.png")
         if d is not None and os.path.isfile(png):
             rel = os.path.relpath(png, output_dir).replace(os.sep, "/")
@@ -135,19 +150,23 @@ def section(fig: str, folder: str, output_dir: str,
     size = f"Run size: quick {_size(data.get('inputs', {}))}"
     if ens:
         size += f", ensemble of {ens.get('ensemble', {}).get('n', '?')} seeds"
-    if full:
-        size += f"; full {_size(full.get('inputs', {}))}"
+    for sub, d in fulls or [("full", None)]:
+        if d:
+            size += f"; {_heading(sub)} {_size(d.get('inputs', {}))}"
     lines += [size + ".", ""]
-    columns = [(full or {}).get("numbers") or {}, (ens or {}).get("numbers") or {},
-               data.get("numbers") or {}]
+    heads = [_heading(sub) for sub, _ in fulls] or ["full"]
+    full_columns = [d.get("numbers") or {} for _, d in fulls] or [{}]
+    quick = data.get("numbers") or {}
+    columns = full_columns + [(ens or {}).get("numbers") or {}, quick]
     names = []
-    for numbers in (columns[2], columns[0], columns[1]):
+    for numbers in [quick] + columns:
         names += [k for k in numbers if k not in names]
     if names:
-        lines += ["| quantity | paper | full | quick ensemble (mean [95% CI]) | quick, one run "
-                  "(fit's 95% CI) | unit / note |", "|---|---|---|---|---|---|"]
+        lines += ["| quantity | paper | " + " | ".join(heads) + " | quick ensemble (mean "
+                  "[95% CI]) | quick, one run (fit's 95% CI) | unit / note |",
+                  "|---|---|" + "---|" * len(heads) + "---|---|---|"]
         for name in names:
-            n = next(c[name] for c in (columns[2], columns[0], columns[1]) if name in c)
+            n = next(c[name] for c in [quick] + columns if name in c)
             note = " ".join(x for x in (n.get("unit", ""), n.get("note", "")) if x)
             cells = " | ".join(_ours(c.get(name)) for c in columns)
             lines.append(f"| {_fmt(name)} | {_fmt(n.get('paper'))} | {cells} | {_fmt(note)} |")

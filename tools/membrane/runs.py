@@ -26,6 +26,8 @@ Command line::
     python3 -m membrane.runs step restart.a      # the step of a restart file
     python3 -m membrane.runs figure fig5 FOLDER examples/fig5 OUT [--variant full]
                                                  # fig5 from FOLDER/stitched into OUT
+    python3 -m membrane.runs figure fig4 FOLDER examples/fig4 OUT --also FOLDER2
+                                                 # fig4 of two widths run apart
 """
 
 from __future__ import annotations
@@ -291,14 +293,9 @@ def run_width(log: str) -> Optional[str]:
     return m.group(1) if m else None
 
 
-def figure(fig: str, folder: str, deck_folder: str, out: str,
-           variant: Optional[str] = None) -> str:
-    """Make figure ``fig`` from the stitched outputs of the run folder (``folder/stitched``,
-    :func:`stitch`) with the inputs that ``deck_folder``'s analysis files name (their paths
-    ``results/...`` point into the stitched folder); the figure's files go to ``out``.
-    The stitched log is also offered as ``log.W<W>.lammps`` (fig4's name for one width)."""
-    from . import figures                          # figures imports the analysis modules
-
+def _stitched(folder: str) -> str:
+    """The folder's ``stitched/`` outputs (:func:`stitch`, made if missing), with the stitched log
+    also offered as ``log.W<W>.lammps`` (fig4's name for one width); returns its path."""
     stitched = os.path.abspath(os.path.join(folder, "stitched"))
     if not os.path.isfile(os.path.join(stitched, "log.lammps")):
         stitch(folder, stitched)
@@ -306,13 +303,45 @@ def figure(fig: str, folder: str, deck_folder: str, out: str,
     alias = os.path.join(stitched, f"log.W{W}.lammps")
     if W and not os.path.lexists(alias):
         os.symlink("log.lammps", alias)
+    return stitched
+
+
+def _results(stitched: str, also: Sequence[str], results: str) -> None:
+    """Fill ``results`` with links to the run's stitched outputs and to the ``log.W<W>.lammps``
+    of every other run folder in ``also`` (one width each, none the run's own)."""
+    os.makedirs(results)
+    for name in os.listdir(stitched):
+        os.symlink(os.path.join(stitched, name), os.path.join(results, name))
+    for other in also:
+        log = os.path.join(_stitched(other), "log.lammps")
+        W = run_width(log)
+        if W is None:
+            raise ValueError(f"{other}: its log prints no sheet width (FIGn PARAMS W ... or "
+                             "'figN: mode M, W = ...'), so it cannot add a width's log")
+        alias = os.path.join(results, f"log.W{W}.lammps")
+        if os.path.lexists(alias):
+            raise ValueError(f"{other}: a log of W = {W} is there already (from "
+                             f"{os.path.realpath(alias)}): give one run folder per width")
+        os.symlink(log, alias)
+
+
+def figure(fig: str, folder: str, deck_folder: str, out: str,
+           variant: Optional[str] = None, also: Sequence[str] = ()) -> str:
+    """Make figure ``fig`` from the stitched outputs of the run folder (``folder/stitched``,
+    :func:`stitch`) with the inputs that ``deck_folder``'s analysis files name (their paths
+    ``results/...`` point into the stitched folder); the figure's files go to ``out``.
+    The stitched log is also offered as ``log.W<W>.lammps`` (fig4's name for one width), and so
+    is the stitched log of each run folder in ``also`` (fig4's other widths, run apart)."""
+    from . import figures                          # figures imports the analysis modules
+
+    stitched = _stitched(folder)
     with tempfile.TemporaryDirectory(prefix=f"membrane-{fig}-") as tmp:
         fig_root = os.path.join(tmp, "root", fig)
         os.makedirs(fig_root)
         for name in os.listdir(deck_folder):
             if name.startswith("analysis") and name.endswith(".json"):
                 shutil.copy(os.path.join(deck_folder, name), fig_root)
-        os.symlink(stitched, os.path.join(fig_root, "results"))
+        _results(stitched, also, os.path.join(fig_root, "results"))
         status = figures.make_all(os.path.join(tmp, "root"), out=os.path.join(tmp, "out"),
                                   only=[fig], variant=variant)[fig]
         if status != "made":
@@ -321,18 +350,22 @@ def figure(fig: str, folder: str, deck_folder: str, out: str,
         made = os.path.join(tmp, "out", fig)
         for name in os.listdir(made):
             shutil.copy(os.path.join(made, name), os.path.join(out, name))
-        _name_inputs(os.path.join(out, f"{fig}.json"), os.path.join(tmp, "root"),
-                     os.path.basename(os.path.abspath(folder)))
+        _name_inputs(os.path.join(out, f"{fig}.json"), made,
+                     {d: os.path.basename(os.path.abspath(f))
+                      for f in (folder, *also) for d in (f, _stitched(f))})
     return out
 
 
-def _name_inputs(path: str, tmp_root: str, run: str) -> None:
-    """Rewrite the paths of a figure JSON made in a temporary root as ``<run>/<file>``
-    (the run folder's name under the runs folder, which is on another machine for a reader)."""
+def _name_inputs(path: str, made: str, runs: Dict[str, str]) -> None:
+    """Rewrite the paths of a figure JSON made in the temporary folder ``made`` (relative to it,
+    into the temporary root's ``results`` links) as ``<run>/<file>``: ``runs`` maps each run folder and its stitched folder to the run folder's
+    name under the runs folder (which is on another machine for a reader); the links are
+    followed to find it."""
     if not os.path.isfile(path):
         return
     with open(path, encoding="utf-8") as handle:
         data = json.load(handle)
+    stitched = {os.path.realpath(k): v for k, v in runs.items()}
 
     def rename(value):
         if isinstance(value, dict):
@@ -340,6 +373,8 @@ def _name_inputs(path: str, tmp_root: str, run: str) -> None:
         if isinstance(value, list):
             return [rename(v) for v in value]
         if isinstance(value, str) and ("root" + os.sep) in value:
+            real = os.path.realpath(os.path.join(made, value))
+            run = stitched.get(os.path.dirname(real), "run")
             return f"{run}/{os.path.basename(value)}"
         return value
 
@@ -365,6 +400,8 @@ def main(argv: List[str] | None = None) -> int:
     f.add_argument("deck_folder", help="examples/figN (its analysis*.json name the inputs)")
     f.add_argument("out")
     f.add_argument("--variant", default=None)
+    f.add_argument("--also", action="append", default=[], metavar="FOLDER",
+                   help="another run folder whose stitched log is a further width (fig4)")
     args = parser.parse_args(argv)
     try:
         if args.task == "prepare":
@@ -376,7 +413,8 @@ def main(argv: List[str] | None = None) -> int:
         elif args.task == "stitch":
             print(stitch(args.folder, args.out))
         elif args.task == "figure":
-            print(figure(args.fig, args.folder, args.deck_folder, args.out, args.variant))
+            print(figure(args.fig, args.folder, args.deck_folder, args.out, args.variant,
+                         args.also))
         else:
             print(restart_step(args.restart))
     except (OSError, ValueError, RuntimeError) as err:
