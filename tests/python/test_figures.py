@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from membrane import figures, ridges, snapshots, stiffness
-from synthetic import (DATA_FILE, contact_files, energy_log, ridge_dump, stiffness_log,
-                       wrinkle_log)
+from synthetic import (DATA_FILE, atom_dump_text, contact_files, energy_log, ridge_dump,
+                       stiffness_log, wrinkle_log)
 
 
 def _outputs(folder, name):
@@ -49,6 +49,38 @@ def test_ridges_overlap_of_top_sets(tmp_path):
     for key in ("p&E_b", "p&E_s", "E_b&E_s"):
         assert res["overlap"][key]["of_first"] == 1.0
         assert res["overlap"][key]["chance"] == pytest.approx(ridge.mean())
+
+
+def test_ridges_count_and_compare_the_interior_apart(tmp_path):
+    # a triangular sheet (membrane/sheet's lattice): p is low on an interior ridge, where E_b
+    # and E_s are high, and on the whole edge, where they are not (an edge folding against a
+    # wall); inside, the three sets coincide, over all sites (A) is mostly edge
+    W, rows = 14, 13
+    xy = np.array([(i + 0.5 * (j % 2), j * np.sqrt(3) / 2) for j in range(rows)
+                   for i in range(W)])
+    n = len(xy)
+    ids = np.arange(1, n + 1)
+    j, i = np.divmod(np.arange(n), W)
+    edge = (i == 0) | (i == W - 1) | (j == 0) | (j == rows - 1)
+    ridge = ~edge & (np.abs(xy[:, 0] - 0.5 * W) < 0.6)            # one column inside
+    rng = np.random.default_rng(5)
+    p = np.where(ridge | edge, 0.4 + 0.1 * rng.random(n), 0.9 + 0.1 * rng.random(n))
+    eb = np.where(ridge, 2 + rng.random(n), rng.random(n))
+    es = np.where(ridge, 2 + rng.random(n), rng.random(n))
+    flat = np.column_stack([ids, np.ones(n), xy, np.zeros(n), np.ones(n), 0 * p, 0 * p])
+    bent = np.column_stack([ids, np.ones(n), 0.9 * xy, np.zeros(n), p, eb, es])
+    dump = tmp_path / "dump.ridges"
+    dump.write_text(atom_dump_text([(0, flat), (4000, bent)]))
+    out = tmp_path / "out"
+    assert ridges.main([str(dump), "--out", str(out)]) == 0
+    num = json.loads((out / "fig3.json").read_text())["numbers"]
+    assert num["sites p<0.6 inside the sheet"]["value"] == ridge.sum() > 0
+    assert num["sites p<0.6 at the edge"]["value"] == edge.sum()
+    assert num["inside: overlap p<0.6 with top E_b"]["value"] == 1.0
+    assert num["inside: overlap p<0.6 with top E_s"]["value"] == 1.0
+    # over all sites the top E_b set (as large as A) holds the ridge and random edge sites
+    everywhere = num["overlap p<0.6 with top E_b"]["value"]
+    assert everywhere < (ridge.sum() + 0.5 * edge.sum()) / (ridge.sum() + edge.sum())
 
 
 def test_ridges_unrelated_sets_overlap_at_chance():

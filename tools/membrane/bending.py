@@ -51,6 +51,16 @@ def partners(universe) -> List[List[int]]:
     return [sorted(p) for p in out]
 
 
+LATTICE_PARTNERS = 6      # bonded partners of an interior site of the triangular lattice
+
+
+def interior_sites(universe) -> np.ndarray:
+    """Mask of the sites inside the sheet: six bonded partners (:func:`partners`; an edge site
+    has 2-4). compute membrane/bending gives an edge site the mean over its one or two lattice
+    lines, so it passes p = 0.6 at a smaller bend than an interior site (doc/CALIBRATION.md)."""
+    return np.array([len(p) for p in partners(universe)], int) == LATTICE_PARTNERS
+
+
 def opposite_pairs(site: np.ndarray, others: np.ndarray) -> List[tuple]:
     """Pairs (a, b) of rows of ``others`` (reference partner positions) that are opposite
     through ``site``: cos < OPPOSITE_BOND_COS, most antiparallel first, each once, at most 3."""

@@ -152,6 +152,7 @@ def shape(folder: str, grid: Optional[Sequence[int]] = None) -> Dict[str, List[f
     (MDAnalysis, :class:`membrane.heightfield.Wrinkles`, axis both) and the number of spheres
     touching a wall (|x_k| > X/2 - 0.5 on any axis; the cube is centred on 0)."""
     from .heightfield import Wrinkles
+    from .bending import interior_sites
     from .mda import universe
 
     with open(logs(folder)[0], encoding="utf-8", errors="replace") as handle:
@@ -165,7 +166,7 @@ def shape(folder: str, grid: Optional[Sequence[int]] = None) -> Dict[str, List[f
     wr = Wrinkles(u.atoms, grid=grid, axis="both").run()
     steps = np.asarray(wr.results.steps, float)
     X = np.interp(steps * dt, table["Time"], table["f_box[1]"])
-    interior = coordination(u) == 6
+    interior = interior_sites(u)
     touching, low_interior, low_edge = [], [], []
     for ts, x in zip(u.trajectory, X):
         pos = u.atoms.positions
@@ -179,13 +180,6 @@ def shape(folder: str, grid: Optional[Sequence[int]] = None) -> Dict[str, List[f
             "amplitude": wr.results.amplitude.tolist(), "touching": touching,
             "interior_sites": int(np.sum(interior)),
             "low_p_interior": low_interior, "low_p_edge": low_edge}
-
-
-def coordination(u) -> np.ndarray:
-    """Bonded partners of every atom of ``u`` (the first frame's lattice: 6 inside the sheet,
-    2-4 on its edge), from :func:`membrane.bending.partners`."""
-    from .bending import partners
-    return np.array([len(p) for p in partners(u)], int)
 
 
 def interior_ridge(r: Dict[str, object], sh: Dict[str, List[float]]) -> None:

@@ -7,6 +7,10 @@ bond energy); (C) the sites of highest contact energy E_s (per-atom pair energy)
 of (B) and (C) have as many sites as (A) (or ``--fraction`` of the sites). That they mark the
 same ridges is measured by the overlap |A and B|/|A| (etc.) and the Jaccard index
 |A and B|/|A or B|, against the value for unrelated sets of the same size (the set fraction f).
+The same is measured again over the interior sites alone (six bonded partners,
+:func:`membrane.bending.interior_sites`): an edge site's p is the mean over its one or two
+lattice lines and passes 0.6 at a smaller bend (doc/CALIBRATION.md), so set (A) of a sheet
+whose edge folds against the walls is mostly its edge; the paper's ridges are inside.
 
 Inputs: an atom dump (``dump custom ... id type x y z c_bend c_eb c_es``; columns configurable),
 ``compute membrane/bending`` (p), ``compute pe/atom bond`` (E_b), ``compute pe/atom pair`` (E_s),
@@ -31,7 +35,7 @@ from typing import Dict, List, Optional
 import numpy as np
 
 from .analysis import MembraneAnalysis
-from .bending import local_bending, reference_pairs
+from .bending import interior_sites, local_bending, reference_pairs
 from .common import number, plt, run_cli, save_figure, write_json
 from .dumpreader import frame_positions, positions
 from .dumps import read_data
@@ -60,24 +64,32 @@ def overlaps(sets: Dict[str, np.ndarray]) -> Dict[str, Dict[str, float]]:
             out[f"{a}&{b}"] = {
                 "of_first": inter / max(int(sa.sum()), 1),
                 "jaccard": inter / max(union, 1),
-                "chance": float(sb.sum()) / sb.size,
+                "chance": float(sb.sum()) / max(sb.size, 1),
             }
     allthree = np.logical_and.reduce(list(sets.values()))
     out["all"] = {"of_first": float(allthree.sum()) / max(int(sets[names[0]].sum()), 1)}
     return out
 
 
-def analyse(p, eb, es, reference=None, pmax=0.6, fraction: Optional[float] = None):
+def analyse(p, eb, es, reference=None, pmax=0.6, fraction: Optional[float] = None,
+            interior: Optional[np.ndarray] = None):
     """Sets of one frame: (A) p < pmax (or the lowest ``fraction`` of p), (B) and (C) the
-    top E_b and E_s sets of the same size; their overlaps."""
+    top E_b and E_s sets of the same size; their overlaps. With an ``interior`` mask, also
+    the same analysis over the interior sites alone (``res["interior"]``) and the number of
+    sites of p < pmax inside and at the edge."""
     n = p.size
+    inner = None
+    if interior is not None:
+        inner = analyse(p[interior], eb[interior], es[interior], None, pmax, fraction)
+        inner["low_p"] = {"interior": int(np.sum((p < pmax) & interior)),
+                          "edge": int(np.sum((p < pmax) & ~interior))}
     setA = p < pmax
     size = int(round(fraction * n)) if fraction else int(setA.sum())
     if fraction:
         setA = top_set(1.0 - p + 1e-300, size)
     sets = {"p": setA, "E_b": top_set(eb, size), "E_s": top_set(es, size)}
     return {"sets": sets, "size": size, "n": n, "overlap": overlaps(sets),
-            "ref": reference, "p": p, "E_b": eb, "E_s": es}
+            "ref": reference, "p": p, "E_b": eb, "E_s": es, "interior": inner}
 
 
 def figure(res, out, name="fig3", inputs=None, step=None, pmax=0.6):
@@ -97,9 +109,14 @@ def figure(res, out, name="fig3", inputs=None, step=None, pmax=0.6):
         ax.set_aspect("equal")
     axes[0].set_ylabel("reference y [d]")
     ov = res["overlap"]
-    fig.suptitle(f"step {step}: top-sets of {res['size']} of {res['n']} sites; overlap with (A): "
-                 f"E_b {ov['p&E_b']['of_first']:.2f}, E_s {ov['p&E_s']['of_first']:.2f} "
-                 f"(chance {ov['p&E_b']['chance']:.2f})", fontsize=9)
+    where = ""
+    if res.get("interior") is not None:
+        low = res["interior"]["low_p"]
+        where = f" ({low['interior']} inside, {low['edge']} at the edge)"
+    fig.suptitle(f"step {step}: top-sets of {res['size']} of {res['n']} sites{where}; overlap "
+                 f"with (A): E_b {ov['p&E_b']['of_first']:.2f}, E_s "
+                 f"{ov['p&E_s']['of_first']:.2f} (chance {ov['p&E_b']['chance']:.2f})",
+                 fontsize=9)
     paths = save_figure(fig, out, name)
     numbers = {
         "overlap p<0.6 with top E_b": number(ov["p&E_b"]["of_first"],
@@ -110,6 +127,20 @@ def figure(res, out, name="fig3", inputs=None, step=None, pmax=0.6):
         "overlap top E_b with top E_s": number(ov["E_b&E_s"]["of_first"]),
         "top-set size / sites (p<0.6 fraction by default)": number(res["size"] / max(res["n"], 1)),
     }
+    inner = res.get("interior")
+    if inner is not None:
+        oi, low = inner["overlap"], inner["low_p"]
+        numbers.update({
+            "sites p<0.6 inside the sheet": number(low["interior"], note="six bonded partners"),
+            "sites p<0.6 at the edge": number(low["edge"], note="2-4 partners: p is the mean "
+                                              "over 1-2 lattice lines"),
+            "inside: overlap p<0.6 with top E_b": number(
+                oi["p&E_b"]["of_first"] if inner["size"] else None,
+                note=f"interior sites only; chance {oi['p&E_b']['chance']:.3f}"),
+            "inside: overlap p<0.6 with top E_s": number(
+                oi["p&E_s"]["of_first"] if inner["size"] else None,
+                note=f"chance {oi['p&E_s']['chance']:.3f}"),
+        })
     data = {"figure": name, "inputs": {**(inputs or {}), "step": step, "sites": res["n"]},
             "numbers": numbers, "fits": {}, "overlap": ov, "files": paths, "notes": []}
     write_json(data, out, name)
@@ -122,7 +153,9 @@ class Ridges(MembraneAnalysis):
     ``p``, ``eb``, ``es``: dump columns (``ts.data``) of p, E_b, E_s; ``p=None`` computes p
     by Eq. (1) from the positions (pairs from frame 0). ``pmax``, ``fraction``: the size of
     the sets. Results: ``steps``, ``size``, ``overlap`` (per frame: dicts), ``sets`` (name ->
-    n_frames x n_atoms booleans), ``p``, ``E_b``, ``E_s`` (n_frames x n_atoms).
+    n_frames x n_atoms booleans), ``p``, ``E_b``, ``E_s`` (n_frames x n_atoms); where the
+    Universe has bonds, ``interior`` (the mask of sites with six partners) and per frame the
+    interior-only analysis in ``frames[k]["interior"]``.
     """
 
     def __init__(self, atomgroup, p: Optional[str] = "c_bend", eb: str = "c_eb",
@@ -131,6 +164,8 @@ class Ridges(MembraneAnalysis):
         super().__init__(atomgroup, **kwargs)
         self.columns = (p, eb, es)
         self.pmax, self.fraction = pmax, fraction
+        self._interior = interior_sites(self._universe)[atomgroup.ix] \
+            if hasattr(self._universe, "bonds") else None
 
     def _column(self, name: str) -> np.ndarray:
         if name not in self._ts.data:
@@ -148,7 +183,7 @@ class Ridges(MembraneAnalysis):
         p = self._column(pcol) if pcol is not None else local_bending(
             positions(self._universe.atoms, self._ts), self._ag.ix, self._pairs)
         res = analyse(p, self._column(ebcol), self._column(escol), None, self.pmax,
-                      self.fraction)
+                      self.fraction, self._interior)
         self._frames.append((self._ts.data.get("step", self._ts.frame), res))
 
     def _conclude(self):
@@ -161,6 +196,7 @@ class Ridges(MembraneAnalysis):
         for k in ("p", "E_b", "E_s"):
             self.results[k] = np.array([r[k] for r in frames])
         self.results.frames = frames
+        self.results.interior = self._interior
 
 
 def reference_xy(u, data: Optional[str] = None):
