@@ -372,19 +372,17 @@ double BondMembraneBeam::impulse_scale() const
 }
 
 // A step between impulses evaluates the bonds only when energy or virial are asked for (the
-// tallies are exact at every step, the forces not applied); new bonds get their reference then
-// too, as at an impulse step.
-bool BondMembraneBeam::skip_bonds()
+// tallies are exact at every step, the forces not applied).
+bool BondMembraneBeam::skip_bonds() const
 {
-  if (force_scale != 0.0 || evflag) return false;
-  if (neighbor->ago == 0) store_new_bonds();
-  return true;
+  return force_scale == 0.0 && !evflag;
 }
 
 /* ----------------------------------------------------------------------
    what compute() does before and after its bond loop (shared with the /omp
    style): the references at the first step, the compressed history of bond
-   style hybrid, ev_init; and the one-time warnings
+   style hybrid, the references of new bonds, ev_init; and the one-time
+   warnings
 ------------------------------------------------------------------------- */
 
 bool BondMembraneBeam::begin_compute(int eflag, int vflag)
@@ -395,6 +393,9 @@ bool BondMembraneBeam::begin_compute(int eflag, int vflag)
     store_data();
   }
   if (hybrid_flag) fix_bond_history->compress_history();
+  // a bond can be new only in a rebuilt bond list (neighbor->ago 0: this step's build); its
+  // reference is taken here, for every path (plain, /omp, between impulses), before any loop
+  if (neighbor->ago == 0) store_new_bonds();
   ev_init(eflag, vflag);
   force_scale = impulse_scale();
   return first;
@@ -408,7 +409,8 @@ void BondMembraneBeam::end_compute(bool first)
 
 /* ----------------------------------------------------------------------
    references of the bonds of the bond list met for the first time, taken
-   before a threaded loop (store_bond() writes rows of other bonds' atoms)
+   before the bond loop (store_bond() writes rows of other bonds' atoms, so
+   not inside a threaded one)
 ------------------------------------------------------------------------- */
 
 void BondMembraneBeam::store_new_bonds()
@@ -449,7 +451,6 @@ MEMBRANE_TARGET_CLONES double BondMembraneBeam::compute_bonds(int from, int to, 
     if (type <= 0) continue;
     int i1 = bondlist[n][0], i2 = bondlist[n][1];
     order_by_tag(i1, i2);
-    if (bondstore[n][kHistoryL0] <= 0.0) store_bond(n, i1, i2);
 
     double dx[3];
     bond_vector(i1, i2, dx);

@@ -76,7 +76,7 @@ class BondMembraneBeam : public BondBPM {
   void bond_vector(int i1, int i2, double *dx) const;
   bool begin_compute(int eflag, int vflag);
   double impulse_scale() const;
-  bool skip_bonds();
+  bool skip_bonds() const;
   void end_compute(bool first);
   void store_new_bonds();
   double compute_bonds(int from, int to, const Tally &);

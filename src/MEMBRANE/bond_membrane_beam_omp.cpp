@@ -20,20 +20,17 @@ BondMembraneBeamOMP::BondMembraneBeamOMP(LAMMPS *lmp) :
 }
 
 /* ----------------------------------------------------------------------
-   the references of new bonds are taken before the threads start (they
-   write history rows of both ends' atoms), at the steps that rebuilt the
-   bond list; each thread then runs the plain style's loop on its range
+   begin_compute() takes the references of new bonds before the threads
+   start (they write history rows of both ends' atoms); each thread then runs
+   the plain style's loop on its range
 ------------------------------------------------------------------------- */
 
 void BondMembraneBeamOMP::compute(int eflag, int vflag)
 {
   const bool first = begin_compute(eflag, vflag);
-  // between the impulses of every k no bond is evaluated (skip_bonds() takes new references),
-  // but the threads still meet in reduce_thr(): as the last /omp style of the step it sums
-  // the other styles' per-thread forces
+  // between the impulses of every k no bond is evaluated, but the threads still meet in
+  // reduce_thr(): as the last /omp style of the step it sums the other styles' per-thread forces
   const bool skip = skip_bonds();
-  // a bond can be new only in a rebuilt bond list (neighbor->ago 0: this step's build)
-  if (!skip && neighbor->ago == 0) store_new_bonds();
 
   const int nall = atom->nlocal + atom->nghost;
   // each thread's energy, virial and largest strain (ThrData keeps its own private), summed

@@ -12,7 +12,7 @@ import pytest
 
 from membrane.runs import (RestartFormatError, figure, newest_checkpoint, next_log, prepare,
                            restart_step, stages_done, stitch, stitch_logs, truncate_dump)
-from membrane.thermo import read_series
+from membrane.thermo import log_inputs, read_series
 from synthetic import stiffness_log
 
 
@@ -101,6 +101,10 @@ def test_stitched_log_reads_as_one_run(tmp_path):
     series = read_series(str(tmp_path / "stitched.lammps"))
     assert list(series["Step"]) == list(range(0, 1100, 100))
     assert list(series["v_b"]) == [1.0] * 4 + [2.0] * 7     # rows from 400 on: the continuation
+    # its size for the report: the steps 0..1000 it covers (the killed run has no Loop line,
+    # the cut leaves a gap of one thermo interval before the continuation's first row)
+    assert log_inputs(str(tmp_path / "stitched.lammps"))["steps"] == 1000
+    assert log_inputs(str(tmp_path / "log.resume1.lammps"))["steps"] == 600
 
 
 def test_stitch_links_the_other_outputs(tmp_path):

@@ -576,6 +576,34 @@ TEST_F(BeamTest, NewBondCoeffTakesEffectAtTheNextRun)
     EXPECT_NEAR(f2[i], 2.0 * f1[i], 1e-10 * std::max(1.0, std::fabs(f1[i])));
 }
 
+class NewBondTest : public BeamTest, public ::testing::WithParamInterface<const char *> {};
+
+TEST_P(NewBondTest, StartsAtRestInItsGeometryOfCreation)
+{
+  // a bond created between runs (create_bonds; also fix bond/create in a run: any new entry of
+  // a rebuilt bond list) takes its reference (rest length, end frames) from the geometry it is
+  // created in: it adds no energy, force or torque there. Without its reference (rest length
+  // 0) its first evaluation is non-finite.
+  commands(vibrating_sheet("on off", "", 1e-3, GetParam()));
+  run(201);    // step 201: an impulse of every 3 (the beams act, with 3 times their force)
+  const double e1 = equal("ebond");
+  const auto f1 = gather("f", 3), t1 = gather("torque", 3);
+  ASSERT_GT(e1, 0.0);
+  commands("create_bonds single/bond 1 1 3\n");    // two sites of the first row, d = 2 apart
+  ASSERT_EQ(thermo("bonds"), 34.0);
+  run(0);
+  EXPECT_LT(rel_diff(equal("ebond"), e1), 1e-12);
+  const auto f2 = gather("f", 3), t2 = gather("torque", 3);
+  for (size_t i = 0; i < f1.size(); i++) {
+    EXPECT_NEAR(f2[i], f1[i], 1e-12 * std::max(1.0, std::fabs(f1[i])));
+    EXPECT_NEAR(t2[i], t1[i], 1e-12 * std::max(1.0, std::fabs(t1[i])));
+  }
+  run(7);    // and it acts from there on, at the impulses of every k too
+  EXPECT_TRUE(std::isfinite(equal("ebond")));
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryK, NewBondTest, ::testing::Values("euler", "euler every 3"));
+
 TEST_F(BeamTest, LocalAndPerAtomOutputs)
 {
   commands(vibrating_sheet("on off",

@@ -193,13 +193,33 @@ def run_info(path: str) -> List[dict]:
     return info
 
 
+def run_steps(tables: List[Table], info: List[dict]) -> int:
+    """Steps a log covers: each table's span of ``Step`` (the ``Loop time`` count where it has
+    no Step column), plus the gap before a table that starts after the previous one ended (a
+    stitched log, :mod:`membrane.runs`: the rows of a killed run are cut where its continuation
+    went on, and a killed run has no ``Loop time`` line)."""
+    total, last = 0, None
+    for table, meta in zip(tables, info):
+        step = table.get("Step")
+        if step is None or len(step) == 0:
+            total += int(meta.get("steps", 0))
+            continue
+        total += int(step[-1] - step[0])
+        if last is not None and step[0] > last:
+            total += int(step[0] - last)
+        last = step[-1]
+    return total
+
+
 def log_inputs(path: str) -> dict:
-    """Run size of a log for the report: atoms, total steps, procs (from ``Loop time`` lines)."""
-    info = run_info(path)
+    """Run size of a log for the report: atoms, procs (from ``Loop time`` lines), and the
+    steps it covers (:func:`run_steps`)."""
+    info: List[dict] = []
+    tables = read_thermo(path, allow_incomplete=True, info=info)
     return {
         "log": os.path.abspath(path),
         "atoms": max((i.get("atoms", 0) for i in info), default=None),
-        "steps": int(sum(i.get("steps", 0) for i in info)),
+        "steps": run_steps(tables, info),
         "procs": max((i.get("procs", 0) for i in info), default=None),
         "runs": len(info),
     }
