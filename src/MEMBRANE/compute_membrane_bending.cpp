@@ -48,14 +48,25 @@ constexpr double kIncompleteFraction = 0.01;
 /* ---------------------------------------------------------------------- */
 
 ComputeMembraneBending::ComputeMembraneBending(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), threshold(kDefaultThreshold), id_fix(nullptr), fix(nullptr), nmax(0),
-    bending(nullptr), summary{0.0, 0.0, 0.0}
+    Compute(lmp, narg, arg), threshold(kDefaultThreshold), min_pairs(1), id_fix(nullptr),
+    fix(nullptr), nmax(0), bending(nullptr), summary{0.0, 0.0, 0.0}
 {
   int iarg = 3;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "threshold") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "Compute membrane/bending threshold needs a value");
       threshold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "sites") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Compute membrane/bending sites needs a value: all or interior");
+      if (strcmp(arg[iarg + 1], "all") == 0)
+        min_pairs = 1;
+      else if (strcmp(arg[iarg + 1], "interior") == 0)
+        min_pairs = membrane::kLatticeDirections;    // a full lattice site: three pairs
+      else
+        error->all(FLERR, "Compute membrane/bending sites must be all or interior, not {}",
+                   arg[iarg + 1]);
       iarg += 2;
     } else
       error->all(FLERR, "Unknown compute membrane/bending keyword: {}", arg[iarg]);
@@ -129,13 +140,15 @@ void ComputeMembraneBending::setup()
 
   double **store = fix->astore;
   int *mask = atom->mask;
-  double local[2] = {0.0, 0.0}, total[2];    // bonded atoms, atoms with a pair
+  // bonded atoms, atoms with a pair, atoms in the global values (sites)
+  double local[3] = {0.0, 0.0, 0.0}, total[3];
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (atom->nspecial[i][0] > 0) local[0] += 1.0;
     if (store[i][kStateColumn] > 0.0) local[1] += 1.0;
+    if (store[i][kStateColumn] >= min_pairs) local[2] += 1.0;
   }
-  MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local, total, 3, MPI_DOUBLE, MPI_SUM, world);
   if (total[0] == 0.0)
     error->all(FLERR, "Compute membrane/bending group {} has no bonded atoms",
                group->names[igroup]);
@@ -144,6 +157,12 @@ void ComputeMembraneBending::setup()
                "Compute membrane/bending found no pair of opposite bonds in group {} (needs a "
                "bonded triangular lattice)",
                group->names[igroup]);
+  if (total[2] == 0.0)
+    error->all(FLERR,
+               "Compute membrane/bending {} with sites interior: group {} has no interior site "
+               "(three pairs of opposite bonds, six bonded partners on the lattice); use sites "
+               "all",
+               id, group->names[igroup]);
 }
 
 /* ----------------------------------------------------------------------
@@ -244,7 +263,7 @@ void ComputeMembraneBending::compute_peratom()
 
 /* ----------------------------------------------------------------------
    [1] mean p, [2] min p, [3] fraction with p < threshold, over the group
-   atoms with at least one pair
+   atoms with at least min_pairs pairs (sites all: one; interior: three)
 ------------------------------------------------------------------------- */
 
 void ComputeMembraneBending::compute_vector()
@@ -256,7 +275,8 @@ void ComputeMembraneBending::compute_vector()
   int *mask = atom->mask;
   membrane::BendingSummary mine;
   for (int i = 0; i < atom->nlocal; i++)
-    if ((mask[i] & groupbit) && store[i][kStateColumn] > 0.0) mine.add(bending[i], threshold);
+    if ((mask[i] & groupbit) && store[i][kStateColumn] >= min_pairs)
+      mine.add(bending[i], threshold);
 
   double sums[3] = {mine.sum, mine.count, mine.below}, total[3];
   MPI_Allreduce(sums, total, 3, MPI_DOUBLE, MPI_SUM, world);

@@ -31,6 +31,7 @@ class ComputeMembraneBending : public Compute {
 
  private:
   double threshold;
+  int min_pairs;    // sites in the global values: at least this many pairs (keyword sites)
   char *id_fix;
   class FixStoreAtom *fix;
   int nmax;

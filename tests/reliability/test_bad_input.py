@@ -268,6 +268,17 @@ CASES = [
      "Expected floating point parameter instead of 'x'"),
     ("bending", "unknown_keyword", {"computes": "compute bend all membrane/bending cutoff 2"},
      "Unknown compute membrane/bending keyword: cutoff"),
+    ("bending", "sites_missing", {"computes": "compute bend all membrane/bending sites"},
+     "sites needs a value: all or interior"),
+    ("bending", "sites_value", {"computes": "compute bend all membrane/bending sites edge"},
+     "sites must be all or interior, not edge"),
+    ("bending", "no_interior_site",
+     {"sheet": "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n"
+               "create_atoms 1 single 2 0 0\nset type 1 diameter 1.0 density 1.9\n"
+               "create_bonds single/bond 1 1 2\ncreate_bonds single/bond 1 2 3",
+      "computes": "compute bend all membrane/bending sites interior",
+      "thermo": "thermo_style custom step c_bend[1]"},
+     "with sites interior: group all has no interior site"),
     ("bending", "atomic_style",
      {"atom": "atom_style sphere", "sheet": "create_atoms 1 single 0 0 0",
       "box": "region box block -6 6 -6 6 -6 6\ncreate_box 1 box", "bond": "", "comm": "",

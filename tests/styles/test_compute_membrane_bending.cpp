@@ -100,7 +100,9 @@ class BendingTest : public LammpsTest {
     lammps_gather(lmp, name.c_str(), 1, 1, p.data());
     return p;
   }
-  void expect_fold(const std::string &compute, double theta)
+  // per-atom p against the closed form; the global mean and min over the sites of at least
+  // min_pairs pairs (sites all: 1, sites interior: 3)
+  void expect_fold(const std::string &compute, double theta, int min_pairs = 1)
   {
     const auto p = per_atom("c_" + compute);
     double sum = 0.0, count = 0.0, min = 1.0;
@@ -108,7 +110,7 @@ class BendingTest : public LammpsTest {
       for (int i = 0; i < kNx; i++) {
         const double expected = fold_p(i, j, theta);
         EXPECT_NEAR(p[j * kNx + i], expected, kTol) << "site " << i << "," << j;
-        if (pairs_of(i, j) > 0) {
+        if (pairs_of(i, j) >= min_pairs) {
           sum += expected;
           count += 1.0;
           min = std::min(min, expected);
@@ -147,6 +149,30 @@ TEST_F(BendingTest, FoldAlongALatticeLineMatchesClosedForm)
   // the fold is not trivially 1: interior fold sites at 100 degrees give (1 + cos)/2 of the
   // ideal lattice, up to the 1e-6 rounding of dy in the create_atoms text
   EXPECT_NEAR(per_atom("c_b")[kFoldRow * kNx + 5], 0.5 * (1.0 + std::cos(100.0 * kPi / 180)), 1e-6);
+}
+
+TEST_F(BendingTest, SitesInteriorLeavesTheEdgeOutOfTheGlobalValues)
+{
+  // at 100 degrees the fold row's last site (an edge site, p = 0.120) is the minimum over all
+  // sites; over the interior sites the minimum is an interior fold site's 0.413, and the
+  // fraction below 0.6 counts the kNx - 2 interior fold sites among the interior ones
+  commands(sheet_deck() +
+           "compute b all membrane/bending\n"
+           "compute bi all membrane/bending sites interior\n"
+           "thermo_style custom step c_b[1] c_b[2] c_b[3] c_bi[1] c_bi[2] c_bi[3]\n");
+  run(0);
+  const double theta = 100.0 * kPi / 180.0;
+  scatter_x(folded(theta));
+  run(0);
+  expect_fold("b", theta);
+  expect_fold("bi", theta, 3);
+  EXPECT_LT(equal("c_b[2]"), 0.2);
+  EXPECT_GT(equal("c_bi[2]"), 0.4);
+  double interior = 0.0;
+  for (int j = 0; j < kNy; j++)
+    for (int i = 0; i < kNx; i++) interior += pairs_of(i, j) == 3 ? 1.0 : 0.0;
+  EXPECT_NEAR(equal("c_bi[3]"), (kNx - 2) / interior, kTol);
+  EXPECT_EQ(per_atom("c_b"), per_atom("c_bi"));    // the per-atom p is the same
 }
 
 TEST_F(BendingTest, ThresholdFraction)
