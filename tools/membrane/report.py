@@ -150,9 +150,8 @@ def section(fig: str, folder: str, output_dir: str,
     size = f"Run size: quick {_size(data.get('inputs', {}))}"
     if ens:
         size += f", ensemble of {ens.get('ensemble', {}).get('n', '?')} seeds"
-    for sub, d in fulls or [("full", None)]:
-        if d:
-            size += f"; {_heading(sub)} {_size(d.get('inputs', {}))}"
+    for sub, d in fulls:
+        size += f"; {_heading(sub)} {_size(d.get('inputs', {}))}"
     lines += [size + ".", ""]
     heads = [_heading(sub) for sub, _ in fulls] or ["full"]
     full_columns = [d.get("numbers") or {} for _, d in fulls] or [{}]

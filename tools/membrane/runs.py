@@ -306,14 +306,14 @@ def _stitched(folder: str) -> str:
     return stitched
 
 
-def _results(stitched: str, also: Sequence[str], results: str) -> None:
+def _results(stitched: str, others: Sequence[str], results: str) -> None:
     """Fill ``results`` with links to the run's stitched outputs and to the ``log.W<W>.lammps``
-    of every other run folder in ``also`` (one width each, none the run's own)."""
+    of every other run's stitched folder in ``others`` (one width each, none the run's own)."""
     os.makedirs(results)
     for name in os.listdir(stitched):
         os.symlink(os.path.join(stitched, name), os.path.join(results, name))
-    for other in also:
-        log = os.path.join(_stitched(other), "log.lammps")
+    for other in others:
+        log = os.path.join(other, "log.lammps")
         W = run_width(log)
         if W is None:
             raise ValueError(f"{other}: its log prints no sheet width (FIGn PARAMS W ... or "
@@ -335,13 +335,14 @@ def figure(fig: str, folder: str, deck_folder: str, out: str,
     from . import figures                          # figures imports the analysis modules
 
     stitched = _stitched(folder)
+    others = [_stitched(f) for f in also]
     with tempfile.TemporaryDirectory(prefix=f"membrane-{fig}-") as tmp:
         fig_root = os.path.join(tmp, "root", fig)
         os.makedirs(fig_root)
         for name in os.listdir(deck_folder):
             if name.startswith("analysis") and name.endswith(".json"):
                 shutil.copy(os.path.join(deck_folder, name), fig_root)
-        _results(stitched, also, os.path.join(fig_root, "results"))
+        _results(stitched, others, os.path.join(fig_root, "results"))
         status = figures.make_all(os.path.join(tmp, "root"), out=os.path.join(tmp, "out"),
                                   only=[fig], variant=variant)[fig]
         if status != "made":
@@ -352,7 +353,7 @@ def figure(fig: str, folder: str, deck_folder: str, out: str,
             shutil.copy(os.path.join(made, name), os.path.join(out, name))
         _name_inputs(os.path.join(out, f"{fig}.json"), made,
                      {d: os.path.basename(os.path.abspath(f))
-                      for f in (folder, *also) for d in (f, _stitched(f))})
+                      for f, st in zip((folder, *also), (stitched, *others)) for d in (f, st)})
     return out
 
 
