@@ -358,9 +358,9 @@ void FixMembraneBox::apply(Stage stage)
       speed_warned = true;
       if (comm->me == 0)
         error->warning(FLERR,
-                       "Fix membrane/box walls moved {} in one timestep at step {}, more than "
-                       "{} of the smallest radius {}: the wall motion is too fast for the "
-                       "timestep",
+                       "Fix membrane/box walls moved {:.3g} in one timestep at step {}, more "
+                       "than {} of the smallest radius {:.3g}: the wall motion is too fast for "
+                       "the timestep",
                        wall_step, update->ntimestep, kMaxWallStepFraction, rmin);
     }
   }

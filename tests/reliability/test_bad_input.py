@@ -9,15 +9,17 @@ The last cases make runs go unstable (overlap beyond a radius, non-finite beam e
 sphere through a wall, a time step too large for the contact stiffness): the message must say
 so and point at the time step.
 
-This catalogue is the one home of the styles' error messages: each message is checked here, as
-a user meets it, and nowhere in-process (tests/styles checks physics and that legal input is
-accepted; CONTRIBUTING.md, step 9).
+This catalogue is the one home of the styles' error and warning messages: each message is
+checked here, as a user meets it, and nowhere in-process (tests/styles checks physics and that
+legal input is accepted; CONTRIBUTING.md, step 9). The last tests read the messages from the
+sources and fail for one that has no row here (or no reason in UNREACHABLE).
 """
 
 import re
 import subprocess
 
 import pytest
+from conftest import SOURCE
 
 SECTIONS = {
     "atom": "atom_style bpm/sphere",
@@ -30,7 +32,7 @@ SECTIONS = {
     "comm": "special_bonds lj 1.0 1.0 1.0 coul 1.0 1.0 1.0\ncomm_modify vel yes cutoff 2.0",
     "timestep": "timestep 1.0e-4",
     "integrate": "fix nve all nve/bpm/sphere",
-    "box_fix": "fix box all membrane/box 1.0e7 size 8.0 7.5 center 0 0 0",
+    "box_fix": "fix box all membrane/box 1.0e7 size 8.0 7.99 center 0 0 0",
     "damp": "fix damp all membrane/damping 0.5 0.05",
     "computes": "compute bend all membrane/bending\n"
                 "compute wrinkle all membrane/wrinkle grid 8 8 axis both",
@@ -41,6 +43,17 @@ SECTIONS = {
 
 # the box section with two atom types (the sheet uses type 1 only)
 TWO_TYPES_BOX = SECTIONS["box"].replace("create_box 1 box", "create_box 2 box")
+# a 2d simulation: the atom and box sections (periodic along z, as LAMMPS requires)
+TWO_D = {"atom": "dimension 2\nboundary f f p\natom_style bpm/sphere",
+         "box": SECTIONS["box"].replace("-6 6 -6 6 -6 6", "-6 6 -6 6 -0.5 0.5")}
+# a bonded partner removed before the run: atom 6 of the sheet, its bonds left in place
+# (not the atom of the largest ID, whose map entry LAMMPS keeps; CONTRIBUTING.md, step 9)
+DELETE_PARTNER = "group one id 6\ndelete_atoms group one bond no"
+LOST_BONDS = "thermo 5\nthermo_modify lost/bond ignore"
+# one atom of an atomic style (no bonds), nothing else but a compute
+ATOMIC = {"atom": "atom_style sphere", "sheet": "create_atoms 1 single 0 0 0",
+          "box": "region box block -6 6 -6 6 -6 6\ncreate_box 1 box", "bond": "", "comm": "",
+          "integrate": "", "box_fix": "", "damp": "", "thermo": ""}
 
 
 def deck(**replace):
@@ -138,6 +151,10 @@ CASES = [
                                                     "fix nve half nve/bpm/sphere\n"
                                                     "fix nve2 rest nve/sphere"},
      "fix nve2 (style nve/sphere) integrates 8 atoms that carry beams"),
+    # a partner of a bond gone before the references are taken (store_data)
+    ("bond", "partner_missing", {"timestep": "timestep 1.0e-4\n" + DELETE_PARTNER,
+                                 "computes": "", "thermo": LOST_BONDS},
+     "Bond style membrane/beam: atom 6 of a bond is missing"),
     # ---- pair_style membrane/contact (pair_membrane_contact.cpp)
     ("pair", "unknown_keyword", {"pair": "pair_style membrane/contact cutoff 2\n"
                                          "pair_coeff * * hooke 1e7"},
@@ -261,6 +278,14 @@ CASES = [
      "the cube starts smaller than the sheet: side 3 at step 0, but the atoms of group all"),
     ("box", "respa", {"run": "run_style respa 2 2 pair 1 bond 1\nrun 10"},
      "does not support run_style respa"),
+    ("box", "2d", {**TWO_D, "sheet": "create_atoms 1 single 0 0 0\nset type 1 diameter 1.0 density 1.9",
+                   "computes": "", "thermo": "thermo 5"},
+     "Fix membrane/box requires a 3d simulation"),
+    ("box", "triclinic", {"box": SECTIONS["box"].replace("block -6 6 -6 6 -6 6",
+                                                         "prism -6 6 -6 6 -6 6 0.5 0 0"),
+                          "sheet": "create_atoms 1 single 0 0 0\nset type 1 diameter 1.0 density 1.9",
+                          "computes": "", "thermo": "thermo 5"},
+     "Fix membrane/box requires an orthogonal box"),
     # ---- compute membrane/bending (compute_membrane_bending.cpp)
     ("bending", "threshold_missing", {"computes": "compute bend all membrane/bending threshold"},
      "threshold needs a value"),
@@ -280,10 +305,7 @@ CASES = [
       "thermo": "thermo_style custom step c_bend[1]"},
      "with sites interior: group all has no interior site"),
     ("bending", "atomic_style",
-     {"atom": "atom_style sphere", "sheet": "create_atoms 1 single 0 0 0",
-      "box": "region box block -6 6 -6 6 -6 6\ncreate_box 1 box", "bond": "", "comm": "",
-      "integrate": "", "box_fix": "", "damp": "",
-      "computes": "compute bend all membrane/bending", "thermo": ""},
+     {**ATOMIC, "computes": "compute bend all membrane/bending"},
      "requires bonded atoms"),
     ("bending", "group_without_bonds", {"computes": "group none empty\n"
                                                     "compute bend none membrane/bending",
@@ -295,6 +317,29 @@ CASES = [
       "computes": "compute bend all membrane/bending",
       "thermo": "thermo_style custom step c_bend[1]"},
      "found no pair of opposite bonds"),
+    # the compute's store (a fix of its own) removed by the user
+    ("bending", "store_removed", {"run": "run 0\nunfix bend_MEMBRANE_BENDING_STORE\nrun 10"},
+     "Could not find compute membrane/bending fix with ID bend_MEMBRANE_BENDING_STORE"),
+    # one atom bonded to 65 others (a sphere of random atoms, no sheet)
+    ("bending", "too_many_partners",
+     {"box": SECTIONS["box"].replace("extra/bond/per/atom 6 extra/special/per/atom 24",
+                                     "extra/bond/per/atom 70 extra/special/per/atom 80"),
+      "sheet": "create_atoms 1 single 0 0 0\nregion ball sphere 0 0 0 2.9 side in\n"
+               "create_atoms 1 random 65 4928 ball\nset type 1 diameter 0.1 density 1.9\n"
+               "group centre id 1\ngroup others id > 1\npair_style zero 3.5\npair_coeff * *\n"
+               "create_bonds many centre others 1 0.0 3.0",
+      "bond": "bond_style zero\nbond_coeff *", "pair": "", "comm": "comm_modify vel yes",
+      "box_fix": "", "damp": "", "computes": "compute bend all membrane/bending",
+      "thermo": "thermo_style custom step c_bend[1]", "run": "run 0"},
+     "Compute membrane/bending: atom 1 has 65 bonded partners, more than 64"),
+    ("bending", "partner_missing", {"thermo": "thermo_style custom step c_bend[1]\n" + LOST_BONDS,
+                                    "run": "run 0\n" + DELETE_PARTNER + "\nrun 10"},
+     "bonded partner 6 of atom 7 is missing on this processor"),
+    # an atom created after the run that found the pairs, read before the next run
+    ("bending", "new_atom_before_a_run", {"run": "run 0\ncreate_atoms 1 single 3 3 3\n"
+                                                 "set atom 17 diameter 1.0 density 1.9\n"
+                                                 "write_dump all custom tmp.dump id c_bend"},
+     "used before a run set it up (atom 17 has no pairs yet): run 0 first"),
     # ---- compute membrane/wrinkle (compute_membrane_wrinkle.cpp)
     ("wrinkle", "grid_missing", {"computes": "compute wrinkle all membrane/wrinkle grid 8"},
      "grid needs Nx Ny"),
@@ -309,9 +354,7 @@ CASES = [
      "axis must be x, y or both, got z"),
     ("wrinkle", "unknown_keyword", {"computes": "compute wrinkle all membrane/wrinkle plane xy"},
      "Unknown compute membrane/wrinkle keyword: plane"),
-    ("wrinkle", "2d", {"atom": "dimension 2\nboundary f f p\natom_style bpm/sphere",
-                       "box": "region box block -6 6 -6 6 -0.5 0.5\ncreate_box 1 box bond/types 1 "
-                              "extra/bond/per/atom 6 extra/special/per/atom 24",
+    ("wrinkle", "2d", {**TWO_D,
                        "sheet": "", "bond": "", "pair": "", "comm": "", "integrate": "",
                        "box_fix": "", "damp": "",
                        "computes": "compute wrinkle all membrane/wrinkle", "thermo": ""},
@@ -324,13 +367,29 @@ CASES = [
                                           "compute wrinkle line membrane/wrinkle",
                               "thermo": "thermo_style custom step c_wrinkle[1]"},
      "has no reference extent along x"),
+    ("wrinkle", "store_removed", {"run": "run 0\nunfix wrinkle_MEMBRANE_WRINKLE_STORE\nrun 10"},
+     "Could not find compute membrane/wrinkle fix with ID wrinkle_MEMBRANE_WRINKLE_STORE"),
+    # ---- compute membrane/strain (compute_membrane_strain.cpp)
+    ("strain", "unknown_keyword", {"computes": "compute strain all membrane/strain cutoff 2",
+                                   "thermo": "thermo 5"},
+     "Unknown compute membrane/strain keyword: cutoff"),
+    ("strain", "atomic_style",
+     {**ATOMIC, "computes": "compute strain all membrane/strain"},
+     "Compute membrane/strain requires bonded atoms"),
+    ("strain", "other_bond_style",
+     {"bond": "bond_style harmonic\nbond_coeff * 100 1.0", "integrate": "fix nve all nve/sphere",
+      "computes": "compute strain all membrane/strain",
+      "thermo": "thermo_style custom step c_strain[1]\nthermo 5"},
+     "requires bond_style membrane/beam (alone or in bond_style hybrid)"),
+    ("strain", "partner_missing", {"computes": "compute strain all membrane/strain",
+                                   "thermo": "thermo_style custom step c_strain[1]\n" + LOST_BONDS,
+                                   "run": "run 0\n" + DELETE_PARTNER + "\nrun 10"},
+     "bond partner 6 of atom 2 is missing (raise comm_modify cutoff)"),
     # ---- command membrane/sheet (membrane_sheet.cpp)
     ("sheet", "before_box", {"box": "", "sheet": SECTIONS["sheet"]},
      "membrane/sheet command before simulation box is defined"),
     ("sheet", "arg_count", {"sheet": "membrane/sheet 1"}, "membrane/sheet"),
-    ("sheet", "2d", {"atom": "dimension 2\nboundary f f p\natom_style bpm/sphere",
-                     "box": "region box block -6 6 -6 6 -0.5 0.5\ncreate_box 1 box bond/types 1 "
-                            "extra/bond/per/atom 6 extra/special/per/atom 24"},
+    ("sheet", "2d", TWO_D,
      "membrane/sheet requires a 3d simulation"),
     ("sheet", "triclinic", {"box": "region box prism -6 6 -6 6 -6 6 1 0 0\ncreate_box 1 box "
                                    "bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 24"},
@@ -469,6 +528,47 @@ WARNING_CASES = [
       "sheet": "membrane/sheet 1 1 shape square 4 spacing 1.0 diameter 1.0 mass 1.0 "
                "center 0 0 0", "run": ""},
      "the sheet is flat (thickness 0 along z) and the box shrink-wraps along z (boundary s)"),
+    # body z along the bonds (a sheet without noise turned so that body z is x)
+    ("bond", "frame_fallback",
+     {"sheet": "membrane/sheet 1 1 shape square 4 spacing 1.0 diameter 1.0 mass 1.0 "
+               "center 0 0 0\nset group all quat 0 1 0 90"},
+     "the two ends' body z axes have no mean perpendicular to the bond, so the thickness "
+     "direction e3 fell back to a Cartesian axis"),
+    ("bond", "frame_tilted", {"sheet": SECTIONS["sheet"] + "\nset atom 6 quat 1 0 0 45"},
+     "an end's body z axis is more than 30 degrees from the beam's thickness direction e3"),
+    # the sheet stretched by 1.8 after the references were taken (checked every 100 steps)
+    ("bond", "stretched_past_self_avoidance",
+     {"comm": SECTIONS["comm"].replace("cutoff 2.0", "cutoff 3.5"),
+      "run": "run 0\nvariable xs atom 1.8*x\nvariable ys atom 1.8*y\n"
+             "set group all x v_xs y v_ys\nrun 100"},
+     "a beam without tether is stretched by more than sqrt(3) - 1 of its rest length "
+     "(strain 0.8)"),
+    # the cube from 8 to 7.5 in the 10 steps: 0.025 per step, the base deck's 7.99 0.0005
+    ("box", "walls_too_fast",
+     {"box_fix": "fix box all membrane/box 1.0e7 size 8.0 7.5 center 0 0 0"},
+     "walls moved 0.025 in one timestep at step 1, more than 0.01 of the smallest radius 0.5"),
+    ("box", "restart_other_mode",
+     {"run": "run 10\nwrite_restart tmp.restart\nclear\nread_restart tmp.restart\n"
+             "comm_modify vel yes cutoff 2.0\nfix nve all nve/bpm/sphere\n"
+             "fix box all membrane/box 1.0e7 rate 7.99 -0.01 center 0 0 0\nrun 10"},
+     "Fix membrane/box box: the restart file was written in another mode"),
+    ("box", "restart_other_ramp",
+     {"run": "run 10\nwrite_restart tmp.restart\nclear\nread_restart tmp.restart\n"
+             "comm_modify vel yes cutoff 2.0\nfix nve all nve/bpm/sphere\n"
+             "fix box all membrane/box 1.0e7 size 8.0 7.95 center 0 0 0\nrun 10"},
+     "continuing the ramp of the restart file from X0 = 8 to X1 = 7.99 (not 8 to 7.95)"),
+    # discs (2d) and spheres in one group, damped by one fix
+    ("damping", "two_inertias",
+     {**TWO_D, "sheet": "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 2 0 0\n"
+                        "set type 1 diameter 1.0 density 1.9",
+      "bond": "bond_style zero\nbond_coeff *", "box_fix": "", "computes": "",
+      "thermo": "thermo 5",
+      "integrate": "group first id 1\ngroup second id 2\nfix nve first nve/bpm/sphere disc\n"
+                   "fix nve2 second nve/bpm/sphere"},
+     "Two fix nve/bpm/sphere of one group use moments of inertia 0.5 m r^2 and 0.4 m r^2"),
+    # omega*dt between 1 and 2 for the stiffest contact
+    ("pair", "timestep_poorly_resolved", {"timestep": "timestep 3.0e-4"},
+     "time step 0.0003 resolves the stiffest contact poorly (omega*dt = 1.34)"),
 ]
 
 # legal input that used to stop: now it runs without an ERROR (issue 17, point 2)
@@ -523,3 +623,140 @@ def test_legal_input_runs(lmp, tmp_path, style, name, replace):
     errors = lammps_errors(out)
     assert proc.returncode == 0 and not errors, f"{style}/{name}: exit {proc.returncode}\n" \
                                                 + "\n".join(errors or out.splitlines()[-20:])
+
+
+# ---- completeness: every message of the glue has its row
+
+# the sources of each style's messages (CASES' first column)
+STYLE_SOURCES = {
+    "bond": ("bond_membrane_beam.cpp", "membrane_checks.cpp"),
+    "pair": ("pair_membrane_contact.cpp",),
+    "damping": ("fix_membrane_damping.cpp", "membrane_checks.cpp"),
+    "box": ("fix_membrane_box.cpp",),
+    "bending": ("compute_membrane_bending.cpp",),
+    "wrinkle": ("compute_membrane_wrinkle.cpp",),
+    "strain": ("compute_membrane_strain.cpp",),
+    "sheet": ("membrane_sheet.cpp",),
+}
+
+# messages no deck reaches, each with the reason (the start of the message -> why)
+UNREACHABLE = {
+    "Incorrect args for bond coefficients":
+        "utils::bounds stops on an empty type range first (the check the stock styles keep)",
+    "Incorrect args for pair coefficients":
+        "utils::bounds stops on an empty type range first (the check the stock styles keep)",
+    "Fix membrane/damping requires per-atom or per-type masses":
+        "every atom style has one of them; LAMMPS stops first on unset masses (damping/no_mass)",
+    "Pair membrane/contact: invalid contact law":
+        "only a corrupted restart file has a law other than hooke or hertz",
+    "membrane/sheet requires atom IDs":
+        "LAMMPS stops first: molecular systems need atom IDs (sheet/no_ids)",
+    "membrane/sheet: new atom IDs would exceed":
+        "needs an atom ID near 2^31 (smallbig tagint) before the sheet is made",
+    "membrane/sheet created":
+        "a consistency check of the site count across sub-domains (no input makes it differ)",
+    "New bond exceeded bonds per atom limit":
+        "the room check before it (sheet/bonds_per_atom) stops first",
+}
+
+ERROR_CALL = re.compile(r'error->(all|one|warning)\s*\(\s*FLERR\s*,\s*((?:"(?:[^"\\]|\\.)*"\s*)+)')
+WILDCARD = None    # a {} field of a message template
+
+
+def templates(kinds):
+    """{(source file, message template)} of the error->all/one or error->warning calls."""
+    found = set()
+    for path in sorted((SOURCE / "src" / "MEMBRANE").glob("*.cpp")):
+        for kind, literals in ERROR_CALL.findall(path.read_text()):
+            if kind in kinds:
+                text = "".join(re.findall(r'"((?:[^"\\]|\\.)*)"', literals))
+                found.add((path.name, text.replace('\\"', '"')))
+    return found
+
+
+def literal_chars(template, text):
+    """The most characters of `text` matched by literal characters of `template` when `text` is
+    a substring of an instance of it, a field standing for a word without whitespace; -1 when
+    it is not (an NFA over the template's characters, every position a start)."""
+    tokens = []
+    for piece in re.split(r"(\{[^{}]*\})", template):
+        tokens.extend([WILDCARD] if re.fullmatch(r"\{[^{}]*\}", piece) else piece)
+    n = len(tokens)
+
+    def skip_fields(states):
+        for i in range(n):
+            if i in states and tokens[i] is WILDCARD:
+                states[i + 1] = max(states.get(i + 1, -1), states[i])
+        return states
+
+    states = skip_fields({i: 0 for i in range(n + 1)})
+    for c in text:
+        step = {}
+        for i, lit in states.items():
+            if i < n and tokens[i] is WILDCARD and not c.isspace():
+                step[i] = max(step.get(i, -1), lit)
+            elif i < n and tokens[i] == c:
+                step[i + 1] = max(step.get(i + 1, -1), lit + 1)
+        states = skip_fields(step)
+        if not states:
+            return -1
+    return max(states.values())
+
+
+def covered(cases, kinds):
+    """The templates each row's expected text names: among its style's messages, the one that
+    matches it with the most literal characters (at least 8 and half of the text); a text that
+    fits two messages equally (or is LAMMPS's own message) names none."""
+    by_file = {}
+    for name, text in templates(kinds):
+        by_file.setdefault(name, []).append(text)
+    hits = set()
+    for case in cases:
+        style, expected = case[0], case[3]
+        scored = [(literal_chars(t, expected), f, t) for f in STYLE_SOURCES[style]
+                  for t in by_file.get(f, [])]
+        best = max((s for s, _, _ in scored), default=-1)
+        if best < max(8, len(expected) // 2):
+            continue
+        top = [(f, t) for s, f, t in scored if s == best]
+        if len(top) == 1:
+            hits.add(top[0])
+    return hits
+
+
+def test_the_matcher_tells_messages_apart():
+    """literal_chars: a text is found across fields, not across words, and not without its
+    literal characters."""
+    template = "Fix x: atom {} is outside (side {}) at step {}"
+    assert literal_chars(template, "atom 17 is outside (side 3.5)") == len("atom  is outside (side )")
+    assert literal_chars(template, "atom 17 18 is outside") == -1    # a field is one word
+    assert literal_chars(template, "atom 17 is inside") == -1
+    assert literal_chars("Unknown keyword: {}", "keyword: cutoff") == len("keyword: ")
+
+
+def test_every_style_source_has_a_style():
+    """A new source file with messages gets its style in STYLE_SOURCES."""
+    files = {f for f, _ in templates(("all", "one", "warning"))}
+    mapped = {f for sources in STYLE_SOURCES.values() for f in sources}
+    assert files <= mapped, f"add to STYLE_SOURCES: {sorted(files - mapped)}"
+
+
+@pytest.mark.parametrize("kinds,cases", [(("all", "one"), CASES), (("warning",), WARNING_CASES)],
+                         ids=["errors", "warnings"])
+def test_every_message_has_a_row(kinds, cases):
+    """Every error->all/one message of the glue has a row in CASES naming it, every warning one
+    in WARNING_CASES (CONTRIBUTING.md, step 9), or an entry in UNREACHABLE that says why no
+    deck reaches it; an UNREACHABLE entry that a row covers, or that names no message, is
+    stale."""
+    every = templates(kinds)
+    hits = covered(cases, kinds)
+    exempt = {(f, t) for f, t in every if any(t.startswith(u) for u in UNREACHABLE)}
+    missing = sorted(every - hits - exempt)
+    assert not missing, "messages without a row:\n" + "\n".join(f"{f}: {t}" for f, t in missing)
+    assert not hits & exempt, f"UNREACHABLE but covered by a row: {sorted(hits & exempt)}"
+
+
+def test_every_unreachable_entry_names_a_message():
+    every = templates(("all", "one", "warning"))
+    stale = [u for u in UNREACHABLE if not any(t.startswith(u) for _, t in every)]
+    assert not stale, f"UNREACHABLE entries without a message in src/MEMBRANE: {stale}"

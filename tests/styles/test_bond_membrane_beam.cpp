@@ -866,37 +866,6 @@ TEST_F(BeamTest, StrainComputeMatchesTheBondList)
   EXPECT_EQ(equal("c_st[4]"), longer);
 }
 
-// One-time warnings: an untethered beam past sqrt(3) - 1 of strain, and a reference whose
-// body z axes are far from the beam's thickness direction. Each is printed once.
-TEST_F(BeamTest, WarningsForSelfAvoidanceAndTiltedFrames)
-{
-  const std::string log = ::testing::TempDir() + "membrane_beam_warnings.log";
-  commands("log " + log + "\n" + beam_box(-8, 8) + beam_sheet(3, 3, 1.0, -1.0) +
-           beam_style("euler") +
-           "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
-           "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\n"
-           "change_box all x scale 1.9 y scale 1.9 remap\n"
-           "run 0\nrun 0\n"
-           "log none\n");
-  std::string text = file_text(log);
-  size_t first = text.find("stretched by more than sqrt(3) - 1");
-  EXPECT_NE(first, std::string::npos) << text;
-  EXPECT_EQ(text.find("stretched by more than sqrt(3) - 1", first + 1), std::string::npos);
-  EXPECT_EQ(text.find("degrees from the beam's thickness direction"), std::string::npos);
-
-  reopen();
-  commands("log " + log + "\n" + beam_box(-8, 8) + beam_sheet(3, 3, 1.0, -1.0) +
-           beam_style("euler") +
-           "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
-           "set group all quat/random 4321\n"
-           "thermo_style custom step ebond\nthermo_modify norm no\nrun 0\nrun 0\nlog none\n");
-  text = file_text(log);
-  first = text.find("degrees from the beam's thickness direction");
-  EXPECT_NE(first, std::string::npos) << text;
-  EXPECT_EQ(text.find("degrees from the beam's thickness direction", first + 1), std::string::npos);
-  EXPECT_EQ(text.find("stretched by more than"), std::string::npos);
-}
-
 // The twist's winding is kept per bond (fix BOND_HISTORY) from step to step and through a
 // restart: one end of a beam turned about the chord in 5 degree steps to 340 degrees stores
 // GJ/(2 L0) phi^2 of the whole angle; read back from a restart file written at 300 degrees,

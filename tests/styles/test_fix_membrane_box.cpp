@@ -13,7 +13,6 @@
 #include <string>
 #include <utility>
 
-using membrane_test::file_text;
 using membrane_test::LammpsTest;
 using membrane_test::rel_diff;
 
@@ -337,30 +336,4 @@ TEST_F(LammpsTest, BoxShrinkWrappedBoundaryGivesTheSameRun)
   for (int n = 0; n < 3; n++) EXPECT_LT(rel_diff(shrunk.second[n], fixed.second[n]), 1e-12) << n;
   for (size_t i = 0; i < fixed.first.size(); i++)
     EXPECT_NEAR(shrunk.first[i], fixed.first[i], 1e-12) << i;
-}
-
-TEST_F(LammpsTest, BoxFastWallsWarn)
-{
-  // capture the warning: LAMMPS writes warnings to lmp->screen
-  const std::string file = ::testing::TempDir() + "membrane_box_warning.txt";
-  commands(box_deck(1e-3) + sphere(1, 0, 0, 0, 1.0));
-  FILE *capture = std::fopen(file.c_str(), "w");
-  ASSERT_NE(capture, nullptr);
-  lmp->screen = capture;
-  // walls move 0.5 * 2 * 1e-3 = 1e-3 per step < 0.01 * r: no warning
-  command("fix slow all membrane/box 1e4 rate 1.5 -2.0");
-  run(10);
-  command("unfix slow");
-  // 0.5 * 20 * 1e-3 = 0.01 per step > 0.01 * r = 0.005: too fast
-  command("fix fast all membrane/box 1e4 rate 1.5 -20.0");
-  run(10);
-  lmp->screen = nullptr;
-  std::fclose(capture);
-  const std::string out = file_text(file);
-  const std::string warning = "in one timestep at step 11, more than 0.01 of the smallest radius "
-                              "0.5: the wall motion is too fast for the timestep";
-  EXPECT_NE(out.find(warning), std::string::npos) << out;
-  // only once per run, and not for the slow fix
-  EXPECT_EQ(out.find("walls moved"), out.rfind("walls moved")) << out;
-  std::remove(file.c_str());
 }
