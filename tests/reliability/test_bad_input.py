@@ -445,6 +445,13 @@ CASES = [
      "takes either density or mass, not both"),
     ("sheet", "outside_box", {"sheet": "membrane/sheet 1 1 shape square 20"},
      "the sheet extends outside the simulation box"),
+    # an atom of ID 2^31 - 17 (read_data add) leaves no room for 16 new IDs (smallbig tagint)
+    ("sheet", "ids_exhausted",
+     {"atom": "atom_style bpm/sphere\natom_modify map hash",
+      "sheet": "create_atoms 1 single 5 5 5\nset type 1 diameter 1.0 density 1.9\n"
+               "write_data tmp.data\ndelete_atoms group all\nread_data tmp.data add 2147483630 0\n"
+               + SECTIONS["sheet"]},
+     "membrane/sheet: new atom IDs would exceed the largest atom ID"),
     ("sheet", "bonds_per_atom", {"box": "region box block -6 6 -6 6 -6 6\ncreate_box 1 box "
                                         "bond/types 1 extra/bond/per/atom 2 "
                                         "extra/special/per/atom 24"},
@@ -651,8 +658,6 @@ UNREACHABLE = {
         "only a corrupted restart file has a law other than hooke or hertz",
     "membrane/sheet requires atom IDs":
         "LAMMPS stops first: molecular systems need atom IDs (sheet/no_ids)",
-    "membrane/sheet: new atom IDs would exceed":
-        "needs an atom ID near 2^31 (smallbig tagint) before the sheet is made",
     "membrane/sheet created":
         "a consistency check of the site count across sub-domains (no input makes it differ)",
     "New bond exceeded bonds per atom limit":
