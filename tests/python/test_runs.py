@@ -88,10 +88,16 @@ def log_text(rows, header="Step v_a v_b", loop=True, extra=""):
     return f"LAMMPS (4 Feb 2025)\n{extra}{header}\n{body}{end}"
 
 
-def test_stitched_log_reads_as_one_run(tmp_path):
-    # the first run wrote rows to 700 and was killed; the continuation resumed at 400
+@pytest.mark.parametrize("warning", [False, True], ids=["plain", "warning_in_table"])
+def test_stitched_log_reads_as_one_run(tmp_path, warning):
+    # the first run wrote rows to 700 and was killed; the continuation resumed at 400; a
+    # WARNING between its rows before 400 does not end the table (found in the W = 80 run:
+    # its rows 2275000-2292500 were kept twice)
     first = log_text([(s, s, 1.0) for s in range(0, 800, 100)], loop=False,
                      extra="FIG1 STAGE wrinkle step 300 X 1 reached 1\n")
+    if warning:
+        first = first.replace("\n300 ", "\nWARNING: a beam is stretched (src/x.cpp:1)\n300 ")
+        assert "WARNING" in first
     second = log_text([(s, s, 2.0) for s in range(400, 1100, 100)])
     (tmp_path / "log.lammps").write_text(first)
     (tmp_path / "log.resume1.lammps").write_text(second)

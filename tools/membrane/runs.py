@@ -45,7 +45,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .thermo import concat_runs, read_thermo
+from .thermo import concat_runs, is_aside, read_thermo
 
 CHECKPOINTS = ("a", "b")                 # restart.a / restart.b of the decks' -var checkpoint
 FINISHED = "finished"                    # run_figure.sh writes it when the deck has ended
@@ -177,13 +177,14 @@ def folder_series(folder: str, info: Optional[List[dict]] = None) -> Dict[str, n
 
 def _row_steps(lines: Sequence[str]):
     """(index, step) of every thermo row in ``lines``: a line after a ``Step`` header that
-    starts with a number, until a line that does not (membrane.thermo's table rule)."""
+    starts with a number, until a line that does not, a WARNING between rows going on
+    (membrane.thermo's table rule)."""
     header = False
     for k, line in enumerate(lines):
         words = line.split()
         if words and words[0] == "Step":
             header = True
-        elif header and words:
+        elif header and words and not is_aside(words):
             try:
                 yield k, int(float(words[0]))
             except ValueError:

@@ -53,6 +53,12 @@ def _where(source: Optional[str], lineno: int) -> str:
     return f"{source or '<text>'}:{lineno}"
 
 
+def is_aside(words: Sequence[str]) -> bool:
+    """A line (its words) that LAMMPS prints between the rows of a thermo table without ending
+    it: a ``WARNING`` (e.g. a style's one-time warning during the run)."""
+    return bool(words) and words[0].startswith("WARNING")
+
+
 def parse_thermo(text: str, source: Optional[str] = None, allow_incomplete: bool = False,
                  info: Optional[List[dict]] = None) -> List[Table]:
     """Return the thermo tables of a LAMMPS log text, in order.
@@ -106,7 +112,7 @@ def parse_thermo(text: str, source: Optional[str] = None, allow_incomplete: bool
             raise LogFormatError(
                 f"{_where(source, lineno)}: malformed thermo row ({what}) in the table begun at "
                 f"line {meta['first_line']}: {line.strip()!r}")
-        if words and words[0].startswith("WARNING"):
+        if is_aside(words):
             continue
         match = loop.search(line)
         if match:
