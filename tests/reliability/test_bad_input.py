@@ -50,6 +50,11 @@ TWO_D = {"atom": "dimension 2\nboundary f f p\natom_style bpm/sphere",
 # (not the atom of the largest ID, whose map entry LAMMPS keeps; CONTRIBUTING.md, step 9)
 DELETE_PARTNER = "group one id 6\ndelete_atoms group one bond no"
 LOST_BONDS = "thermo 5\nthermo_modify lost/bond ignore"
+# the base deck run, written to a restart file and read back (with what a restart does not keep)
+RESTARTED = ("run 10\nwrite_restart tmp.restart\nclear\nread_restart tmp.restart\n"
+             "comm_modify vel yes cutoff 2.0\nfix nve all nve/bpm/sphere\n")
+# one sphere at the origin instead of the sheet
+ONE_SPHERE = "create_atoms 1 single 0 0 0\nset type 1 diameter 1.0 density 1.9"
 # one atom of an atomic style (no bonds), nothing else but a compute
 ATOMIC = {"atom": "atom_style sphere", "sheet": "create_atoms 1 single 0 0 0",
           "box": "region box block -6 6 -6 6 -6 6\ncreate_box 1 box", "bond": "", "comm": "",
@@ -278,12 +283,12 @@ CASES = [
      "the cube starts smaller than the sheet: side 3 at step 0, but the atoms of group all"),
     ("box", "respa", {"run": "run_style respa 2 2 pair 1 bond 1\nrun 10"},
      "does not support run_style respa"),
-    ("box", "2d", {**TWO_D, "sheet": "create_atoms 1 single 0 0 0\nset type 1 diameter 1.0 density 1.9",
+    ("box", "2d", {**TWO_D, "sheet": ONE_SPHERE,
                    "computes": "", "thermo": "thermo 5"},
      "Fix membrane/box requires a 3d simulation"),
     ("box", "triclinic", {"box": SECTIONS["box"].replace("block -6 6 -6 6 -6 6",
                                                          "prism -6 6 -6 6 -6 6 0.5 0 0"),
-                          "sheet": "create_atoms 1 single 0 0 0\nset type 1 diameter 1.0 density 1.9",
+                          "sheet": ONE_SPHERE,
                           "computes": "", "thermo": "thermo 5"},
      "Fix membrane/box requires an orthogonal box"),
     # ---- compute membrane/bending (compute_membrane_bending.cpp)
@@ -519,9 +524,7 @@ WARNING_CASES = [
     ("bond", "reset_atoms_id_after_restart",
      {"sheet": SECTIONS["sheet"] + "\ndisplace_atoms all rotate 0 0 0 0 0 1 180 units box",
       "computes": "", "thermo": "thermo 5",
-      "run": "run 10\nwrite_restart tmp.restart\nclear\nread_restart tmp.restart\n"
-             "comm_modify vel yes cutoff 2.0\nfix nve all nve/bpm/sphere\n"
-             "reset_atoms id sort yes\nrun 10"},
+      "run": RESTARTED + "reset_atoms id sort yes\nrun 10"},
      "atoms carrying beams have other IDs than when the beams' reference state was taken",
      SWAPPED_ENDS),
     # compute membrane/bending defined on a curved sheet (compute_membrane_bending.cpp)
@@ -555,14 +558,10 @@ WARNING_CASES = [
      {"box_fix": "fix box all membrane/box 1.0e7 size 8.0 7.5 center 0 0 0"},
      "walls moved 0.025 in one timestep at step 1, more than 0.01 of the smallest radius 0.5"),
     ("box", "restart_other_mode",
-     {"run": "run 10\nwrite_restart tmp.restart\nclear\nread_restart tmp.restart\n"
-             "comm_modify vel yes cutoff 2.0\nfix nve all nve/bpm/sphere\n"
-             "fix box all membrane/box 1.0e7 rate 7.99 -0.01 center 0 0 0\nrun 10"},
+     {"run": RESTARTED + "fix box all membrane/box 1.0e7 rate 7.99 -0.01 center 0 0 0\nrun 10"},
      "Fix membrane/box box: the restart file was written in another mode"),
     ("box", "restart_other_ramp",
-     {"run": "run 10\nwrite_restart tmp.restart\nclear\nread_restart tmp.restart\n"
-             "comm_modify vel yes cutoff 2.0\nfix nve all nve/bpm/sphere\n"
-             "fix box all membrane/box 1.0e7 size 8.0 7.95 center 0 0 0\nrun 10"},
+     {"run": RESTARTED + "fix box all membrane/box 1.0e7 size 8.0 7.95 center 0 0 0\nrun 10"},
      "continuing the ramp of the restart file from X0 = 8 to X1 = 7.99 (not 8 to 7.95)"),
     # discs (2d) and spheres in one group, damped by one fix
     ("damping", "two_inertias",
@@ -708,12 +707,13 @@ def literal_chars(template, text):
     return max(states.values())
 
 
-def covered(cases, kinds):
-    """The templates each row's expected text names: among its style's messages, the one that
-    matches it with the most literal characters (at least 8 and half of the text); a text that
-    fits two messages equally (or is LAMMPS's own message) names none."""
+def covered(cases, every):
+    """The templates of ``every`` (from :func:`templates`) that the rows name: among a row's
+    style's messages, the one that matches its expected text with the most literal characters
+    (at least 8 and half of the text); a text that fits two messages equally (or is LAMMPS's
+    own message) names none."""
     by_file = {}
-    for name, text in templates(kinds):
+    for name, text in every:
         by_file.setdefault(name, []).append(text)
     hits = set()
     for case in cases:
@@ -754,7 +754,7 @@ def test_every_message_has_a_row(kinds, cases):
     deck reaches it; an UNREACHABLE entry that a row covers, or that names no message, is
     stale."""
     every = templates(kinds)
-    hits = covered(cases, kinds)
+    hits = covered(cases, every)
     exempt = {(f, t) for f, t in every if any(t.startswith(u) for u in UNREACHABLE)}
     missing = sorted(every - hits - exempt)
     assert not missing, "messages without a row:\n" + "\n".join(f"{f}: {t}" for f, t in missing)
