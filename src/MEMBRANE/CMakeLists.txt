@@ -7,6 +7,8 @@ set(MEMBRANE_STYLE_SOURCES
   compute_membrane_wrinkle.cpp
   fix_membrane_damping.cpp
   fix_membrane_box.cpp
+  fix_membrane_fire.cpp
+  fix_membrane_nve.cpp
   membrane_checks.cpp
   membrane_sheet.cpp
   pair_membrane_contact.cpp
@@ -16,9 +18,12 @@ set(MEMBRANE_OMP_STYLE_SOURCES
   bond_membrane_beam_omp.cpp
   fix_membrane_box_omp.cpp
   fix_membrane_damping_omp.cpp
+  fix_membrane_nve_omp.cpp
   fix_nve_bpm_sphere_omp.cpp
   pair_membrane_contact_omp.cpp
 )
+# fix membrane/nve with rotate richardson repeats nve/bpm/sphere's arithmetic bit for bit
+set_source_files_properties(fix_membrane_nve.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(MEMBRANE_WITH_OPENMP)
   list(APPEND MEMBRANE_STYLE_SOURCES ${MEMBRANE_OMP_STYLE_SOURCES})
 endif()
@@ -27,8 +32,8 @@ target_link_libraries(membraneplugin PRIVATE membrane_lammps_headers)
 if(MEMBRANE_WITH_OPENMP)
   # nve/bpm/sphere/omp repeats the stock integrator's arithmetic bit for bit: no contraction
   # into fused multiply-adds in its vector clones (the stock one is built for the baseline)
-  set_source_files_properties(fix_nve_bpm_sphere_omp.cpp PROPERTIES COMPILE_OPTIONS
-                              -ffp-contract=off)
+  set_source_files_properties(fix_nve_bpm_sphere_omp.cpp fix_membrane_nve_omp.cpp
+                              PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   target_include_directories(membraneplugin SYSTEM PRIVATE "${LAMMPS_SOURCE_DIR}/src/OPENMP")
   target_compile_definitions(membraneplugin PRIVATE MEMBRANE_WITH_OPENMP LMP_OPENMP)
   target_link_libraries(membraneplugin PRIVATE OpenMP::OpenMP_CXX)

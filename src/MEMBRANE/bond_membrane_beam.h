@@ -36,6 +36,8 @@ class BondMembraneBeam : public BondBPM {
 
   // Rest length of the m-th bond of local atom i (0 while its reference is not taken).
   double rest_length(int i, int m) const;
+  // k of the keyword every (multiple time stepping): 1 when the beams act at every step
+  int beam_every() const { return every; }
 
  protected:
   membrane::BeamTheory theory;

@@ -16,22 +16,18 @@
 
 #include "membrane_damping_kernel.h"
 
-#include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-namespace {
-constexpr int kTranslation = 0;
-constexpr int kRotation = 1;
-}    // namespace
+using membrane_tally::kRotation;
+using membrane_tally::kTranslation;
 
 /* ---------------------------------------------------------------------- */
 
 FixMembraneDamping::FixMembraneDamping(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gamma_t(0.0), gamma_r(0.0),
-    inertia_prefactor(membrane::kSolidSphereInertia), local_dissipated{0.0, 0.0},
-    restart_dissipated{0.0, 0.0}, dissipated{0.0, 0.0}, dissipated_step(-1)
+    inertia_prefactor(membrane::kSolidSphereInertia)
 {
   if (narg != 5)
     error->all(FLERR, "Fix membrane/damping expects 2 arguments (gamma_t gamma_r), got {}",
@@ -89,7 +85,7 @@ void FixMembraneDamping::apply(bool tally)
 {
   Dissipated step;
   damp_atoms(tally, step);
-  for (int k = 0; k < 2; k++) local_dissipated[k] += step.energy[k];
+  tally_.add(step);
 }
 
 void FixMembraneDamping::damp_atoms(bool tally, Dissipated &step)
@@ -131,46 +127,26 @@ void FixMembraneDamping::damp_range(int from, int to, bool tally, Dissipated &st
   step.energy[kRotation] += dissipated_r;
 }
 
-/* ---------------------------------------------------------------------- */
-
-void FixMembraneDamping::sum_dissipated()
-{
-  if (dissipated_step == update->ntimestep) return;
-  MPI_Allreduce(local_dissipated, dissipated, 2, MPI_DOUBLE, MPI_SUM, world);
-  for (int k = 0; k < 2; k++) dissipated[k] += restart_dissipated[k];
-  dissipated_step = update->ntimestep;
-}
+/* ----------------------------------------------------------------------
+   E_d and its parts; the tally continues across write_restart / read_restart
+------------------------------------------------------------------------- */
 
 double FixMembraneDamping::compute_scalar()
 {
-  sum_dissipated();
-  return dissipated[kTranslation] + dissipated[kRotation];
+  return tally_.value(world, update->ntimestep);
 }
 
 double FixMembraneDamping::compute_vector(int n)
 {
-  sum_dissipated();
-  return dissipated[n];
+  return tally_.value(world, update->ntimestep, n);
 }
-
-/* ----------------------------------------------------------------------
-   the tally continues across write_restart / read_restart
-------------------------------------------------------------------------- */
 
 void FixMembraneDamping::write_restart(FILE *fp)
 {
-  dissipated_step = -1;
-  sum_dissipated();
-  if (comm->me == 0) {
-    const int size = 2 * sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(dissipated, sizeof(double), 2, fp);
-  }
+  tally_.write(fp, world, comm->me, update->ntimestep);
 }
 
 void FixMembraneDamping::restart(char *buf)
 {
-  std::memcpy(restart_dissipated, buf, 2 * sizeof(double));
-  local_dissipated[kTranslation] = local_dissipated[kRotation] = 0.0;
-  dissipated_step = -1;
+  tally_.read(buf);
 }

@@ -15,6 +15,7 @@ FixStyle(membrane/damping,FixMembraneDamping);
 #define LMP_FIX_MEMBRANE_DAMPING_H
 
 #include "fix.h"
+#include "membrane_dissipation.h"
 
 namespace LAMMPS_NS {
 
@@ -32,24 +33,14 @@ class FixMembraneDamping : public Fix {
 
  protected:
   double gamma_t, gamma_r;
-  double inertia_prefactor;        // I = c m r^2 of the integrator (0.4 sphere, 0.5 disc)
-  double local_dissipated[2];      // this rank's tally since the run began: translation, rotation
-  double restart_dissipated[2];    // the total read from a restart file
-  double dissipated[2];            // global totals, valid at step `dissipated_step`
-  bigint dissipated_step;
+  double inertia_prefactor;    // I = c m r^2 of the integrator (0.4 sphere, 0.5 disc)
+  membrane_tally::DissipationTally tally_;    // E_d (D2) since the run began, restart-safe
 
-  struct Dissipated {    // one step's tally (D2): translation, rotation
-    double energy[2] = {0.0, 0.0};
-    void merge(const Dissipated &o)
-    {
-      for (int k = 0; k < 2; k++) energy[k] += o.energy[k];
-    }
-  };
+  using Dissipated = membrane_tally::Dissipated;
   void apply(bool tally);
   // the damping of every local atom (the /omp style: over threads)
   virtual void damp_atoms(bool tally, Dissipated &step);
   void damp_range(int from, int to, bool tally, Dissipated &step);
-  void sum_dissipated();
 };
 
 }    // namespace LAMMPS_NS

@@ -10,6 +10,7 @@
 #include "error.h"
 #include "fix.h"
 #include "fix_bond_history.h"
+#include "fix_membrane_nve.h"
 #include "fix_nve_bpm_sphere.h"
 #include "fix_store_atom.h"
 #include "lammps.h"
@@ -37,7 +38,8 @@ constexpr double kRecordMark = 0.5;
 // the integrators that rotate atom->quat with omega (fix move: prescribed motion, rotates too)
 bool rotates_quaternions(const Fix *fix)
 {
-  return utils::strmatch(fix->style, "^nve/bpm/sphere") || utils::strmatch(fix->style, "^move$");
+  return utils::strmatch(fix->style, "^nve/bpm/sphere") ||
+      utils::strmatch(fix->style, "^membrane/nve") || utils::strmatch(fix->style, "^move$");
 }
 
 // an atom carries a beam if it has bonded partners (either end, newton_bond on or off)
@@ -186,16 +188,20 @@ double membrane_checks::inertia_prefactor(LAMMPS *lmp, int groupbit)
   double factor = membrane::kSolidSphereInertia;
   bool found = false;
   for (const auto &fix : lmp->modify->get_fix_list()) {
-    auto *nve = dynamic_cast<FixNVEBPMSphere *>(fix);
-    if (!nve) continue;
+    double c = 0.0;
+    if (auto *nve = dynamic_cast<FixNVEBPMSphere *>(fix))
+      c = InertiaOf::of(nve);
+    else if (auto *mnve = dynamic_cast<FixMembraneNVE *>(fix))
+      c = mnve->inertia_prefactor();
+    else
+      continue;
     bigint local = 0;
     for (int i = 0; i < atom->nlocal; i++)
       if ((atom->mask[i] & groupbit) && (atom->mask[i] & fix->groupbit)) ++local;
     if (count_all(lmp, local) == 0) continue;
-    const double c = InertiaOf::of(nve);
     if (found && c != factor && lmp->comm->me == 0)
       lmp->error->warning(FLERR,
-                          "Two fix nve/bpm/sphere of one group use moments of inertia {} m r^2 "
+                          "Two integrators (fix nve/bpm/sphere or membrane/nve) of one group use moments of inertia {} m r^2 "
                           "and {} m r^2; fix membrane/damping tallies with {} m r^2",
                           factor, c, factor);
     if (!found) factor = c;

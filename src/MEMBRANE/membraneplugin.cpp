@@ -8,6 +8,8 @@
 #include "compute_membrane_wrinkle.h"
 #include "fix_membrane_box.h"
 #include "fix_membrane_damping.h"
+#include "fix_membrane_fire.h"
+#include "fix_membrane_nve.h"
 #include "membrane_sheet.h"
 #include "pair_membrane_contact.h"
 
@@ -15,6 +17,7 @@
 #include "bond_membrane_beam_omp.h"
 #include "fix_membrane_box_omp.h"
 #include "fix_membrane_damping_omp.h"
+#include "fix_membrane_nve_omp.h"
 #include "fix_nve_bpm_sphere_omp.h"
 #include "pair_membrane_contact_omp.h"
 #endif
@@ -81,6 +84,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       "MEMBRANE height-field FFT: wrinkle wavelength, amplitude, extents");
   reg.with_args<FixMembraneDamping>("fix", "membrane/damping",
                                     "MEMBRANE viscous damping with dissipated-energy tally");
+  reg.with_args<FixMembraneNVE>(
+      "fix", "membrane/nve",
+      "MEMBRANE velocity Verlet of rotating spheres with fused viscous damping");
+  reg.with_args<FixMembraneFire>(
+      "fix", "membrane/fire",
+      "MEMBRANE FIRE 2.0 relaxation of translations and rotations inside a run");
   reg.with_args<FixMembraneBox>(
       "fix", "membrane/box",
       "MEMBRANE shrinking cube: wall forces, energy, work, packing fraction");
@@ -96,6 +105,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
                                    "MEMBRANE shrinking cube, OpenMP threads");
   reg.with_args<FixMembraneDampingOMP>("fix", "membrane/damping/omp",
                                        "MEMBRANE viscous damping, OpenMP threads");
+  reg.with_args<FixMembraneNVEOMP>("fix", "membrane/nve/omp",
+                                   "MEMBRANE fused integrator, OpenMP threads");
   // the integrator of every membrane deck (BPM's fix nve/bpm/sphere has no /omp variant)
   reg.with_args<FixNVEBPMSphereOMP>("fix", "nve/bpm/sphere/omp",
                                     "MEMBRANE: BPM's nve/bpm/sphere, OpenMP threads");

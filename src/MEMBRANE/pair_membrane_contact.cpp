@@ -41,7 +41,6 @@ constexpr int kCoeffArgs = 4;    // pair_coeff I J law stiffness
 // velocity Verlet is unstable for omega dt > 2; a Hooke contact of two spheres of mass m
 // has omega = sqrt(Y / mu) with reduced mass mu >= m_min/2
 constexpr double kVerletStabilityLimit = 2.0;
-constexpr double kVerletAccuracyLimit = 1.0;
 
 const char *law_name(int law)
 {
@@ -295,27 +294,9 @@ void PairMembraneContact::check_timestep()
   for (const auto &ifix : modify->get_fix_list())
     if (ifix->time_integrate) integrates = true;
   if (!integrates) return;
-
-  double kmax = 0.0;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (!setflag[i][j] || maxrad[i] <= 0.0 || maxrad[j] <= 0.0) continue;
-      const double rstar = membrane::effective_radius(maxrad[i], maxrad[j]);
-      const double delta = std::min(maxrad[i], maxrad[j]);
-      kmax = std::max(kmax,
-                      membrane::contact_stiffness(static_cast<ContactLaw>(law[i][j]), stiff[i][j],
-                                                  rstar, delta));
-    }
-  if (kmax <= 0.0) return;
-
-  double mmin_local = BIG;
-  for (int i = 0; i < atom->nlocal; i++)
-    mmin_local = std::min(mmin_local, atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
-  double mmin = BIG;
-  MPI_Allreduce(&mmin_local, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (mmin >= BIG || mmin <= 0.0) return;
-
-  const double omega = std::sqrt(2.0 * kmax / mmin);
+  double kmax = 0.0, mmin = 0.0;
+  const double omega = stiffest_contact_omega(&kmax, &mmin);
+  if (omega <= 0.0) return;
   const double omega_dt = omega * update->dt;
   if (omega_dt > kVerletStabilityLimit)
     error->all(FLERR,
@@ -328,6 +309,29 @@ void PairMembraneContact::check_timestep()
                    "Pair membrane/contact: time step {} resolves the stiffest contact poorly "
                    "(omega*dt = {:.3g}); a time step below {:.3g} is recommended",
                    update->dt, omega_dt, kVerletAccuracyLimit / omega);
+}
+
+double PairMembraneContact::stiffest_contact_omega(double *kmax_out, double *mmin_out)
+{
+  double kmax = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!setflag[i][j] || maxrad[i] <= 0.0 || maxrad[j] <= 0.0) continue;
+      const double rstar = membrane::effective_radius(maxrad[i], maxrad[j]);
+      const double delta = std::min(maxrad[i], maxrad[j]);
+      kmax = std::max(kmax,
+                      membrane::contact_stiffness(static_cast<ContactLaw>(law[i][j]), stiff[i][j],
+                                                  rstar, delta));
+    }
+  double mmin_local = BIG;
+  for (int i = 0; i < atom->nlocal; i++)
+    mmin_local = std::min(mmin_local, atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
+  double mmin = BIG;
+  MPI_Allreduce(&mmin_local, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (kmax_out) *kmax_out = kmax;
+  if (mmin_out) *mmin_out = mmin;
+  if (kmax <= 0.0 || mmin >= BIG || mmin <= 0.0) return 0.0;
+  return std::sqrt(2.0 * kmax / mmin);
 }
 
 /* ----------------------------------------------------------------------

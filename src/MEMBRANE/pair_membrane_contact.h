@@ -38,6 +38,14 @@ class PairMembraneContact : public Pair {
   double atom2cut(int) override;
   double radii2cut(double, double) override;
 
+  // omega = sqrt(2 k_max / m_min) of the stiffest contact the run can reach (0: none); the
+  // time step guard of check_timestep() is omega dt <= 1 (collective: every rank calls it);
+  // k_max and m_min through the pointers if given
+  double stiffest_contact_omega(double *kmax_out = nullptr, double *mmin_out = nullptr);
+  // velocity Verlet resolves a contact of frequency omega for omega dt <= this (a WARNING
+  // above it, an ERROR above 2: unstable)
+  static constexpr double kVerletAccuracyLimit = 1.0;
+
  protected:
   int **law;            // per type pair: membrane::ContactLaw as int
   double **stiff;       // per type pair: Y (hooke) or E* (hertz)

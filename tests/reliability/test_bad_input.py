@@ -571,7 +571,7 @@ WARNING_CASES = [
       "thermo": "thermo 5",
       "integrate": "group first id 1\ngroup second id 2\nfix nve first nve/bpm/sphere disc\n"
                    "fix nve2 second nve/bpm/sphere"},
-     "Two fix nve/bpm/sphere of one group use moments of inertia 0.5 m r^2 and 0.4 m r^2"),
+     "Two integrators (fix nve/bpm/sphere or membrane/nve) of one group use moments of inertia 0.5 m r^2 and 0.4 m r^2"),
     # omega*dt between 1 and 2 for the stiffest contact
     ("pair", "timestep_poorly_resolved", {"timestep": "timestep 3.0e-4"},
      "time step 0.0003 resolves the stiffest contact poorly (omega*dt = 1.34)"),

@@ -14,10 +14,11 @@ namespace {
 const std::set<std::string> kExpectedStyles = {
     "bond membrane/beam",        "command membrane/sheet",   "compute membrane/bending",
     "compute membrane/strain",   "compute membrane/wrinkle", "fix membrane/box",
-    "fix membrane/damping",      "pair membrane/contact",
+    "fix membrane/damping",      "fix membrane/fire",        "fix membrane/nve",
+    "pair membrane/contact",
 #if defined(MEMBRANE_WITH_OPENMP)
     "bond membrane/beam/omp",    "fix membrane/box/omp",     "fix membrane/damping/omp",
-    "pair membrane/contact/omp",
+    "fix membrane/nve/omp",      "pair membrane/contact/omp",
 #endif
 };
 

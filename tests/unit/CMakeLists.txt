@@ -4,6 +4,8 @@ set(MEMBRANE_UNIT_TESTS
   test_bending_kernel.cpp
   test_contact_kernel.cpp
   test_damping_kernel.cpp
+  test_fire_kernel.cpp
+  test_integrator_kernel.cpp
   test_lattice_kernel.cpp
   test_wall_kernel.cpp
   test_wrinkle_kernel.cpp
