@@ -16,7 +16,6 @@
 
 #include "membrane_damping_kernel.h"
 
-
 using namespace LAMMPS_NS;
 using namespace FixConst;
 

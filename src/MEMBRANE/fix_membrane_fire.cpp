@@ -79,15 +79,13 @@ FixMembraneFire::FixMembraneFire(LAMMPS *lmp, int narg, char **arg) :
 {
   auto positive = [&](int iarg, const char *name) {
     const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    if (value <= 0.0)
-      error->all(FLERR, "Fix membrane/fire {} must be > 0, got {}", name, value);
+    if (value <= 0.0) error->all(FLERR, "Fix membrane/fire {} must be > 0, got {}", name, value);
     return value;
   };
   int iarg = 3;
   while (iarg < narg) {
     const char *key = arg[iarg];
-    if (iarg + 2 > narg)
-      error->all(FLERR, "Fix membrane/fire keyword {} needs a value", key);
+    if (iarg + 2 > narg) error->all(FLERR, "Fix membrane/fire keyword {} needs a value", key);
     if (strcmp(key, "ftol") == 0) {
       ftol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (ftol < 0.0) error->all(FLERR, "Fix membrane/fire ftol must be >= 0, got {}", ftol);
@@ -220,13 +218,14 @@ void FixMembraneFire::set_bounds()
     if (contact) {
       const double omega = contact->stiffest_contact_omega();
       if (omega > 0.0)
-        params.dt_max = std::max(dt_md, std::min(params.dt_max,
-                                                 PairMembraneContact::kVerletAccuracyLimit / omega));
+        params.dt_max = std::max(
+            dt_md, std::min(params.dt_max, PairMembraneContact::kVerletAccuracyLimit / omega));
     }
   }
   if (comm->me == 0)
-    utils::logmesg(lmp, "Fix membrane/fire {}: time step between {:.6g} and {:.6g} (run's {:.6g})\n",
-                   id, params.dt_min, params.dt_max, dt_md);
+    utils::logmesg(lmp,
+                   "Fix membrane/fire {}: time step between {:.6g} and {:.6g} (run's {:.6g})\n", id,
+                   params.dt_min, params.dt_max, dt_md);
 }
 
 /* ----------------------------------------------------------------------

@@ -44,8 +44,8 @@ FixMembraneNVE::FixMembraneNVE(LAMMPS *lmp, int narg, char **arg) :
       gamma_t = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       gamma_r = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       if (gamma_t < 0.0 || gamma_r < 0.0)
-        error->all(FLERR, "Fix membrane/nve damp gamma_t gamma_r must be >= 0, got {} {}",
-                   gamma_t, gamma_r);
+        error->all(FLERR, "Fix membrane/nve damp gamma_t gamma_r must be >= 0, got {} {}", gamma_t,
+                   gamma_r);
       iarg += 3;
     } else if (strcmp(arg[iarg], "rotate") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix membrane/nve rotate", error);
@@ -56,8 +56,7 @@ FixMembraneNVE::FixMembraneNVE(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(arg[iarg + 1], "exact") == 0)
         rule = membrane::OrientationUpdate::exact;
       else
-        error->all(FLERR,
-                   "Fix membrane/nve rotate must be richardson, cayley or exact, got '{}'",
+        error->all(FLERR, "Fix membrane/nve rotate must be richardson, cayley or exact, got '{}'",
                    arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "disc") == 0) {

@@ -17,8 +17,9 @@ FixMembraneNVEOMP::FixMembraneNVEOMP(LAMMPS *lmp, int narg, char **arg) :
 
 void FixMembraneNVEOMP::initial_atoms()
 {
-  membrane::thread_for(integrated_atoms(), comm->nthreads,
-                       [this](int from, int to, int) { initial_range(from, to); });
+  membrane::thread_for(integrated_atoms(), comm->nthreads, [this](int from, int to, int) {
+    initial_range(from, to);
+  });
 }
 
 void FixMembraneNVEOMP::final_atoms(bool tally, Dissipated &step)

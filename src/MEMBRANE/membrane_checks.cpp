@@ -201,7 +201,8 @@ double membrane_checks::inertia_prefactor(LAMMPS *lmp, int groupbit)
     if (count_all(lmp, local) == 0) continue;
     if (found && c != factor && lmp->comm->me == 0)
       lmp->error->warning(FLERR,
-                          "Two integrators (fix nve/bpm/sphere or membrane/nve) of one group use moments of inertia {} m r^2 "
+                          "Two integrators (fix nve/bpm/sphere or membrane/nve) of one group use "
+                          "moments of inertia {} m r^2 "
                           "and {} m r^2; fix membrane/damping tallies with {} m r^2",
                           factor, c, factor);
     if (!found) factor = c;

@@ -42,7 +42,7 @@ struct FireParams {
   double f_alpha = 0.99;
   double f_inc = 1.1;
   double f_dec = 0.5;
-  long delay = 20;    // N_delay
+  long delay = 20;             // N_delay
   long max_negative = 2000;    // N_P<0 max (0: no limit)
   bool initial_delay = true;
   bool half_step_back = true;
@@ -62,7 +62,7 @@ struct FireState {
 
 // The global sums of one step (translation and rotation apart)
 struct FireSums {
-  double power = 0.0;    // (R1)
+  double power = 0.0;           // (R1)
   double vv = 0.0, ff = 0.0;    // sum |v|^2, sum |f|^2
   double ww = 0.0, tt = 0.0;    // sum |omega|^2, sum |t|^2
 };

@@ -69,6 +69,9 @@ def deck(**replace):
     return "units lj\nboundary f f f\n" + "\n".join(text) + "\n"
 
 
+# the box section with fix membrane/fire after it (its keywords follow)
+FIRE = SECTIONS["box_fix"] + "\nfix fire all membrane/fire"
+
 # (style, id, sections replaced, expected text in the ERROR line)
 CASES = [
     # ---- bond_style membrane/beam (bond_membrane_beam.cpp)
@@ -220,6 +223,64 @@ CASES = [
       "integrate": "", "box_fix": "", "damp": "fix damp all membrane/damping 0.5 0",
       "computes": "", "thermo": ""},
      "Not all per-type masses are set"),    # LAMMPS's own check comes first
+    # ---- fix membrane/nve (fix_membrane_nve.cpp)
+    ("nve", "damp_negative", {"integrate": "fix nve all membrane/nve damp -5 0.5"},
+     "damp gamma_t gamma_r must be >= 0, got -5 0.5"),
+    ("nve", "rotate_value", {"integrate": "fix nve all membrane/nve rotate euler"},
+     "rotate must be richardson, cayley or exact, got 'euler'"),
+    ("nve", "disc_3d", {"integrate": "fix nve all membrane/nve disc"},
+     "disc requires a 2d simulation"),
+    ("nve", "keyword", {"integrate": "fix nve all membrane/nve dump 5 0.5"},
+     "Unknown fix membrane/nve keyword 'dump'"),
+    ("nve", "atom_style",
+     {"atom": "atom_style sphere", "sheet": "create_atoms 1 single 0 0 0", "bond": "",
+      "box": "region box block -6 6 -6 6 -6 6\ncreate_box 1 box", "comm": "",
+      "integrate": "fix nve all membrane/nve", "box_fix": "", "damp": "", "computes": "",
+      "thermo": ""},
+     "requires atoms with quat, omega, torque, radius and per-atom mass"),
+    ("nve", "respa", {"integrate": "fix nve all membrane/nve\nrun_style respa 2 2"},
+     "does not support run_style respa"),
+    ("nve", "point_particle",
+     {"integrate": "fix nve all membrane/nve\nset atom 3 diameter 0.0",
+      "computes": "", "thermo": "thermo 5"},
+     "requires extended particles: atom 3 has radius 0"),
+    # ---- fix membrane/fire (fix_membrane_fire.cpp)
+    ("fire", "needs_value", {"box_fix": FIRE + " ftol"}, "keyword ftol needs a value"),
+    ("fire", "ftol_negative", {"box_fix": FIRE + " ftol -1"},
+     "ftol must be >= 0, got -1"),
+    ("fire", "ttol_negative", {"box_fix": FIRE + " ttol -1"},
+     "ttol must be >= 0, got -1"),
+    ("fire", "positive", {"box_fix": FIRE + " finc 0"}, "finc must be > 0, got 0"),
+    ("fire", "alpha0_one", {"box_fix": FIRE + " alpha0 1.5"},
+     "alpha0 must be < 1, got 1.5"),
+    ("fire", "falpha_above_one", {"box_fix": FIRE + " falpha 1.1"},
+     "falpha must be <= 1, got 1.1"),
+    ("fire", "finc_below_one", {"box_fix": FIRE + " finc 0.9"},
+     "finc must be >= 1, got 0.9"),
+    ("fire", "fdec_one", {"box_fix": FIRE + " fdec 1"}, "fdec must be < 1, got 1"),
+    ("fire", "delay_negative", {"box_fix": FIRE + " delay -1"},
+     "delay must be >= 0, got -1"),
+    ("fire", "maxneg_negative", {"box_fix": FIRE + " maxneg -1"},
+     "maxneg must be >= 0 (0: no limit), got -1"),
+    ("fire", "keyword", {"box_fix": FIRE + " tol 1"},
+     "Unknown fix membrane/fire keyword 'tol'"),
+    ("fire", "tmax_below_one", {"box_fix": FIRE + " tmax 0.5"},
+     "needs tmin <= 1 <= tmax"),
+    ("fire", "atom_style",
+     {"atom": "atom_style atomic", "sheet": "create_atoms 1 single 0 0 0\nmass 1 1.0",
+      "bond": "", "box": "region box block -6 6 -6 6 -6 6\ncreate_box 1 box", "comm": "",
+      "integrate": "fix nve all nve", "box_fix": "fix fire all membrane/fire", "damp": "",
+      "pair": "", "computes": "", "thermo": ""},
+     "requires atoms with omega and torque"),
+    ("fire", "respa", {"box_fix": "fix fire all membrane/fire\nrun_style respa 2 2",
+                       "thermo": "thermo 5"},
+     "does not work with run_style respa"),
+    ("fire", "beams_every", {"bond": "bond_style membrane/beam every 3\n"
+                                     "bond_coeff * 5.0e3 0.333333 1.0 1.0",
+                             "box_fix": FIRE + ""},
+     "does not work with bond_style membrane/beam every 3"),
+    ("fire", "no_integrator", {"integrate": "", "box_fix": FIRE + ""},
+     "needs a time integrator of its atoms"),
     # ---- fix membrane/box (fix_membrane_box.cpp)
     ("box", "arg_count", {"box_fix": "fix box all membrane/box"}, "fix membrane/box"),
     ("box", "Yw_zero", {"box_fix": "fix box all membrane/box 0 size 8 7.5"},
@@ -638,6 +699,8 @@ STYLE_SOURCES = {
     "bond": ("bond_membrane_beam.cpp", "membrane_checks.cpp"),
     "pair": ("pair_membrane_contact.cpp",),
     "damping": ("fix_membrane_damping.cpp", "membrane_checks.cpp"),
+    "nve": ("fix_membrane_nve.cpp",),
+    "fire": ("fix_membrane_fire.cpp",),
     "box": ("fix_membrane_box.cpp",),
     "bending": ("compute_membrane_bending.cpp",),
     "wrinkle": ("compute_membrane_wrinkle.cpp",),
@@ -647,6 +710,10 @@ STYLE_SOURCES = {
 
 # messages no deck reaches, each with the reason (the start of the message -> why)
 UNREACHABLE = {
+    "Fix membrane/fire {}: more than {} steps in a row with P <= 0":
+        "after each P <= 0 step v = omega = 0, so the next step's power is dt (f^2/m + t^2/I) "
+        ">= 0 unless the force vanishes (then the criterion holds first) or the step is unstable; "
+        "no deck reaches it deterministically",
     "Incorrect args for bond coefficients":
         "utils::bounds stops on an empty type range first (the check the stock styles keep)",
     "Incorrect args for pair coefficients":

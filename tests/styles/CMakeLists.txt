@@ -6,6 +6,8 @@ set(MEMBRANE_STYLE_TESTS
   test_compute_membrane_wrinkle.cpp
   test_fix_membrane_damping.cpp
   test_fix_membrane_box.cpp
+  test_fix_membrane_fire.cpp
+  test_fix_membrane_nve.cpp
   test_membrane_sheet.cpp
   test_pair_membrane_contact.cpp
 )

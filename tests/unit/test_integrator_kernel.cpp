@@ -93,8 +93,8 @@ TEST(IntegratorKernel, CayleyIsAtLeastAsAccurateAsRichardson)
 // no normalisation in cayley and exact: |q| stays 1 to round-off over 1e6 steps
 TEST(IntegratorKernel, UpdatesKeepUnitNorm)
 {
-  for (auto rule : {OrientationUpdate::cayley, OrientationUpdate::exact,
-                    OrientationUpdate::richardson}) {
+  for (auto rule :
+       {OrientationUpdate::cayley, OrientationUpdate::exact, OrientationUpdate::richardson}) {
     double q[4];
     spin(rule, 1e-3, 1000000, q);
     const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
@@ -106,8 +106,8 @@ TEST(IntegratorKernel, UpdatesKeepUnitNorm)
 TEST(IntegratorKernel, ZeroSpinLeavesTheOrientation)
 {
   const double w[3] = {0.0, 0.0, 0.0};
-  for (auto rule : {OrientationUpdate::cayley, OrientationUpdate::exact,
-                    OrientationUpdate::richardson}) {
+  for (auto rule :
+       {OrientationUpdate::cayley, OrientationUpdate::exact, OrientationUpdate::richardson}) {
     double q[4] = {kQ0[0], kQ0[1], kQ0[2], kQ0[3]};
     membrane::rotate(rule, q, w, 0.1);
     for (int k = 0; k < 4; k++) EXPECT_DOUBLE_EQ(q[k], kQ0[k]);
