@@ -97,3 +97,46 @@ TEST_F(MpiCompareTest, BeamSheetAgreesOnAllRankCountsAndNewtonSettings)
     }
   }
 }
+
+namespace {
+
+// The vibrating beam sheet integrated by fix membrane/nve with damping and relaxed by fix
+// membrane/fire (delay 5: time step changes, mixing and P <= 0 restarts within the run)
+std::string fire_sheet_deck(const std::string &processors)
+{
+  return (processors.empty() ? "" : "processors " + processors + "\n") +
+      membrane_test::beam_box(-4, 16) + membrane_test::beam_sheet(12, 12, 1.0, 0.0) +
+      "bond_style membrane/beam\n"
+      "bond_coeff 1 5000 0.333333 1.0 0.5\n"
+      "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
+      "run 0\n"
+      "displace_atoms all random 0.05 0.05 0.05 4928459 units box\n"
+      "variable membrane_angle atom 8*sin(1.7*id)\n"
+      "set group all quat 0.3 -0.5 1.0 v_membrane_angle\n"
+      "velocity all create 0.5 4928459 loop geom\n"
+      "fix nve all membrane/nve damp 0.01 0.001\n"
+      "fix fire all membrane/fire delay 5\n"
+      "thermo_style custom step pe ebond\nthermo_modify norm no\n"
+      "timestep 5e-4\n"
+      "run 120\n";
+}
+
+}    // namespace
+
+TEST_F(MpiCompareTest, FireRelaxationAgreesOnAllRankCounts)
+{
+  const SnapshotRequest request{
+      {{"x", 3}, {"v", 3}, {"omega", 3}, {"quat", 4}},
+      {"ebond", "f_nve", "f_fire[1]", "f_fire[4]", "f_fire[5]", "f_fire[8]"}};
+  const auto reference = serial(fire_sheet_deck(""), request);
+  ASSERT_GT(reference.values.at("f_fire[8]"), 0.0);    // at least one P <= 0 restart
+  for (const std::string grid : {"", "* * 1"}) {
+    const auto many = parallel(fire_sheet_deck(grid), request);
+    for (const auto &[name, value] : reference.values)
+      EXPECT_NEAR(many.values.at(name), value, 1e-10 * std::abs(value))
+          << name << " grid '" << grid << "' on " << nprocs();
+    for (const auto &[name, data] : reference.atoms)
+      EXPECT_LT(max_rel_diff(data, many.atoms.at(name)), 1e-10)
+          << name << " grid '" << grid << "' on " << nprocs();
+  }
+}
