@@ -3,15 +3,22 @@ sizes and the performance targets; the parallel ones (hybrid, costmodel, profile
 bench_parallel.py."""
 
 import os
+import re
 
 from bench_harness import _div, compared, cpu_scaled, measure, stats
 
-CASES = ["beam", "contact", "crumple", "scaling", "parallel", "hybrid", "costmodel", "profile"]
+CASES = ["beam", "contact", "crumple", "relax", "scaling", "parallel", "hybrid", "costmodel",
+         "profile"]
 
 FULL = {
     "beam": {"W": 80, "steps": 1000},
     "contact": {"natoms": 20000, "steps": 500},
     "crumple": {"W": 80, "nprep": 4000, "steps": 1000, "ratio_X1": 0.6},
+    # FIRE against damped dynamics on a crumpled W = 40 state (phi 0.14), to 1e-4 of the mean
+    # contact force; gamma_t 1.18 = 2 m omega_1, the lowest bending mode of the W = 40 sheet
+    # of paper.membrane (omega_1 = 0.59, potentials/calibrated.membrane's header)
+    "relax": {"W": 40, "nprep": 20000, "steps": 1000, "ratio_X1": 0.45, "tol": 1e-4,
+              "maxsteps": 200000, "gamma_critical": 1.18},
     # every size runs the same steps: the same stage of the same ramp (see the table text)
     "scaling": {"sizes": [20, 40, 80, 160], "steps": 500},
     "parallel": {"sizes": [80, 160], "ranks": 2},
@@ -22,6 +29,8 @@ TINY = {
     "beam": {"W": 6, "steps": 20},
     "contact": {"natoms": 200, "steps": 20},
     "crumple": {"W": 6, "nprep": 100, "steps": 20, "ratio_X1": 0.6},
+    "relax": {"W": 6, "nprep": 200, "steps": 20, "ratio_X1": 0.6, "tol": 1e-2, "maxsteps": 2000,
+              "gamma_critical": 1.18},
     "scaling": {"sizes": [6, 8], "steps": 20},
     "parallel": {"sizes": [6, 8], "ranks": 2},
     "costmodel": {"natoms": 300, "W_sheet": 8, "ranks": [1, 2, 4], "ghost_steps": 10},
@@ -30,7 +39,9 @@ TINY = {
 # the stock set-up and <= 130 ns per atom-step on one core, parallel efficiency >= 0.9 at
 # W = 160; contact and scaling from the first benchmarks
 TARGETS = {"beam": 0.3, "contact": 0.8, "crumple": 0.25, "scaling": 0.2, "parallel": 0.9,
-           "crumple_ns": 130.0}
+           "crumple_ns": 130.0,
+           # the second performance issue's: fix membrane/nve, every 1 and every 4
+           "fused": 0.20, "fused_ns": 130.0, "fused_every4": 0.12, "fused_every4_ns": 80.0}
 
 
 def case_beam(run, p, repeat):
@@ -66,6 +77,8 @@ def case_contact(run, p, repeat):
 
 
 EVERY4 = "MEMBRANE, beams every 4"
+FUSED = "MEMBRANE, fix membrane/nve"
+FUSED4 = "MEMBRANE, fix membrane/nve, beams every 4"
 
 
 def loop_ns_per_atom_step(r):
@@ -77,14 +90,15 @@ def crumple_state(run, p):
     """The crumple case's state, made once per bench run: the W sheet crumpled from X0 to X1
     (write_data), and the variables of in.crumple.membrane that continue the compression
     at the same rate (mode time)."""
-    key = ("crumple", p["W"], p["nprep"], p["steps"])
+    key = ("crumple", p["W"], p["nprep"], p["steps"], p["ratio_X1"])
     if key not in run.states:
         data = os.path.join(run.workdir, "crumple.W%d.data" % p["W"])
-        prep = run.run("in.crumple.membrane", {"mode": "prep", "W": p["W"],
-                                               "nprep": p["nprep"], "data": data},
-                       "crumple_prep")
-        X1, cx, cy, cz = prep["crumple"]
         X0 = p["W"] + 2.0
+        prep = run.run("in.crumple.membrane", {"mode": "prep", "W": p["W"],
+                                               "nprep": p["nprep"], "data": data,
+                                               "X1": p["ratio_X1"] * X0},
+                       "crumple_prep_W%d" % p["W"])
+        X1, cx, cy, cz = prep["crumple"]
         X2 = X1 - (X0 - X1) * p["steps"] / p["nprep"]    # the same compression rate
         var = {"mode": "time", "data": data, "steps": p["steps"], "X1": X1, "X2": X2,
                "cx": cx, "cy": cy, "cz": cz}
@@ -95,8 +109,12 @@ def crumple_state(run, p):
 def case_crumple(run, p, repeat):
     prep, X0, var = crumple_state(run, p)
     # every 4: the beams on the outer level of multiple time stepping (bond_style keyword every)
+    # fused: fix membrane/nve (integration and damping in one set of passes, rotate cayley)
     setups = [("stock", "in.crumple.stock", var), ("MEMBRANE", "in.crumple.membrane", var),
-              (EVERY4, "in.crumple.membrane", {**var, "membrane_beam_every": 4})]
+              (EVERY4, "in.crumple.membrane", {**var, "membrane_beam_every": 4}),
+              (FUSED, "in.crumple.membrane", {**var, "integrator": "fused"}),
+              (FUSED4, "in.crumple.membrane",
+               {**var, "integrator": "fused", "membrane_beam_every": 4})]
     key = "ns_per_atom_step"
     res, r = measure(run, setups, repeat, loop_ns_per_atom_step, key)
     return {"what": "Loop time per atom and step (ns)", "atoms": r["atoms"],
@@ -104,7 +122,41 @@ def case_crumple(run, p, repeat):
             "prep": {"steps": prep["steps"], "X0": X0, "X1": var["X1"], "X2": var["X2"]},
             "runs": res, "compared": "MEMBRANE / stock",
             **compared(res, "MEMBRANE", "stock", key), "target": "<= %g" % TARGETS["crumple"],
-            "every4": compared(res, EVERY4, "stock", key)}
+            "every4": compared(res, EVERY4, "stock", key),
+            "fused": compared(res, FUSED, "stock", key),
+            "fused_every4": compared(res, FUSED4, "stock", key)}
+
+
+RELAX_SETUPS = ("FIRE", "damped, critical", "damped, gamma_t 500")
+
+
+def case_relax(run, p, repeat):
+    """Steps and time to rest (largest force and torque <= tol x the mean contact force) of a
+    crumpled state, walls held: fix membrane/fire, and damped dynamics at the lowest mode's
+    critical damping and at gamma_t = 500 (the calibrated set's), at most maxsteps."""
+    prep, X0, var = crumple_state(run, p)
+    base = {"data": var["data"], "X1": var["X1"], "cx": var["cx"], "cy": var["cy"],
+            "cz": var["cz"], "tol": p["tol"], "maxsteps": p["maxsteps"]}
+    g = p["gamma_critical"]
+    variables = [{"relax": "fire"}, {"relax": "damped", "gamma_t": g, "gamma_r": g / 10.0},
+                 {"relax": "damped", "gamma_t": 500.0, "gamma_r": 50.0}]
+    runs = {}
+    for _ in range(repeat):
+        for name, v in zip(RELAX_SETUPS, variables):
+            r = run.run("in.relax", {**base, **v}, re.sub(r"\W", "_", name))
+            x = r["relax"]
+            row = runs.setdefault(name, {"steps": x["steps"], "residual": x["residual"],
+                                         "ftol": x["ftol"], "converged": x["residual"] <= x["ftol"],
+                                         "gamma_t": v.get("gamma_t"), "loop_s": []})
+            row["loop_s"].append(r["loop"])
+    for row in runs.values():
+        row["loop_s"] = stats(row["loop_s"])
+    fire, crit = runs["FIRE"], runs["damped, critical"]
+    return {"what": "Steps and loop time to rest of a crumpled state", "atoms": prep["atoms"],
+            "phi": prep["atoms"] * 3.141592653589793 / 6.0 / var["X1"] ** 3, "X1": var["X1"],
+            "runs": runs, "compared": "FIRE loop time / critically damped loop time",
+            "ratio": {"min": fire["loop_s"]["min"] / crit["loop_s"]["min"]},
+            "steps_ratio": fire["steps"] / crit["steps"], "target": "none", "holds": None}
 
 
 def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
@@ -195,7 +247,7 @@ def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
 
 def judge(cases):
     for name, c in cases.items():
-        if name in ("hybrid", "costmodel", "profile"):    # measured and modelled, no target
+        if name in ("hybrid", "costmodel", "profile", "relax"):    # measured, no target
             continue
         r = c["ratio"]["min"]
         if name == "scaling":
@@ -212,6 +264,10 @@ def judge(cases):
                 c["every4"]["holds"] = c["every4"]["ratio"]["min"] <= TARGETS[name]
                 c["every4"]["holds_ns"] = (c["runs"][EVERY4]["ns_per_atom_step"]["min"]
                                            <= TARGETS["crumple_ns"])
+                for key, setup in (("fused", FUSED), ("fused_every4", FUSED4)):
+                    c[key]["holds"] = c[key]["ratio"]["min"] <= TARGETS[key]
+                    c[key]["holds_ns"] = (c["runs"][setup]["ns_per_atom_step"]["min"]
+                                          <= TARGETS[key + "_ns"])
     if "hybrid" in cases:
         h = cases["hybrid"]
         h["holds_ns"] = h["runs"]["1 x 1 omp"]["ns_per_atom_step"]["min"] <= TARGETS["crumple_ns"]

@@ -115,6 +115,9 @@ def parse_log(text):
     m = re.search(r"^CRUMPLE X1 (\S+) CENTER (\S+) (\S+) (\S+)", text, re.M)
     if m:
         out["crumple"] = [float(v) for v in m.groups()]
+    m = re.search(r"^RELAX STEPS (\S+) RESIDUAL (\S+) FTOL (\S+)", text, re.M)
+    if m:
+        out["relax"] = {k: float(v) for k, v in zip(("steps", "residual", "ftol"), m.groups())}
     return out
 
 

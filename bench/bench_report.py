@@ -6,7 +6,7 @@ formats the numbers and the table rows of each block (Python str.format fields).
 import os
 
 import cost_model
-from bench_cases import CASES, EVERY4, FULL, TARGETS, TINY
+from bench_cases import CASES, EVERY4, FULL, FUSED, FUSED4, TARGETS, TINY
 from bench_parallel import CUTOFF_POTENTIALS, SECTIONS, TARGET_N_DOF, ghost_cutoff
 
 TEMPLATE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results.md.in")
@@ -73,6 +73,16 @@ def summary_rows(c):
             L.append("| crumple (time), beams every 4 | MEMBRANE every 4 ns per atom-step, "
                      "1 rank | %.1f (%.1f) | <= %g | %s | - | %s |" % (
                          t4["min"], t4["median"], TARGETS["crumple_ns"], yes(e["holds_ns"]), cpu))
+        if name == "crumple":
+            for key, setup in (("fused", FUSED), ("fused_every4", FUSED4)):
+                e, t = x[key], x["runs"][setup]["ns_per_atom_step"]
+                L.append("| crumple, %s | %s / stock | %.3f (%.3f) | <= %g | %s | - | %s |" % (
+                    setup[len("MEMBRANE, "):], setup, e["ratio"]["min"], e["ratio"]["median"],
+                    TARGETS[key], yes(e["holds"]), cpu))
+                L.append("| crumple (time), %s | %s ns per atom-step, 1 rank | %.1f (%.1f) | "
+                         "<= %g | %s | - | %s |" % (setup[len("MEMBRANE, "):], setup, t["min"],
+                                                    t["median"], TARGETS[key + "_ns"],
+                                                    yes(e["holds_ns"]), cpu))
         if name == "hybrid":
             t = x["runs"]["1 x 1 omp"]["ns_per_atom_step"]
             L.append("| crumple (time, -sf omp) | MEMBRANE ns per atom-step, 1 rank x 1 thread "
@@ -115,7 +125,18 @@ def crumple(x, size):
     pr = x["prep"]
     return {"W": size["W"], "atoms": x["atoms"], "bonds": x["bonds"] or 0, "X0": pr["X0"],
             "X1": pr["X1"], "prep_steps": pr["steps"], "X2": pr["X2"], "steps": x["steps"],
-            "sections": section_table("set-up", x["runs"]), "every4": EVERY4}
+            "sections": section_table("set-up", x["runs"]), "every4": EVERY4, "fused": FUSED,
+            "fused4": FUSED4}
+
+
+def relax(x, size):
+    rows = ["| %s | %s | %d | %s | %.3g | %.3g | %s |" % (
+        name, "-" if r["gamma_t"] is None else "%g" % r["gamma_t"], r["steps"],
+        "yes" if r["converged"] else "**no** (at the cap)", r["residual"], r["ftol"],
+        fmt(r["loop_s"])) for name, r in x["runs"].items()]
+    return {"W": size["W"], "atoms": x["atoms"], "phi": x["phi"], "tol": size["tol"],
+            "maxsteps": size["maxsteps"], "rows": "\n".join(rows), "steps_ratio": x["steps_ratio"],
+            "ratio": x["ratio"]["min"]}
 
 
 def scaling(x, size):
@@ -193,7 +214,8 @@ def costmodel(x, size):
 
 
 # the template's blocks after the header, in order: case -> its fields
-BLOCKS = [("beam", beam), ("contact", contact), ("crumple", crumple), ("scaling", scaling),
+BLOCKS = [("beam", beam), ("contact", contact), ("crumple", crumple), ("relax", relax),
+          ("scaling", scaling),
           ("parallel", parallel), ("hybrid", hybrid), ("profile", profile),
           ("costmodel", costmodel)]
 
