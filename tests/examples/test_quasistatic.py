@@ -8,7 +8,7 @@ than 3% where F > 1e3 and 0.5% where F > 1e4 (measured: 2.4% at phi = 0.074, F =
 
 import numpy as np
 import pytest
-from conftest import SOURCE, lmp, run_lmp  # noqa: F401  (lmp is a fixture)
+from conftest import SOURCE, run_lmp
 
 DECK = SOURCE / "examples" / "fig6" / "in.fig6"
 COLUMNS = ("stage step X phi F Eb Es Eext Ed Wext Em fmax tmax relax_steps converged "
@@ -27,7 +27,7 @@ def crumple(lmp, cwd, ftol):
 
 
 @pytest.fixture(scope="module")
-def runs(lmp, tmp_path_factory):  # noqa: F811
+def runs(lmp, tmp_path_factory):
     return {ftol: crumple(lmp, tmp_path_factory.mktemp(f"qs{ftol}"), ftol) for ftol in (1.0, 0.1)}
 
 
