@@ -19,6 +19,10 @@
 #                     ensemble's numbers (mean, 95% CI; python3 -m membrane.ensemble) in OUT/
 #                     (OUT = --out DIR/<fig>, default examples/<fig>/results/ensemble)
 #   -var NAME VALUE   passed to lmp (part of the run folder's name)
+#   LAMMPS switches   passed to lmp as they are (not part of the run folder's name): -sf/-suffix
+#                     STYLE, -pk/-package STYLE ARGS... (up to the next argument that starts
+#                     with -), -nocite, -nonbuf, -echo WHERE, -screen FILE, e.g.
+#                     examples/run_figure.sh fig6 quick -sf omp -pk omp 2
 # Long runs (mode full, or --resume, or --checkpoint) run in a folder outside the work tree,
 #   ${MEMBRANE_RUNS:-${XDG_CACHE_HOME:-~/.cache}/membrane/runs}/figN-<mode>[-NAME-VALUE...],
 # with checkpoints (the deck's -var checkpoint: restart.a/restart.b, restart.end at the end), a
@@ -34,7 +38,7 @@
 set -e
 examples=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$examples/.." && pwd)
-usage="usage: run_figure.sh figN [quick|full] [ranks] [--resume] [--checkpoint N] [--figures \"figA figB\"] [--out DIR] [--with RUN]... [--seeds \"S1 S2 ...\"] [-var NAME VALUE]..."
+usage="usage: run_figure.sh figN [quick|full] [ranks] [--resume] [--checkpoint N] [--figures \"figA figB\"] [--out DIR] [--with RUN]... [--seeds \"S1 S2 ...\"] [-var NAME VALUE]... [-sf STYLE] [-pk STYLE ARGS...] [-nocite] [-nonbuf] [-echo WHERE] [-screen FILE]"
 fig=${1:?$usage}
 shift
 mode=quick
@@ -48,6 +52,7 @@ outroot=
 seeds=
 with=
 vars=
+switches= # LAMMPS command-line switches, passed through to lmp
 tag=
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -62,6 +67,20 @@ while [ $# -gt 0 ]; do
       vars="$vars -var $2 $3"
       tag="$tag-$2-$(echo "$3" | tr -c 'A-Za-z0-9.\n' '_')"
       shift 2 ;;
+    -sf | -suffix | -echo | -screen)
+      [ $# -ge 2 ] || { echo "run_figure.sh: $1 needs a value" >&2; exit 1; }
+      switches="$switches $1 $2"
+      shift ;;
+    -pk | -package)
+      [ $# -ge 2 ] || { echo "run_figure.sh: $1 needs a package style (e.g. -pk omp 2)" >&2; exit 1; }
+      switches="$switches $1 $2"
+      shift
+      while [ $# -ge 2 ]; do
+        case "$2" in -*) break ;; esac
+        switches="$switches $2"
+        shift
+      done ;;
+    -nocite | -nonbuf) switches="$switches $1" ;;
     *) echo "run_figure.sh: unknown argument '$1'. $usage" >&2; exit 1 ;;
   esac
   shift
@@ -90,9 +109,9 @@ command -v "$LMP" >/dev/null 2>&1 || {
 record= # deck writes its command line into this file, if set
 deck() { # deck LOG ARGS...: the deck in the current folder, on np ranks
   log=$1; shift
-  # shellcheck disable=SC2086 # vars is a list of words
+  # shellcheck disable=SC2086 # vars and switches are lists of words
   set -- "$LMP" -in "$here/in.$fig" -var mode "$mode" -var membrane_dir "$potentials" \
-    -log "$log" $vars "$@"
+    -log "$log" $vars $switches "$@"
   [ -z "$record" ] || echo "$(date -Is) ${np} rank(s): $*" >>"$record"
   if [ "$np" -gt 1 ]; then
     ${MPIRUN:-mpirun} --allow-run-as-root --oversubscribe -np "$np" "$@"
@@ -114,9 +133,9 @@ if [ -n "$seeds" ]; then
   again=
   [ "$resume" = 1 ] && again=--resume
   for s in $seeds; do
-    # shellcheck disable=SC2086 # vars is a list of words
+    # shellcheck disable=SC2086 # vars and switches are lists of words
     sh "$examples/run_figure.sh" "$fig" "$mode" "$np" --checkpoint 0 \
-      --out "$ens/seeds/seed-$s" $vars -var seed "$s" $again
+      --out "$ens/seeds/seed-$s" $vars $switches -var seed "$s" $again
     rm -f "$ens/seeds/seed-$s/$fig/$fig.png" "$ens/seeds/seed-$s/$fig/$fig.svg"
     members="$members $ens/seeds/seed-$s/$fig/$fig.json"
   done

@@ -14,6 +14,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "membrane_checks.h"
 #include "update.h"
 
 #include "membrane_strain_kernel.h"
@@ -55,7 +56,7 @@ ComputeMembraneStrain::ComputeMembraneStrain(LAMMPS *lmp, int narg, char **arg) 
 
 void ComputeMembraneStrain::init()
 {
-  beam = dynamic_cast<BondMembraneBeam *>(force->bond_match("membrane/beam"));
+  beam = membrane_checks::find_beam(lmp);    // also membrane/beam/omp, and in bond_style hybrid
   if (!beam)
     error->all(FLERR,
                "Compute membrane/strain requires bond_style membrane/beam (alone or in "

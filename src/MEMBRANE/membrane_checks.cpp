@@ -6,12 +6,15 @@
 #include "membrane_checks.h"
 
 #include "atom.h"
+#include "bond_hybrid.h"
+#include "bond_membrane_beam.h"
 #include "comm.h"
 #include "error.h"
 #include "fix.h"
 #include "fix_bond_history.h"
 #include "fix_nve_bpm_sphere.h"
 #include "fix_store_atom.h"
+#include "force.h"
 #include "lammps.h"
 #include "modify.h"
 #include "update.h"
@@ -202,4 +205,14 @@ double membrane_checks::inertia_prefactor(LAMMPS *lmp, int groupbit)
     found = true;
   }
   return factor;
+}
+
+BondMembraneBeam *membrane_checks::find_beam(LAMMPS *lmp)
+{
+  Bond *bond = lmp->force->bond;
+  if (auto *beam = dynamic_cast<BondMembraneBeam *>(bond)) return beam;
+  if (auto *hybrid = dynamic_cast<BondHybrid *>(bond))
+    for (int m = 0; m < hybrid->nstyles; m++)
+      if (auto *beam = dynamic_cast<BondMembraneBeam *>(hybrid->styles[m])) return beam;
+  return nullptr;
 }

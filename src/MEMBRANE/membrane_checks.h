@@ -13,6 +13,7 @@ namespace LAMMPS_NS {
 
 class LAMMPS;
 class FixBondHistory;
+class BondMembraneBeam;
 
 namespace membrane_checks {
 
@@ -29,6 +30,11 @@ namespace membrane_checks {
   // the group with bit `groupbit`: 0.5 under fix nve/bpm/sphere disc, 0.4 otherwise (solid
   // spheres). A WARNING if two integrators of the group use different prefactors.
   double inertia_prefactor(LAMMPS *lmp, int groupbit);
+
+  // The style by its class, not by its name, so that the accelerated variant (membrane/beam/omp
+  // under -sf omp) and the sub-styles of bond_style hybrid count as well: the bond style
+  // membrane/beam (or the first one of bond_style hybrid); nullptr if none.
+  BondMembraneBeam *find_beam(LAMMPS *lmp);
 
 }    // namespace membrane_checks
 }    // namespace LAMMPS_NS

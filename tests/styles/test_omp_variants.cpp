@@ -1,5 +1,7 @@
 // The OpenMP variants (membrane/beam/omp, membrane/contact/omp, membrane/box/omp,
 // membrane/damping/omp, and BPM's integrator as nve/bpm/sphere/omp; package omp, suffix omp) against the plain styles: a crumpling sheet
+// (with compute membrane/strain, which must find the beam under the suffix and in bond_style
+// hybrid)
 // with beams, contacts, walls and damping, on 1 and 2 threads, newton on and off. Forces,
 // torques, per-atom energies and stresses after the first evaluation, and the trajectory and
 // the fixes' outputs after kSteps steps, agree to 1e-12 relative on 2 threads (threads change
@@ -39,10 +41,12 @@ struct Snapshot {
 
 const char *const kPerAtom[][2] = {{"f", "3"}, {"torque", "3"}, {"c_pea", "1"}, {"c_sa", "6"},
                                    {"x", "3"}, {"v", "3"},      {"omega", "3"}, {"quat", "4"}};
-// f_cube: total wall force, x-lo wall, energy, work, phi, contacts (doc/fix_membrane_box.rst)
-const char *const kGlobals[] = {"pe",         "ebond",     "evdwl",      "f_cube[2]",
-                                "f_cube[3]",  "f_cube[9]", "f_cube[10]", "f_cube[11]",
-                                "f_cube[12]", "f_damp",    "f_damp[2]"};
+// f_cube: total wall force, x-lo wall, energy, work, phi, contacts (doc/fix_membrane_box.rst);
+// c_strain: the beams' largest and mean strain (compute membrane/strain finds the beam style
+// under the suffix, membrane/beam/omp)
+const char *const kGlobals[] = {"pe",        "ebond",       "evdwl",      "f_cube[2]",  "f_cube[3]",
+                                "f_cube[9]", "f_cube[10]",  "f_cube[11]", "f_cube[12]", "f_damp",
+                                "f_damp[2]", "c_strain[1]", "c_strain[2]"};
 // the pressure tensor, compared as one array (relative to its largest component: an
 // off-diagonal term is a small difference of large sums)
 const char *const kPressure[] = {"pxx", "pyy", "pzz", "pxy", "pxz", "pyz"};
@@ -89,6 +93,7 @@ fix cube all membrane/box 1e7 size 10.46 10.4 center 0 0 0
 fix damp all membrane/damping 0.5 0.05
 compute pea all pe/atom bond pair
 compute sa all stress/atom NULL bond pair fix
+compute strain all membrane/strain
 timestep 1e-4
 )";
     lines += "thermo_style custom step";
@@ -177,4 +182,40 @@ TEST_F(OmpVariantsTest, EveryKTrajectoryEqualsThePlainStyles)
     expect_equal(crumple(threads, "on", true, "every 3"), plain,
                  "every 3, " + std::to_string(threads) + " thread(s)",
                  threads == 1 ? 0.0 : kTolerance);
+}
+
+// compute membrane/strain finds the beam by its class: as membrane/beam/omp (the suffix or by
+// name) and as a sub-style of bond_style hybrid, plain or /omp (the hybrid's keyword is then
+// membrane/beam/omp): the same strains as with the plain style alone, bit for bit (one thread)
+TEST_F(OmpVariantsTest, StrainComputeFindsTheBeamUnderEveryName)
+{
+  const std::vector<std::string> styles = {"membrane/beam", "membrane/beam/omp",
+                                           "hybrid membrane/beam", "hybrid membrane/beam/omp"};
+  std::vector<std::vector<double>> strains;
+  for (const auto &style : styles) {
+    reopen();
+    const bool hybrid = style.rfind("hybrid ", 0) == 0;
+    const std::string sub = hybrid ? style.substr(7) + " " : "";
+    commands("units lj\natom_style bpm/sphere\nboundary f f f\npackage omp 1\n"
+             "comm_modify vel yes cutoff 3.5\n"
+             "special_bonds lj 1 1 1 coul 1 1 1\n"
+             "region box block -12 12 -12 12 -12 12\n"
+             "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 36\n"
+             "membrane/sheet 1 1 shape square 6 center 0 0 0\n"
+             "bond_style " +
+             style + "\nbond_coeff * " + sub +
+             "5e3 0.333333333333333 1 1\n"
+             "pair_style membrane/contact\npair_coeff * * hooke 1e7\n"
+             "compute strain all membrane/strain threshold 0.02\n"
+             "thermo_style custom step c_strain[1] c_strain[2] c_strain[3] c_strain[4]\n");
+    run(0);    // the beams' reference
+    commands("variable xs atom 1.03*x\nset group all x v_xs\n");
+    run(0);
+    strains.push_back(
+        {equal("c_strain[1]"), equal("c_strain[2]"), equal("c_strain[3]"), equal("c_strain[4]")});
+  }
+  EXPECT_NEAR(strains[0][0], 0.03, 1e-12);    // a beam along x: stretched by 3%
+  EXPECT_GT(strains[0][2], 0.0);
+  for (size_t n = 1; n < styles.size(); n++)
+    EXPECT_EQ(strains[n], strains[0]) << "bond_style " << styles[n];
 }
