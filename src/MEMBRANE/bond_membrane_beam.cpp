@@ -62,7 +62,8 @@ constexpr int kEveryShift = 8;
 BondMembraneBeam::BondMembraneBeam(LAMMPS *_lmp) :
     BondBPM(_lmp), theory(BeamTheory::euler), every(1), force_scale(1.0), youngs(nullptr),
     poisson(nullptr), width(nullptr), thickness(nullptr), tether(nullptr), section(nullptr),
-    warned_frame(false), warned_strain(false), local_frame_flags(0), local_max_strain(0.0)
+    warned_frame(false), warned_strain(false), warned_special(false), local_frame_flags(0),
+    local_max_strain(0.0)
 {
   nhistory = kHistorySize;
   update_flag = 1;    // the twist (BeamHistory::twist) evolves; the reference does not
@@ -196,6 +197,7 @@ void BondMembraneBeam::init_style()
 {
   BondBPM::init_style();
   membrane_checks::check_beams(lmp, fix_bond_history);    // integrator, reference state
+  membrane_checks::check_bonded_contacts(lmp, setflag, warned_special);
   // Sections come from the per-type coefficients here, so that bond_coeff, read_restart,
   // read_data and fix adapt (which calls init through Bond::reinit) all take effect.
   for (int i = 1; i <= atom->nbondtypes; i++)

@@ -50,6 +50,7 @@ class BondMembraneBeam : public BondBPM {
   double *tether;                      // Lmax of (B5), 0: no tether
   membrane::BeamSection *section;      // from the four above, rebuilt in init_style()
   bool warned_frame, warned_strain;    // one-time warnings (rank 0 decides after a reduction)
+  bool warned_special;                 // special_bonds lj 0 with contacts (membrane_checks.h)
   int local_frame_flags;               // bit 0: fallback e3, bit 1: body z far from e3
   double local_max_strain;             // largest strain of an untethered beam since the last check
   struct LaneBond {                    // the bond in a lane of membrane::BeamLanes

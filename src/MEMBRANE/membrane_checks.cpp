@@ -17,6 +17,7 @@
 #include "force.h"
 #include "lammps.h"
 #include "modify.h"
+#include "pair_membrane_contact.h"
 #include "update.h"
 
 #include "membrane_kernel_defs.h"
@@ -207,6 +208,27 @@ double membrane_checks::inertia_prefactor(LAMMPS *lmp, int groupbit)
   return factor;
 }
 
+void membrane_checks::check_bonded_contacts(LAMMPS *lmp, const int *beam_types, bool &warned)
+{
+  Force *force = lmp->force;
+  if (warned || force->special_lj[1] != 0.0 || !find_contact(lmp)) return;
+  Atom *atom = lmp->atom;
+  bigint local = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      const int type = atom->bond_type[i][m];
+      if (type > 0 && beam_types[type]) ++local;
+    }
+  warned = count_all(lmp, local) > 0;    // the same on every rank
+  if (warned && lmp->comm->me == 0)
+    lmp->error->warning(FLERR,
+                        "Bond style membrane/beam with special_bonds lj weight 0 for bonded "
+                        "neighbours (LAMMPS's default): pair style membrane/contact drops the "
+                        "contacts of every beam's two spheres, which a membrane keeps (their "
+                        "sphere contact acts beside the beam); use special_bonds lj 1 1 1 "
+                        "(potentials/paper.membrane sets it)");
+}
+
 BondMembraneBeam *membrane_checks::find_beam(LAMMPS *lmp)
 {
   Bond *bond = lmp->force->bond;
@@ -215,4 +237,13 @@ BondMembraneBeam *membrane_checks::find_beam(LAMMPS *lmp)
     for (int m = 0; m < hybrid->nstyles; m++)
       if (auto *beam = dynamic_cast<BondMembraneBeam *>(hybrid->styles[m])) return beam;
   return nullptr;
+}
+
+Pair *membrane_checks::find_contact(LAMMPS *lmp)
+{
+  Force *force = lmp->force;
+  if (dynamic_cast<PairMembraneContact *>(force->pair)) return force->pair;
+  // the first sub-style of a hybrid pair style whose keyword starts membrane/contact
+  Pair *sub = force->pair_match("^membrane/contact", 0, 1);
+  return dynamic_cast<PairMembraneContact *>(sub) ? sub : nullptr;
 }

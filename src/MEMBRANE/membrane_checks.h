@@ -14,6 +14,7 @@ namespace LAMMPS_NS {
 class LAMMPS;
 class FixBondHistory;
 class BondMembraneBeam;
+class Pair;
 
 namespace membrane_checks {
 
@@ -31,10 +32,19 @@ namespace membrane_checks {
   // spheres). A WARNING if two integrators of the group use different prefactors.
   double inertia_prefactor(LAMMPS *lmp, int groupbit);
 
-  // The style by its class, not by its name, so that the accelerated variant (membrane/beam/omp
-  // under -sf omp) and the sub-styles of bond_style hybrid count as well: the bond style
-  // membrane/beam (or the first one of bond_style hybrid); nullptr if none.
+  // Called by bond_style membrane/beam at init: WARNING (once; `warned` remembers) if bonds of
+  // the types the beam owns (`beam_types`, its setflag) exist while special_bonds lj sets the
+  // 1-2 weight to 0 and a pair_style membrane/contact is defined: the contacts of bonded
+  // neighbours are then dropped, which a membrane keeps
+  // (doc/design.rst, "Bonded neighbours keep their contact").
+  void check_bonded_contacts(LAMMPS *lmp, const int *beam_types, bool &warned);
+
+  // The styles by their class, not by their name, so that the accelerated variants
+  // (membrane/beam/omp under -sf omp) and the sub-styles of bond_style hybrid and pair_style
+  // hybrid, hybrid/overlay, hybrid/scaled count as well: the bond style membrane/beam (or the
+  // first one of bond_style hybrid), the first pair style membrane/contact; nullptr if none.
   BondMembraneBeam *find_beam(LAMMPS *lmp);
+  Pair *find_contact(LAMMPS *lmp);
 
 }    // namespace membrane_checks
 }    // namespace LAMMPS_NS

@@ -527,6 +527,12 @@ WARNING_CASES = [
       "run": RESTARTED + "reset_atoms id sort yes\nrun 10"},
      "atoms carrying beams have other IDs than when the beams' reference state was taken",
      SWAPPED_ENDS),
+    # LAMMPS's default special_bonds (lj 0 for bonded neighbours) with the contact pair style:
+    # the contacts of the beams' two spheres are dropped (membrane_checks.cpp); two runs, one
+    # warning
+    ("bond", "bonded_contacts_dropped",
+     {"comm": "comm_modify vel yes cutoff 2.0", "run": "run 5\nrun 5"},
+     "pair style membrane/contact drops the contacts of every beam's two spheres"),
     # compute membrane/bending defined on a curved sheet (compute_membrane_bending.cpp)
     ("bending", "reference_not_flat",
      {"sheet": SECTIONS["sheet"] + "\nvariable zf atom 0.5*x*x\nset group all z v_zf"},
