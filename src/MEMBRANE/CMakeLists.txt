@@ -56,8 +56,8 @@ target_link_libraries(membrane_kernels INTERFACE PkgConfig::FFTW3)    # membrane
 target_compile_options(membrane_kernels INTERFACE -fno-math-errno -fno-trapping-math)
 target_link_libraries(membraneplugin PRIVATE membrane_kernels)
 
-# build/lmp: the pinned lmp with the plugin on LAMMPS_PLUGIN_PATH (auto-loaded).
-set(MEMBRANE_PLUGIN_DIR "${CMAKE_BINARY_DIR}")
+# build/lmp: the pinned lmp with the plugin on LAMMPS_PLUGIN_PATH (auto-loaded), found beside
+# the script (the plugin's LIBRARY_OUTPUT_DIRECTORY above), so the build folder can move.
 configure_file(${PROJECT_SOURCE_DIR}/cmake/lmp.in ${CMAKE_BINARY_DIR}/lmp @ONLY
                FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
                                 WORLD_READ WORLD_EXECUTE)

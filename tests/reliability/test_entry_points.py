@@ -1,6 +1,9 @@
 """build/lmp runs a MEMBRANE deck from -in, from stdin and under mpirun -np 2."""
 
+import os
+import pathlib
 import shutil
+import subprocess
 
 import numpy as np
 import pytest
@@ -57,3 +60,33 @@ def test_in_stdin_and_mpi_agree(lmp, workdir):
 def test_plugin_styles_listed(lmp, workdir):
     out = run_lmp([lmp, "-log", "none"], workdir, stdin="plugin list\n").stdout
     assert "membrane/" in out
+
+
+def test_lmp_finds_the_plugin_beside_itself(lmp, tmp_path):
+    """build/lmp names no absolute path of its build folder: copied with the plugin to
+    another folder it loads the copy's plugin, copied without it none, and a symbolic link to
+    it from elsewhere loads the build folder's (issue 31)."""
+    build = pathlib.Path(lmp).resolve().parent
+    plugins = sorted(build.glob("*plugin.so"))
+    assert plugins, f"no plugin in {build}"
+    assert str(build) not in pathlib.Path(lmp).read_text(), "build/lmp names its build folder"
+    env = {k: v for k, v in os.environ.items() if k != "LAMMPS_PLUGIN_PATH"}
+
+    def styles(script):
+        proc = subprocess.run([str(script), "-log", "none"], cwd=tmp_path, env=env,
+                              input="plugin list\n", capture_output=True, text=True, timeout=60)
+        assert proc.returncode == 0, f"{script} exited {proc.returncode}\n{proc.stderr[-2000:]}"
+        return "membrane/beam" in proc.stdout
+
+    moved = tmp_path / "moved"
+    moved.mkdir()
+    shutil.copy(lmp, moved / "lmp")
+    assert not styles(moved / "lmp"), "a copy without the plugin still loads the build's"
+    for plugin in plugins:
+        shutil.copy(plugin, moved / plugin.name)
+    assert styles(moved / "lmp"), "a copy with the plugin beside it does not load it"
+    linked = tmp_path / "bin"
+    linked.mkdir()
+    (linked / "lmp").symlink_to(lmp)
+    (linked / "lmp2").symlink_to(linked / "lmp")    # a link to a link
+    assert styles(linked / "lmp") and styles(linked / "lmp2")
