@@ -46,6 +46,10 @@ bool is_shrink_wrapped(int code)
   return code == kBoundaryShrink || code == kBoundaryShrinkMin;
 }
 
+// restart record's kRsLatched: a ramp latched by run N start S stop E (from 1.5 on; 1: by a
+// plain run N, 0: not latched)
+constexpr double kRsLatchedByStartStop = 1.5;
+
 // restart record: doubles in this order
 enum RestartField {
   kRsMode,
@@ -70,8 +74,9 @@ enum RestartField {
 FixMembraneBox::FixMembraneBox(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), mode(Mode::ramp), law(membrane::ContactLaw::hooke), Yw(0.0), X0(0.0),
     X1(0.0), dXdt(0.0), P_target(0.0), tau(0.0), vname(nullptr), ivar(-1), center{0.0, 0.0, 0.0},
-    center_given(false), ramp_latched(false), ramp_begin(0), ramp_end(0), have_side(false), X(0.0),
-    Fsum(0.0), W_ext(0.0), sums{}, rmin(0.0), speed_warned(false)
+    center_given(false), ramp_latched(false), ramp_by_run(false), ramp_warned(false), ramp_begin(0),
+    ramp_end(0), have_side(false), X(0.0), Fsum(0.0), W_ext(0.0), sums{}, rmin(0.0),
+    speed_warned(false)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix membrane/box", error);
   Yw = utils::numeric(FLERR, arg[3], false, lmp);
@@ -239,14 +244,42 @@ void FixMembraneBox::init()
 
 void FixMembraneBox::setup(int vflag)
 {
-  if (mode == Mode::ramp && !ramp_latched && update->endstep > update->beginstep) {
-    ramp_latched = true;
-    ramp_begin = update->beginstep;
-    ramp_end = update->endstep;
-  }
+  if (mode == Mode::ramp) latch_ramp();
   speed_warned = false;
   v_init(vflag);
   apply(Stage::setup);
+}
+
+/* ----------------------------------------------------------------------
+   the ramp's steps: update->beginstep/endstep of the first run with N > 0
+   (run N start S stop E: S and E; plain run N: its first and last step).
+   A later run with steps that starts at or after the end of a ramp its
+   first run's own steps set holds X1 all along: a chunked schedule (run N
+   several times) that meant one ramp over all chunks; WARNING once
+------------------------------------------------------------------------- */
+
+void FixMembraneBox::latch_ramp()
+{
+  if (!ramp_latched) {
+    if (update->endstep <= update->beginstep) return;    // run 0: not yet
+    ramp_latched = true;
+    ramp_begin = update->beginstep;
+    ramp_end = update->endstep;
+    ramp_by_run = update->beginstep == update->firststep && update->endstep == update->laststep;
+    return;
+  }
+  if (!ramp_by_run || ramp_warned || update->laststep <= update->firststep ||
+      update->firststep < ramp_end)
+    return;
+  ramp_warned = true;
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Fix membrane/box {}: the size ramp from X0 = {} to X1 = {} ended at step {} "
+                   "with the first run (a plain run N sets the ramp to its own steps), so this "
+                   "run from step {} holds X = X1; to spread one ramp over several runs give "
+                   "each the whole schedule, run N start S stop E (doc/fix_membrane_box.rst), "
+                   "or use size v_name",
+                   id, X0, X1, ramp_end, update->firststep);
 }
 
 void FixMembraneBox::min_setup(int vflag)
@@ -504,7 +537,8 @@ void FixMembraneBox::write_restart(FILE *fp)
   list[kRsMode] = static_cast<double>(static_cast<int>(mode));
   list[kRsX0] = X0;
   list[kRsX1] = X1;
-  list[kRsLatched] = ramp_latched ? 1.0 : 0.0;
+  // 0: not latched; 1: by a run's own steps (also files written before issue 31); 2: start/stop
+  list[kRsLatched] = ramp_latched ? (ramp_by_run ? 1.0 : 2.0) : 0.0;
   list[kRsBegin] = static_cast<double>(ramp_begin);
   list[kRsEnd] = static_cast<double>(ramp_end);
   list[kRsSide] = X;
@@ -546,6 +580,7 @@ void FixMembraneBox::restart(char *buf)
     X0 = list[kRsX0];
     X1 = list[kRsX1];
     ramp_latched = true;
+    ramp_by_run = list[kRsLatched] < kRsLatchedByStartStop;
     ramp_begin = static_cast<bigint>(list[kRsBegin]);
     ramp_end = static_cast<bigint>(list[kRsEnd]);
   }

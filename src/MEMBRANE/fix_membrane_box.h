@@ -65,8 +65,9 @@ class FixMembraneBox : public Fix {
   double center[3];
   bool center_given;
 
-  // ramp: fixed by the first run with N > 0 (or read from a restart file)
-  bool ramp_latched;
+  // ramp: fixed by the first run with N > 0 (or read from a restart file); by_run: that run
+  // had no start/stop keywords (a later run past the ramp's end warns, once)
+  bool ramp_latched, ramp_by_run, ramp_warned;
   bigint ramp_begin, ramp_end;
   bool have_side;    // X holds a side length (set at the first setup or from a restart)
 
@@ -104,6 +105,7 @@ class FixMembraneBox : public Fix {
   int parse_pressure(int iarg, int narg, char **arg);
   void check_system();
   void default_center();
+  void latch_ramp();
 
   enum class Stage { setup, step, minimize };
   void apply(Stage stage);

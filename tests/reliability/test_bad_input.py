@@ -563,6 +563,9 @@ WARNING_CASES = [
     ("box", "walls_too_fast",
      {"box_fix": "fix box all membrane/box 1.0e7 size 8.0 7.5 center 0 0 0"},
      "walls moved 0.025 in one timestep at step 1, more than 0.01 of the smallest radius 0.5"),
+    # a ramp meant over three chunks, fixed by the first plain run to its 5 steps (issue 31)
+    ("box", "ramp_ended_by_first_run", {"run": "run 5\nrun 5\nrun 5"},
+     "the size ramp from X0 = 8 to X1 = 7.99 ended at step 5 with the first run"),
     ("box", "restart_other_mode",
      {"run": RESTARTED + "fix box all membrane/box 1.0e7 rate 7.99 -0.01 center 0 0 0\nrun 10"},
      "Fix membrane/box box: the restart file was written in another mode"),
@@ -608,6 +611,18 @@ def test_base_deck_runs_without_the_warnings(lmp, tmp_path):
     fired = [l for l in out.splitlines() if "WARNING" in l
              and any(c[3] in l for c in WARNING_CASES)]
     assert not fired, "\n".join(fired)
+
+
+def test_chunked_ramp_with_start_stop_does_not_warn(lmp, tmp_path):
+    """The idiom the ramp warning points to (doc/fix_membrane_box.rst): every chunk names the
+    whole schedule, run N start S stop E, and the ramp spans the three chunks silently."""
+    text = deck(thermo=SECTIONS["thermo"] + "\nthermo_style custom step f_box[1]",
+                run="run 5 start 0 stop 15\nrun 5 start 0 stop 15\nrun 5 start 0 stop 15")
+    proc, out = run_deck(lmp, tmp_path, text)
+    assert proc.returncode == 0, out[-3000:]
+    assert "size ramp" not in out, out[-3000:]
+    assert re.search(r"^\s*15\s+7\.99\s*$", out, re.M), "the ramp did not end at step 15"
+    assert re.search(r"^\s*5\s+7\.99666", out, re.M), "X at step 5 is not a third of the ramp"
 
 
 @pytest.mark.parametrize("case", WARNING_CASES, ids=[f"{c[0]}-{c[1]}" for c in WARNING_CASES])

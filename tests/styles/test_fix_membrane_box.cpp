@@ -1,5 +1,6 @@
 // fix membrane/box: wall forces of a squeezed sphere, virial, work-energy balance
-// (with and without damping), packing fraction, pressure control, restart mid-ramp,
+// (with and without damping), packing fraction, pressure control, restart mid-ramp, a ramp
+// over chunked runs (run N start S stop E),
 // shrink-wrapped boundaries, the wall-speed warning (newton on/off, restart, data file: tests/reference; error messages: tests/reliability).
 #include "beam_decks.h"
 #include "lammps_fixture.h"
@@ -283,6 +284,32 @@ TEST_F(LammpsTest, BoxRestartMidRampContinuesIdentically)
   for (size_t n = 0; n < x.size(); n++) EXPECT_DOUBLE_EQ(x[n], x_full[n]) << n;
   std::remove((base + "1000").c_str());
   std::remove((base + "2000").c_str());
+}
+
+/* ----------------------------------------------------------------------
+   a ramp over a schedule of several runs (doc/fix_membrane_box.rst): with
+   run N start S stop E in every run it is one ramp over S..E; plain run N
+   runs fix it to the first run's steps, X = X1 from that run's end on (the
+   WARNING then: tests/reliability)
+------------------------------------------------------------------------- */
+
+TEST_F(LammpsTest, BoxRampOverChunkedRunsFollowsStartStop)
+{
+  const std::string fix = "fix box all membrane/box " + num(kYw) + " size 1.1 0.97 wall hertz";
+  commands(box_deck() + rattling_spheres());
+  command(fix);
+  for (int chunk = 1; chunk <= 3; chunk++) {
+    run(1000, "start 0 stop 3000");
+    EXPECT_DOUBLE_EQ(equal(fbox(kX)), 1.1 + (0.97 - 1.1) * chunk / 3.0) << "chunk " << chunk;
+  }
+
+  reopen();
+  commands(box_deck() + rattling_spheres());
+  command(fix);
+  run(1000);
+  EXPECT_DOUBLE_EQ(equal(fbox(kX)), 0.97);    // the first plain run is the whole ramp
+  run(1000);
+  EXPECT_DOUBLE_EQ(equal(fbox(kX)), 0.97);
 }
 
 /* ----------------------------------------------------------------------
