@@ -33,17 +33,20 @@ class ComputeMembraneWrinkle : public Compute {
   double memory_usage() override;
 
  private:
-  enum class Axis { x, y, both };
+  enum class Axis { first, second, both };    // of the plane's two axes (x, y for plane xy)
   Axis axis;
-  int ngrid[2];                   // cells along x and y (keyword grid)
+  int plane[2];                   // the plane's axes (0 x, 1 y, 2 z): xy, xz or yz
+  int normal;                     // the third axis, the plane's normal
+  int ngrid[2];                   // cells along the plane's two axes (keyword grid)
   int nfft[2];                    // the transformed grid: (Nx, 1), (Ny, 1) or (Nx, Ny)
-  double ref_lo[2], ref_hi[2];    // reference bounding box of the group in x, y
+  double ref_lo[2], ref_hi[2];    // reference bounding box of the group along the plane's axes
   double period[2];               // periodic lengths L_x, L_y of the grid
   char *id_fix;
   class FixStoreAtom *fix;
   membrane::WrinkleSpectrum *spectrum;
   double result[7];
   bigint analysed_step;
+  bool warned_plane;    // the reference sheet is not in the plane (once)
 
   void reference_box();
   void analyse();

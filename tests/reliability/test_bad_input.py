@@ -356,9 +356,17 @@ CASES = [
     ("wrinkle", "axis_missing", {"computes": "compute wrinkle all membrane/wrinkle axis"},
      "axis needs x, y or both"),
     ("wrinkle", "axis_value", {"computes": "compute wrinkle all membrane/wrinkle axis z"},
-     "axis must be x, y or both, got z"),
-    ("wrinkle", "unknown_keyword", {"computes": "compute wrinkle all membrane/wrinkle plane xy"},
-     "Unknown compute membrane/wrinkle keyword: plane"),
+     "axis must be x, y or both (the axes of plane xy), got z"),
+    # the axes are those of the plane (issue 31): y is the normal of plane xz
+    ("wrinkle", "axis_not_in_plane",
+     {"computes": "compute wrinkle all membrane/wrinkle axis y plane xz"},
+     "axis must be x, z or both (the axes of plane xz), got y"),
+    ("wrinkle", "plane_missing", {"computes": "compute wrinkle all membrane/wrinkle plane"},
+     "plane needs xy, xz or yz"),
+    ("wrinkle", "plane_value", {"computes": "compute wrinkle all membrane/wrinkle plane zx"},
+     "plane must be xy, xz or yz, got zx"),
+    ("wrinkle", "unknown_keyword", {"computes": "compute wrinkle all membrane/wrinkle normal z"},
+     "Unknown compute membrane/wrinkle keyword: normal"),
     ("wrinkle", "2d", {**TWO_D,
                        "sheet": "", "bond": "", "pair": "", "comm": "", "integrate": "",
                        "box_fix": "", "damp": "",
@@ -533,6 +541,12 @@ WARNING_CASES = [
     ("bond", "bonded_contacts_dropped",
      {"comm": "comm_modify vel yes cutoff 2.0", "run": "run 5\nrun 5"},
      "pair style membrane/contact drops the contacts of every beam's two spheres"),
+    # the sheet turned into the xz plane, the compute left at its default plane xy
+    # (compute_membrane_wrinkle.cpp); two runs, one warning
+    ("wrinkle", "sheet_not_in_plane",
+     {"sheet": SECTIONS["sheet"] + "\ndisplace_atoms all rotate 0 0 0 1 0 0 90 units box",
+      "run": "run 5\nrun 5"},
+     "the reference sheet spreads 2.59808 along z (the normal of plane xy) but"),
     # compute membrane/bending defined on a curved sheet (compute_membrane_bending.cpp)
     ("bending", "reference_not_flat",
      {"sheet": SECTIONS["sheet"] + "\nvariable zf atom 0.5*x*x\nset group all z v_zf"},

@@ -1,7 +1,7 @@
 // compute membrane/wrinkle through LAMMPS: a sheet deformed to a known sinusoid returns its
 // wavelength and amplitude (matched grid: exactly; default grid: to the 1%), A/lambda,
-// the extents after a compression, axis y and both, the power spectrum (Parseval), restart
-// keeping the reference
+// the extents after a compression, axis y and both, a sheet in the xz plane (keyword plane),
+// the power spectrum (Parseval), restart keeping the reference
 // (newton on/off, restart, data file: tests/reference; error messages: tests/reliability).
 #include "beam_decks.h"
 #include "lammps_fixture.h"
@@ -145,6 +145,29 @@ TEST_F(WrinkleTest, AxisYAndBoth)
   EXPECT_EQ(equal("c_wb[2][1]"), 0.0);    // both: the first rows are kx = 0, ky = 1, 2, ...
   EXPECT_EQ(equal("c_wb[2][2]"), 2.0);
   EXPECT_NEAR(equal("c_wb[2][4]"), 0.5 * kAmp * kAmp, 2 * kAmp * kRowRounding);
+}
+
+// The sheet turned into the xz plane (rows along z) and wrinkled along y: with plane xz the
+// compute returns what it returns for the same sheet in the xy plane (the matched grid: exact);
+// the default plane xy sees no height at all (the wrinkle is an in-plane displacement there).
+TEST_F(WrinkleTest, SheetInTheXzPlane)
+{
+  commands(sheet_deck() + "displace_atoms all rotate 0 0 0 1 0 0 90 units box\n" +
+           "compute w all membrane/wrinkle plane xz grid " + std::to_string(2 * kNx) + " " +
+           std::to_string(kNy) + " axis x\n" + "compute wxy all membrane/wrinkle grid " +
+           std::to_string(2 * kNx) + " " + std::to_string(kNy) + " axis x\n" + "variable h atom " +
+           num(kAmp) + "*sin(2*PI*" + std::to_string(kWaves) + "*x/" + num(kW) +
+           ")\ndisplace_atoms all move 0 v_h 0\n" +
+           "thermo_style custom step c_w[1] c_w[2] c_w[4] c_w[5] c_w[6] c_w[7] c_wxy[2]\n");
+  run(0);
+  const double lambda = kW / kWaves;
+  EXPECT_NEAR(out("w", 1), lambda, kExact * lambda);
+  EXPECT_NEAR(out("w", 2), kAmp, kExact);
+  EXPECT_NEAR(out("w", 4), (kNx - 0.5) * kA, kExact);    // extents along x and z
+  EXPECT_NEAR(out("w", 5), kYmax, kExact);
+  EXPECT_NEAR(out("w", 6), kW, kExact);
+  EXPECT_NEAR(out("w", 7), kLy, kExact);
+  EXPECT_NEAR(out("wxy", 2), 0.0, kExact);
 }
 
 // The reference positions come back from the restart file: the sinusoid's amplitude, where a
