@@ -417,9 +417,17 @@ CASES = [
     ("wrinkle", "axis_missing", {"computes": "compute wrinkle all membrane/wrinkle axis"},
      "axis needs x, y or both"),
     ("wrinkle", "axis_value", {"computes": "compute wrinkle all membrane/wrinkle axis z"},
-     "axis must be x, y or both, got z"),
-    ("wrinkle", "unknown_keyword", {"computes": "compute wrinkle all membrane/wrinkle plane xy"},
-     "Unknown compute membrane/wrinkle keyword: plane"),
+     "axis must be x, y or both (the axes of plane xy), got z"),
+    # the axes are those of the plane (issue 31): y is the normal of plane xz
+    ("wrinkle", "axis_not_in_plane",
+     {"computes": "compute wrinkle all membrane/wrinkle axis y plane xz"},
+     "axis must be x, z or both (the axes of plane xz), got y"),
+    ("wrinkle", "plane_missing", {"computes": "compute wrinkle all membrane/wrinkle plane"},
+     "plane needs xy, xz or yz"),
+    ("wrinkle", "plane_value", {"computes": "compute wrinkle all membrane/wrinkle plane zx"},
+     "plane must be xy, xz or yz, got zx"),
+    ("wrinkle", "unknown_keyword", {"computes": "compute wrinkle all membrane/wrinkle normal z"},
+     "Unknown compute membrane/wrinkle keyword: normal"),
     ("wrinkle", "2d", {**TWO_D,
                        "sheet": "", "bond": "", "pair": "", "comm": "", "integrate": "",
                        "box_fix": "", "damp": "",
@@ -588,6 +596,18 @@ WARNING_CASES = [
       "run": RESTARTED + "reset_atoms id sort yes\nrun 10"},
      "atoms carrying beams have other IDs than when the beams' reference state was taken",
      SWAPPED_ENDS),
+    # LAMMPS's default special_bonds (lj 0 for bonded neighbours) with the contact pair style:
+    # the contacts of the beams' two spheres are dropped (membrane_checks.cpp); two runs, one
+    # warning
+    ("bond", "bonded_contacts_dropped",
+     {"comm": "comm_modify vel yes cutoff 2.0", "run": "run 5\nrun 5"},
+     "pair style membrane/contact drops the contacts of every beam's two spheres"),
+    # the sheet turned into the xz plane, the compute left at its default plane xy
+    # (compute_membrane_wrinkle.cpp); two runs, one warning
+    ("wrinkle", "sheet_not_in_plane",
+     {"sheet": SECTIONS["sheet"] + "\ndisplace_atoms all rotate 0 0 0 1 0 0 90 units box",
+      "run": "run 5\nrun 5"},
+     "the reference sheet spreads 2.59808 along z (the normal of plane xy) but"),
     # compute membrane/bending defined on a curved sheet (compute_membrane_bending.cpp)
     ("bending", "reference_not_flat",
      {"sheet": SECTIONS["sheet"] + "\nvariable zf atom 0.5*x*x\nset group all z v_zf"},
@@ -618,6 +638,9 @@ WARNING_CASES = [
     ("box", "walls_too_fast",
      {"box_fix": "fix box all membrane/box 1.0e7 size 8.0 7.5 center 0 0 0"},
      "walls moved 0.025 in one timestep at step 1, more than 0.01 of the smallest radius 0.5"),
+    # a ramp meant over three chunks, fixed by the first plain run to its 5 steps (issue 31)
+    ("box", "ramp_ended_by_first_run", {"run": "run 5\nrun 5\nrun 5"},
+     "the size ramp from X0 = 8 to X1 = 7.99 ended at step 5 with the first run"),
     ("box", "restart_other_mode",
      {"run": RESTARTED + "fix box all membrane/box 1.0e7 rate 7.99 -0.01 center 0 0 0\nrun 10"},
      "Fix membrane/box box: the restart file was written in another mode"),
@@ -663,6 +686,18 @@ def test_base_deck_runs_without_the_warnings(lmp, tmp_path):
     fired = [l for l in out.splitlines() if "WARNING" in l
              and any(c[3] in l for c in WARNING_CASES)]
     assert not fired, "\n".join(fired)
+
+
+def test_chunked_ramp_with_start_stop_does_not_warn(lmp, tmp_path):
+    """The idiom the ramp warning points to (doc/fix_membrane_box.rst): every chunk names the
+    whole schedule, run N start S stop E, and the ramp spans the three chunks silently."""
+    text = deck(thermo=SECTIONS["thermo"] + "\nthermo_style custom step f_box[1]",
+                run="run 5 start 0 stop 15\nrun 5 start 0 stop 15\nrun 5 start 0 stop 15")
+    proc, out = run_deck(lmp, tmp_path, text)
+    assert proc.returncode == 0, out[-3000:]
+    assert "size ramp" not in out, out[-3000:]
+    assert re.search(r"^\s*15\s+7\.99\s*$", out, re.M), "the ramp did not end at step 15"
+    assert re.search(r"^\s*5\s+7\.99666", out, re.M), "X at step 5 is not a third of the ramp"
 
 
 @pytest.mark.parametrize("case", WARNING_CASES, ids=[f"{c[0]}-{c[1]}" for c in WARNING_CASES])
