@@ -45,6 +45,27 @@ run 400
 
 }    // namespace
 
+// The same gas integrated by fix membrane/nve with its damping (the fused integrator)
+const std::string kFusedGas = [] {
+  std::string deck = kDampedGas;
+  const std::string stock = "fix nve all nve/bpm/sphere\nfix damp all membrane/damping 0.2 0.05\n";
+  deck.replace(deck.find(stock), stock.size(), "fix nve all membrane/nve damp 0.2 0.05\n");
+  return deck;
+}();
+
+TEST_F(MpiCompareTest, FusedIntegratorTallyAndTrajectoryAgree)
+{
+  const SnapshotRequest request{{{"x", 3}, {"v", 3}, {"omega", 3}, {"quat", 4}},
+                                {"f_nve", "f_nve[1]", "f_nve[2]", "ke"}};
+  const auto one = serial(kFusedGas, request);
+  const auto many = parallel(kFusedGas, request);
+  ASSERT_GT(one.values.at("f_nve"), 0.0);
+  for (const auto &[name, value] : one.values)
+    EXPECT_NEAR(many.values.at(name), value, 1e-12 * std::abs(value)) << name << " on " << nprocs();
+  for (const auto &[name, data] : one.atoms)
+    EXPECT_LT(max_rel_diff(data, many.atoms.at(name)), 1e-12) << name << " on " << nprocs();
+}
+
 TEST_F(MpiCompareTest, DampingTallyAndTrajectoryAgree)
 {
   const SnapshotRequest request{{{"x", 3}, {"v", 3}, {"omega", 3}},
