@@ -75,6 +75,8 @@ def summary_rows(c):
                          t4["min"], t4["median"], TARGETS["crumple_ns"], yes(e["holds_ns"]), cpu))
         if name == "crumple":
             for key, setup in (("fused", FUSED), ("fused_every4", FUSED4)):
+                if key not in x:    # results from before fix membrane/nve
+                    continue
                 e, t = x[key], x["runs"][setup]["ns_per_atom_step"]
                 L.append("| crumple, %s | %s / stock | %.3f (%.3f) | <= %g | %s | - | %s |" % (
                     setup[len("MEMBRANE, "):], setup, e["ratio"]["min"], e["ratio"]["median"],
@@ -121,12 +123,17 @@ def contact(x, size):
             "rows": style_rows(x["runs"], "ns_per_atom_step")}
 
 
+FUSED_NOTE = (' "%s" and "%s": fix membrane/nve (doc/fix_membrane_nve.rst: velocity Verlet with '
+              'the damping in the same two passes over the atoms, orientation update cayley) in '
+              'place of fix nve/bpm/sphere + fix membrane/damping.')
+
+
 def crumple(x, size):
     pr = x["prep"]
     return {"W": size["W"], "atoms": x["atoms"], "bonds": x["bonds"] or 0, "X0": pr["X0"],
             "X1": pr["X1"], "prep_steps": pr["steps"], "X2": pr["X2"], "steps": x["steps"],
-            "sections": section_table("set-up", x["runs"]), "every4": EVERY4, "fused": FUSED,
-            "fused4": FUSED4}
+            "sections": section_table("set-up", x["runs"]), "every4": EVERY4,
+            "fused_note": FUSED_NOTE % (FUSED, FUSED4) if FUSED in x["runs"] else ""}
 
 
 def relax(x, size):

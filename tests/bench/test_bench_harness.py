@@ -10,8 +10,9 @@ import pathlib
 import subprocess
 
 SOURCE = pathlib.Path(os.environ.get("MEMBRANE_SOURCE_DIR", pathlib.Path(__file__).parents[2]))
-CASES = ["beam", "contact", "crumple", "scaling", "parallel", "hybrid", "costmodel", "profile"]
-MEASURED_ONLY = {"hybrid", "costmodel", "profile"}    # no target: holds is None
+CASES = ["beam", "contact", "crumple", "relax", "scaling", "parallel", "hybrid", "costmodel",
+         "profile"]
+MEASURED_ONLY = {"hybrid", "costmodel", "profile", "relax"}    # no target: holds is None
 
 
 def numbers(tree):
@@ -59,8 +60,16 @@ def test_tiny_harness_writes_every_case(tmp_path):
                                     "gran/hooke", "membrane/contact hooke"}
     assert contact["atoms"] == 200 and contact["steps"] == 20
     crumple = res["cases"]["crumple"]
-    assert set(crumple["runs"]) == {"stock", "MEMBRANE", "MEMBRANE, beams every 4"}
+    assert set(crumple["runs"]) == {"stock", "MEMBRANE", "MEMBRANE, beams every 4",
+                                    "MEMBRANE, fix membrane/nve",
+                                    "MEMBRANE, fix membrane/nve, beams every 4"}
     assert isinstance(crumple["every4"]["holds"], bool)
+    for key in ("fused", "fused_every4"):
+        assert isinstance(crumple[key]["holds"], bool) and isinstance(crumple[key]["holds_ns"], bool)
+    relax = res["cases"]["relax"]
+    assert set(relax["runs"]) == {"FIRE", "damped, critical", "damped, gamma_t 500"}
+    fire = relax["runs"]["FIRE"]
+    assert fire["converged"] and 0 < fire["steps"] <= 2000 and fire["residual"] <= fire["ftol"]
     assert crumple["prep"]["X2"] < crumple["prep"]["X1"] < crumple["prep"]["X0"]
     for row in res["cases"]["scaling"]["runs"].values():
         assert row["maxrss_kb"] > 0 and row["rss_bytes_per_atom"] > 0
