@@ -148,7 +148,7 @@ def case_relax(run, p, repeat):
             row = runs.setdefault(name, {"steps": x["steps"], "residual": x["residual"],
                                          "ftol": x["ftol"], "converged": x["residual"] <= x["ftol"],
                                          "gamma_t": v.get("gamma_t"), "loop_s": []})
-            row["loop_s"].append(r["loop"])
+            row["loop_s"].append(max(r["loops"], key=lambda loop: loop[1])[0])    # the relaxation
     for row in runs.values():
         row["loop_s"] = stats(row["loop_s"])
     fire, crit = runs["FIRE"], runs["damped, critical"]

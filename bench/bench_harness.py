@@ -75,6 +75,7 @@ def parse_log(text):
         raise RunError("no Loop time line in the log")
     loop, procs, steps, atoms = loops[-1]
     out.update(loop=float(loop), procs=int(procs), steps=int(steps), atoms=int(atoms))
+    out["loops"] = [(float(t), int(n)) for t, _, n, _ in loops]    # every run: time, steps
     last = text[text.rfind("Loop time of"):]
     sections = {}
     for name, avg in re.findall(r"^(\w+)\s+\|\s*\S+\s*\|\s*(\S+)\s*\|", last, re.M):

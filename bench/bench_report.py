@@ -140,7 +140,8 @@ def relax(x, size):
     rows = ["| %s | %s | %d | %s | %.3g | %.3g | %s |" % (
         name, "-" if r["gamma_t"] is None else "%g" % r["gamma_t"], r["steps"],
         "yes" if r["converged"] else "**no** (at the cap)", r["residual"], r["ftol"],
-        fmt(r["loop_s"])) for name, r in x["runs"].items()]
+        "%.3g / %.3g / %.3g" % (r["loop_s"]["min"], r["loop_s"]["median"], r["loop_s"]["max"]))
+        for name, r in x["runs"].items()]
     return {"W": size["W"], "atoms": x["atoms"], "phi": x["phi"], "tol": size["tol"],
             "maxsteps": size["maxsteps"], "rows": "\n".join(rows), "steps_ratio": x["steps_ratio"],
             "ratio": x["ratio"]["min"]}
