@@ -6,9 +6,13 @@ import platform
 import re
 import statistics
 import subprocess
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+
+from membrane.thermo import parse_thermo  # noqa: E402  (the package's one log reader)
 
 
 class RunError(RuntimeError):
@@ -64,17 +68,20 @@ class Runner:
 
 
 def parse_log(text):
-    """Loop time, steps, atoms, procs, the avg column of the timing breakdown (last run)."""
+    """Loop time, steps, atoms, procs (of the last run, from its ``Loop time`` line as
+    membrane.thermo reads it), the avg column of the timing breakdown that follows it."""
     out = {}
     m = re.search(r"^LAMMPS \((.*?)\)", text, re.M)
     if m:
         out["lammps_version"] = m.group(1)
-    loops = re.findall(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms",
-                       text, re.M)
+    info = []
+    parse_thermo(text, allow_incomplete=True, info=info)
+    loops = [run for run in info if "loop_time" in run]
     if not loops:
         raise RunError("no Loop time line in the log")
-    loop, procs, steps, atoms = loops[-1]
-    out.update(loop=float(loop), procs=int(procs), steps=int(steps), atoms=int(atoms))
+    last = loops[-1]
+    out.update(loop=last["loop_time"], procs=last["procs"], steps=last["steps"],
+               atoms=last["atoms"])
     last = text[text.rfind("Loop time of"):]
     sections = {}
     for name, avg in re.findall(r"^(\w+)\s+\|\s*\S+\s*\|\s*(\S+)\s*\|", last, re.M):

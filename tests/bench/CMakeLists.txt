@@ -14,3 +14,7 @@ add_test(NAME bench.report
          COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_report.py)
 set_tests_properties(bench.report PROPERTIES LABELS "bench" ENVIRONMENT "${_env}")
+add_test(NAME bench.log
+         COMMAND ${MEMBRANE_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_log.py)
+set_tests_properties(bench.log PROPERTIES LABELS "bench" ENVIRONMENT "${_env}")

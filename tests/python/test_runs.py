@@ -81,6 +81,17 @@ def test_truncate_dump_keeps_the_frames_before_the_step(tmp_path, cut, kept):
     assert truncate_dump(str(path), cut) == kept             # a second cut changes nothing
 
 
+@pytest.mark.parametrize("cut, kept", [(3000, 2), (10**9, 3)])
+def test_truncate_dump_cuts_a_last_frame_cut_short_and_the_time_line(tmp_path, cut, kept):
+    # the run that stopped was writing step 4500 (dump_modify time yes: ITEM: TIME first)
+    def timed(steps):
+        return "".join(f"ITEM: TIME\n{0.005 * s}\n" + dump_text([s]) for s in steps)
+    path = tmp_path / "dump.atoms"
+    path.write_text(timed([0, 1500, 3000, 4500])[:-12])
+    assert truncate_dump(str(path), cut) == kept
+    assert path.read_text() == timed([0, 1500, 3000][:kept])
+
+
 def log_text(rows, header="Step v_a v_b", loop=True, extra=""):
     body = "".join(" ".join(str(v) for v in r) + "\n" for r in rows)
     end = f"Loop time of 1.0 on 1 procs for {rows[-1][0] - rows[0][0]} steps with 4 atoms\n" \

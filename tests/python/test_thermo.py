@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from membrane.thermo import (LogFormatError, concat_runs, main, parse_thermo, read_series,
-                             read_thermo, run_info)
+                             read_thermo, row_steps, run_info)
 
 LOG = """LAMMPS (4 Feb 2025)
 units lj
@@ -109,3 +109,84 @@ def test_command_line(tmp_path, capsys):
 def test_command_line_error(tmp_path, capsys):
     assert main([str(tmp_path / "missing.log")]) == 2
     assert "LAMMPS log not found" in capsys.readouterr().err
+
+
+# One reader for every log the package and its tests read (membrane.runs stitches by its rows,
+# bench/bench_harness.py and tests/reliability read theirs with it): the cases LAMMPS writes.
+NORM_YES = """LAMMPS (4 Feb 2025)
+units lj
+thermo_modify norm yes
+thermo_style custom step temp pe etotal
+   Step          Temp          PotEng         TotEng
+         0   1.44          -6.7733681     -4.6139081
+        50   0.70303849    -5.6744022     -4.6201198
+Loop time of 0.05 on 1 procs for 50 steps with 4000 atoms
+"""
+MULTI = """LAMMPS (4 Feb 2025)
+thermo_style multi
+------------ Step              0 ----- CPU =            0 (sec) -------------
+TotEng   =        -4.6139 KinEng   =         2.1595 Temp     =         1.4400
+PotEng   =        -6.7734 E_bond   =         0.0000 E_angle  =         0.0000
+Loop time of 0.05 on 1 procs for 50 steps with 4000 atoms
+"""
+STITCHED = """LAMMPS (4 Feb 2025)
+   Step          f_box[1]
+         0   10
+       100   9
+# membrane.runs: log.lammps cut before step 200, where log.resume1.lammps goes on from a checkpoint
+LAMMPS (4 Feb 2025)
+read_restart restart.b
+   Step          f_box[1]
+       200   8
+WARNING: Bond/angle/dihedral extent > half of periodic box length (src/domain.cpp:933)
+       300   7
+Loop time of 2 on 2 procs for 100 steps with 400 atoms
+   Step          f_box[1]
+       300   7
+       400   6
+Loop time of 2 on 2 procs for 100 steps with 400 atoms
+"""
+
+
+@pytest.mark.parametrize("text, allow, steps, column, values, lines", [
+    (LOG, False, [0, 10, 15], "PotEng", [-1.5, -0.125, -2], [5, 6, 10, 12]),
+    (NORM_YES, False, [0, 50], "PotEng", [-6.7733681, -5.6744022], [6, 7]),   # as printed
+    (STITCHED, False, [0, 100, 200, 300, 400], "f_box[1]", [10, 9, 8, 7, 6],
+     [3, 4, 9, 11, 14, 15]),                                 # WARNING inside, runs joined
+    ("Step A\n0 1\n1 2\nWARNING: x\n2 3\n", True, [0, 1, 2], "A", [1, 2, 3], [2, 3, 5]),
+    ("Step A\n0 1\n1 2\n2 3", True, [0, 1, 2], "A", [1, 2, 3], [2, 3, 4]),    # no Loop time
+    ("Step A\n0 1\n1 2\nERROR: Lost atoms (src/thermo.cpp:1)\n2 3\n", True, [0, 1], "A",
+     [1, 2], [2, 3]),                                        # an ERROR ends the table
+], ids=["two_runs", "norm_yes", "stitched", "warning_killed", "no_loop_time", "error"])
+def test_logs_as_lammps_writes_them(text, allow, steps, column, values, lines):
+    series = concat_runs(parse_thermo(text, allow_incomplete=allow))
+    np.testing.assert_array_equal(series["Step"], steps)
+    np.testing.assert_array_equal(series[column], values)
+    assert [line for line, _step in row_steps(text)] == lines
+    rows = text.splitlines()
+    assert [int(rows[line - 1].split()[0]) for line in lines] == [s for _l, s in row_steps(text)]
+
+
+def test_a_log_ending_inside_a_table_is_an_error_unless_allowed():
+    text = "Step A\n0 1\n1 2\n"
+    with pytest.raises(LogFormatError, match="no 'Loop time of' line"):
+        parse_thermo(text)
+    info = []
+    parse_thermo(text, allow_incomplete=True, info=info)
+    assert info[0]["closed"] is False and info[0]["rows"] == 2 and "steps" not in info[0]
+
+
+def test_multi_line_thermo_style_has_no_table():
+    """thermo_style multi (and yaml) write no one-line table: nothing is read, and a series
+    asked of such a log is an error naming it."""
+    assert parse_thermo(MULTI) == []
+    with pytest.raises(LogFormatError, match="log.multi: no thermo table found"):
+        concat_runs(parse_thermo(MULTI), source="log.multi")
+
+
+def test_loop_facts_of_a_stitched_log():
+    info = []
+    parse_thermo(STITCHED, info=info)
+    assert [i["closed"] for i in info] == [True, True, True]   # the comment line ends the first
+    assert [i.get("steps") for i in info] == [None, 100, 100]
+    assert [i["first_line"] for i in info] == [2, 8, 13]

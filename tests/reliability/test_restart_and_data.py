@@ -51,6 +51,7 @@ import numpy as np
 import pytest
 
 from conftest import SOURCE, mpirun
+from membrane.thermo import concat_runs, read_thermo
 
 DECK = SOURCE / "tests" / "reliability" / "decks" / "in.quickstart_restart"
 N = 25000
@@ -91,23 +92,20 @@ def run_all(cmds, cwd):
 
 
 def rows(log):
-    """The thermo rows of a log as {step: [tokens]} (the last table wins on repeated steps
-    except that a run's first row never overwrites the previous run's last), and the header."""
-    header, table, out = None, False, {}
-    for line in log.read_text().splitlines():
-        tok = line.split()
-        if tok and tok[0] == "Step":
-            header, table, first = tok, True, True
-            continue
-        if table:
-            if len(tok) == len(header) and tok[0].isdigit():
-                step = int(tok[0])
-                if not (first and step in out):
-                    out[step] = tok
-                first = False
-            elif line.startswith("Loop time"):
-                table = False
-    return header, out
+    """The header and the thermo rows of a log as {step: row of floats}, read by
+    membrane.thermo (a run's first row, which repeats the previous run's last, is dropped)."""
+    series = concat_runs(read_thermo(str(log)), source=str(log))
+    header = list(series)
+    table = np.column_stack([series[h] for h in header])
+    return header, {int(row[0]): tuple(row) for row in table}
+
+
+def differ(header, x, y, skip=()):
+    """The columns in which rows x and y differ in any bit: the same as in any printed digit,
+    the rows being read from logs written with %.15g (DBL_DIG = 15: distinct strings of 15
+    digits are distinct doubles), -0 against 0 included."""
+    return [h for h, u, v in zip(header, x, y)
+            if h not in skip and np.float64(u).tobytes() != np.float64(v).tobytes()]
 
 
 @pytest.fixture(scope="module")
@@ -148,15 +146,15 @@ def second_half(d, a, b):
 def assert_identical(d, a, b):
     header, ra, rb = second_half(d, a, b)
     for x, y in zip(ra, rb):
-        diff = [h for h, u, v in zip(header, x, y) if u != v]
-        assert not diff, f"{a} vs {b} differ at step {x[0]} in {diff}"
+        diff = differ(header, x, y)
+        assert not diff, f"{a} vs {b} differ at step {x[0]:.0f} in {diff}"
 
 
 def max_rel_diff(d, a, b, nsteps):
     """Largest |a - b| / max|a| per column over steps N..N+nsteps."""
     header, ra, rb = second_half(d, a, b)
-    A = np.array([[float(t) for t in r] for r in ra if int(r[0]) <= N + nsteps])
-    B = np.array([[float(t) for t in r] for r in rb if int(r[0]) <= N + nsteps])
+    A = np.array([r for r in ra if r[0] <= N + nsteps])
+    B = np.array([r for r in rb if r[0] <= N + nsteps])
     scale = np.maximum(np.abs(A).max(axis=0), 1e-300)
     rel = np.abs(A - B).max(axis=0) / scale
     return dict(zip(header, rel))
@@ -171,8 +169,8 @@ def test_restart_continues_the_straight_run_exactly(runs, straight, cont):
 def test_state_at_the_restart_step(runs):
     """The first row after read_restart is the straight run's row at step N."""
     header, ra, rb = second_half(runs, "s1", "c11")
-    assert ra[0] == rb[0]
-    row = dict(zip(header, map(float, rb[0])))
+    assert not differ(header, ra[0], rb[0])
+    row = dict(zip(header, rb[0]))
     # the state is not trivial: the sheet is bent, in contact with the walls, and every tally
     # that would restart at zero if it were lost is far from zero
     assert row["v_Eb"] > 1.0 and row["f_box[10]"] > 1.0 and row["f_box[12]"] > 0
@@ -200,8 +198,8 @@ def test_damped_restart_equals_the_split_run(runs):
     header, ra, rb = second_half(runs, "dsplit", "dc1")
     tally = {"f_damp[1]", "f_damp[2]", "v_balance"}
     for x, y in zip(ra, rb):
-        diff = [h for h, u, v in zip(header, x, y) if u != v and h not in tally]
-        assert not diff, f"dsplit vs dc1 differ at step {x[0]} in {diff}"
+        diff = differ(header, x, y, skip=tally)
+        assert not diff, f"dsplit vs dc1 differ at step {x[0]:.0f} in {diff}"
     rel = max_rel_diff(runs, "dsplit", "dc1", N)
     print("damped split vs restart", {k: f"{v:.1e}" for k, v in rel.items() if v})
     assert max(rel["f_damp[1]"], rel["f_damp[2]"]) <= TALLY_RTOL
@@ -220,8 +218,8 @@ def test_data_file_continuation(runs):
     header, rs, _ = second_half(runs, "s1", "s1")
     hd, rd = rows(runs / "dd1")
     assert hd == header
-    at_n = dict(zip(header, map(float, rs[0])))
-    first = dict(zip(header, map(float, rd[N])))
+    at_n = dict(zip(header, rs[0]))
+    first = dict(zip(header, rd[N]))
     for kept in ["Atoms", "Bonds", "v_mass", "f_box[1]", "f_box[11]"]:
         assert first[kept] == at_n[kept], kept
     # positions kept (contacts and wall energy are functions of the positions only)

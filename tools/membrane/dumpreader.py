@@ -17,6 +17,8 @@ What it does that MDAnalysis 2.4's LAMMPSDUMP reader does not:
   (:func:`membrane.mda.positions` picks them);
 - **streaming**: one pass over the file at open records the byte offset of every frame
   (``reader.offsets``) and its step (``reader.steps``); a frame is parsed when it is read;
+- the frame headers are read by :func:`membrane.dumps.read_header` (the package's one reader of
+  dump headers, also for local dumps and the cuts of :mod:`membrane.runs`);
 - ``.gz`` and ``.bz2`` files are read through :mod:`gzip` / :mod:`bz2` (same numbers);
 - one file per snapshot (``dump ... dump.quickstart.*``): give the pattern with ``*`` or a
   list of files; the files are read in the order of the numbers in their names.
@@ -46,7 +48,7 @@ with warnings.catch_warnings():
     warnings.simplefilter("ignore", DeprecationWarning)  # xdrlib, inside MDAnalysis 2.4
     from MDAnalysis.coordinates import base
 
-from .dumps import open_dump  # noqa: F401  (part of this module's interface)
+from .dumps import Header, open_dump, read_header, read_rows, skip_rows
 from .thermo import LogFormatError
 
 FORMAT = "MEMBRANEDUMP"
@@ -55,97 +57,20 @@ COORDINATE_COLUMNS = {"xu": ("xu", "yu", "zu"), "x": ("x", "y", "z"),
 _SCALED = {"xs", "xsu"}
 
 
-class Header:
-    """The ITEM lines of one frame: step, atom count, box, boundary, column names."""
-
-    def __init__(self, step: int, n_atoms: int, box: np.ndarray, boundary: str,
-                 columns: List[str]):
-        self.step, self.n_atoms, self.box = step, n_atoms, box
-        self.boundary, self.columns = boundary, columns
-
-    @property
-    def triclinic(self) -> bool:
-        return self.box.shape[1] == 3
-
-    def edges(self) -> Tuple[np.ndarray, np.ndarray]:
-        """(lo, box vectors a, b, c as rows) of the box, from the dump's bounds."""
-        if not self.triclinic:
-            lo = self.box[:, 0].copy()
-            return lo, np.diag(self.box[:, 1] - self.box[:, 0])
-        (xlo_b, xhi_b, xy), (ylo_b, yhi_b, xz), (zlo, zhi, yz) = self.box
-        xlo = xlo_b - min(0.0, xy, xz, xy + xz)
-        xhi = xhi_b - max(0.0, xy, xz, xy + xz)
-        ylo = ylo_b - min(0.0, yz)
-        yhi = yhi_b - max(0.0, yz)
-        vectors = np.array([[xhi - xlo, 0, 0], [xy, yhi - ylo, 0], [xz, yz, zhi - zlo]])
-        return np.array([xlo, ylo, zlo]), vectors
-
-
-def read_header(handle, where: str) -> Optional[Header]:
-    """The header of the next frame of ``handle`` (at an ``ITEM: TIMESTEP`` line, blank lines
-    skipped), leaving it at the first atom row; None at the end of the file."""
-    line = handle.readline()
-    while line and not line.strip():
-        line = handle.readline()
-    if not line:
-        return None
-
-    def need(what: str) -> bytes:
-        text = handle.readline()
-        if not text:
-            raise LogFormatError(f"{where}: dump ends early (expected {what})")
-        return text
-
-    if not line.startswith(b"ITEM: TIMESTEP"):
-        raise LogFormatError(f"{where}: expected 'ITEM: TIMESTEP', found {line.strip()!r}")
-    text = need("the timestep")
-    try:
-        step = int(text.split()[0])
-    except (ValueError, IndexError):
-        raise LogFormatError(f"{where}: timestep is not an integer") from None
-    n_atoms, box, boundary = None, None, ""
-    while True:
-        line = need("'ITEM: ATOMS'")
-        if line.startswith(b"ITEM: NUMBER OF ATOMS"):
-            text = need("the atom count")
-            try:
-                n_atoms = int(text.split()[0])
-            except (ValueError, IndexError):
-                raise LogFormatError(f"{where}: atom count is not an integer") from None
-        elif line.startswith(b"ITEM: BOX BOUNDS"):
-            words = line.decode().split()[3:]
-            boundary = " ".join(w for w in words if w not in ("xy", "xz", "yz"))
-            rows = [need("box bounds") for _ in range(3)]
-            try:
-                box = np.array([[float(v) for v in r.split()] for r in rows])
-            except ValueError:
-                raise LogFormatError(f"{where}: bad box bounds at step {step}") from None
-        elif line.startswith(b"ITEM: ATOMS"):
-            columns = line.decode().split()[2:]
-            break
-        elif line.startswith((b"ITEM: UNITS", b"ITEM: TIME")):
-            need("its value")
-        else:
-            raise LogFormatError(f"{where}: unexpected {line.strip()!r} at step {step}")
-    if n_atoms is None or box is None:
-        raise LogFormatError(f"{where}: frame at step {step} lacks NUMBER OF ATOMS or BOX "
-                             "BOUNDS")
-    return Header(step, n_atoms, box, boundary, columns)
-
-
 def index_dump(path: str) -> Tuple[List[int], List[int], Header]:
     """(byte offsets, steps, first header) of every frame; checks that each is complete."""
     offsets, steps, first = [], [], None
     with open_dump(path) as handle:
         while True:
             offset = handle.tell()
-            head = read_header(handle, f"{path}: frame {len(offsets)}")
+            where = f"{path}: frame {len(offsets)}"
+            head = read_header(handle, where)
             if head is None:
                 break
-            for k in range(head.n_atoms):
-                if not handle.readline():
-                    raise LogFormatError(f"{path}: dump ends inside the frame at step "
-                                         f"{head.step} ({k} of {head.n_atoms} rows)")
+            if head.kind != "atoms":
+                raise LogFormatError(f"{where}: a dump local, not an atom dump (read it with "
+                                     "membrane.dumps.read_local_dump)")
+            skip_rows(handle, head, where)
             offsets.append(offset)
             steps.append(head.step)
             first = first or head
@@ -272,18 +197,7 @@ class MembraneDumpReader(base.ReaderBase):
         return ts
 
     def _parse_rows(self, head: Header, where: str) -> Dict[str, np.ndarray]:
-        ncol = len(head.columns)
-        block = b"".join(self._file.readline() for _ in range(head.n_atoms))
-        try:
-            values = np.array(block.split(), dtype=np.float64)
-        except ValueError:
-            raise LogFormatError(f"{where}: non-number in the rows at step {head.step}") \
-                from None
-        if values.size != head.n_atoms * ncol:
-            widths = sorted({len(r.split()) for r in block.splitlines()})
-            raise LogFormatError(f"{where}: rows at step {head.step} have {widths} fields, "
-                                 f"the header {ncol}")
-        table = values.reshape(head.n_atoms, ncol)
+        table = read_rows(self._file, head, where)
         order = np.argsort(table[:, head.columns.index("id")], kind="stable") \
             if "id" in head.columns else np.arange(head.n_atoms)
         return {name: table[order, k] for k, name in enumerate(head.columns)}

@@ -69,22 +69,197 @@ def open_dump(path: str):
     return open(path, "rb")
 
 
+class DumpCutShort(LogFormatError):
+    """A dump that ends inside a frame (its header or its rows): a run killed while writing."""
+
+
+class Header:
+    """The ITEM lines of one dump frame: ``step``, ``kind`` ("atoms" for ``dump custom``,
+    "local" for ``dump local``), ``count`` (atoms or entries), ``box`` (3 x 2 lo/hi, or 3 x 3
+    with the tilt factors of a triclinic box), ``boundary`` (e.g. ``"ss ss ss"``) and the
+    ``columns`` of the rows; ``units`` and ``time`` where the dump has them (``dump_modify
+    units yes`` / ``time yes``), else None."""
+
+    def __init__(self, step: int, kind: str, count: int, box: np.ndarray, boundary: str,
+                 columns: List[str], units: Optional[str] = None, time: Optional[float] = None):
+        self.step, self.kind, self.count, self.box = step, kind, count, box
+        self.boundary, self.columns = boundary, columns
+        self.units, self.time = units, time
+
+    @property
+    def n_atoms(self) -> int:
+        return self.count
+
+    @property
+    def triclinic(self) -> bool:
+        return self.box.shape[1] == 3
+
+    def edges(self):
+        """(lo, box vectors a, b, c as rows) of the box, from the dump's bounds."""
+        if not self.triclinic:
+            lo = self.box[:, 0].copy()
+            return lo, np.diag(self.box[:, 1] - self.box[:, 0])
+        (xlo_b, xhi_b, xy), (ylo_b, yhi_b, xz), (zlo, zhi, yz) = self.box
+        xlo = xlo_b - min(0.0, xy, xz, xy + xz)
+        xhi = xhi_b - max(0.0, xy, xz, xy + xz)
+        ylo = ylo_b - min(0.0, yz)
+        yhi = yhi_b - max(0.0, yz)
+        vectors = np.array([[xhi - xlo, 0, 0], [xy, yhi - ylo, 0], [xz, yz, zhi - zlo]])
+        return np.array([xlo, ylo, zlo]), vectors
+
+
+_COUNTS = {b"ITEM: NUMBER OF ATOMS": "atoms", b"ITEM: NUMBER OF ENTRIES": "local"}
+_ROWS = {"atoms": b"ITEM: ATOMS", "local": b"ITEM: ENTRIES"}
+
+
+def read_header(handle, where: str) -> Optional[Header]:
+    """The header of the next frame of the binary file ``handle`` (at its first ITEM line,
+    blank lines skipped), leaving it at the first row; None at the end of the file.
+
+    This is the package's one reader of dump headers (atom dumps through
+    :mod:`membrane.dumpreader`, local dumps through :func:`read_local_dump`, the cuts of
+    :func:`membrane.runs.truncate_dump`). A frame is, as LAMMPS writes it (DumpCustom and
+    DumpLocal ``header_item``): ``ITEM: UNITS`` and its value (first frame only, ``dump_modify
+    units yes``), ``ITEM: TIME`` and its value (``dump_modify time yes``), ``ITEM: TIMESTEP``
+    and the step, then in any order ``ITEM: NUMBER OF ATOMS`` or ``ENTRIES`` and its count, ``ITEM: BOX BOUNDS [xy xz yz] <flags>`` and three lines of
+    two (orthogonal) or three (triclinic) numbers, and last ``ITEM: ATOMS`` or ``ITEM: ENTRIES``
+    with the column names. A file ending inside a header is :class:`DumpCutShort`, anything
+    else out of place a :class:`LogFormatError`, both naming ``where`` and the step."""
+    line = handle.readline()
+    while line and not line.strip():
+        line = handle.readline()
+    if not line:
+        return None
+
+    def need(what: str) -> bytes:
+        text = handle.readline()
+        if not text:
+            raise DumpCutShort(f"{where}: dump ends early (expected {what})")
+        return text
+
+    units, time = None, None
+    while line.startswith((b"ITEM: UNITS", b"ITEM: TIME\n", b"ITEM: TIME\r")):
+        value = need("its value").decode(errors="replace").strip()
+        if line.startswith(b"ITEM: UNITS"):
+            units = value
+        else:
+            try:
+                time = float(value)
+            except ValueError:
+                raise LogFormatError(f"{where}: time is not a number") from None
+        line = need("'ITEM: TIMESTEP'")
+    if not line.startswith(b"ITEM: TIMESTEP"):
+        raise LogFormatError(f"{where}: expected 'ITEM: TIMESTEP', found "
+                             f"{line.strip().decode(errors='replace')!r}")
+    text = need("the timestep")
+    try:
+        step = int(text.split()[0])
+    except (ValueError, IndexError):
+        raise LogFormatError(f"{where}: timestep is not an integer") from None
+    kind, count, box, boundary = None, None, None, ""
+    while True:
+        line = need("'ITEM: ATOMS' or 'ITEM: ENTRIES'")
+        if line.strip() in _COUNTS:
+            kind = _COUNTS[line.strip()]
+            text = need("the count")
+            try:
+                count = int(text.split()[0])
+            except (ValueError, IndexError):
+                raise LogFormatError(f"{where}: count is not an integer at step {step}") \
+                    from None
+        elif line.startswith(b"ITEM: BOX BOUNDS"):
+            words = line.decode(errors="replace").split()[3:]
+            boundary = " ".join(w for w in words if w not in ("xy", "xz", "yz"))
+            rows = [need("box bounds") for _ in range(3)]
+            try:
+                box = np.array([[float(v) for v in r.split()] for r in rows])
+            except ValueError:
+                raise LogFormatError(f"{where}: bad box bounds at step {step}") from None
+            if box.ndim != 2 or box.shape[1] not in (2, 3):
+                raise LogFormatError(f"{where}: bad box bounds at step {step}")
+        elif line.startswith((b"ITEM: ATOMS", b"ITEM: ENTRIES")):
+            columns = line.decode(errors="replace").split()[2:]
+            break
+        else:
+            raise LogFormatError(f"{where}: unexpected "
+                                 f"{line.strip().decode(errors='replace')!r} at step {step}")
+    if count is None or box is None:
+        raise LogFormatError(f"{where}: frame at step {step} lacks NUMBER OF ATOMS (or "
+                             "ENTRIES) or BOX BOUNDS")
+    if not line.startswith(_ROWS[kind]):
+        raise LogFormatError(f"{where}: frame at step {step} has a count of {kind} rows but "
+                             f"{line.split()[1].decode(errors='replace')} columns")
+    return Header(step, kind, count, box, boundary, columns, units, time)
+
+
+def skip_rows(handle, head: Header, where: str) -> None:
+    """Read past the rows of the frame whose header was just read."""
+    for k in range(head.count):
+        if not handle.readline():
+            raise DumpCutShort(f"{where}: dump ends inside the frame at step {head.step} "
+                               f"({k} of {head.count} rows)")
+
+
+def read_rows(handle, head: Header, where: str) -> np.ndarray:
+    """The rows of the frame whose header was just read, (count, columns) float64, in file
+    order."""
+    lines = [handle.readline() for _ in range(head.count)]
+    if head.count and not lines[-1]:
+        got = sum(1 for r in lines if r)
+        raise DumpCutShort(f"{where}: dump ends inside the frame at step {head.step} "
+                           f"({got} of {head.count} rows)")
+    block = b"".join(lines)
+    ncol = len(head.columns)
+    try:
+        values = np.array(block.split(), dtype=np.float64)
+    except ValueError:
+        raise LogFormatError(f"{where}: non-number in the rows at step {head.step}") from None
+    if values.size != head.count * ncol:
+        widths = sorted({len(r.split()) for r in block.splitlines()})
+        raise LogFormatError(f"{where}: rows at step {head.step} have {widths} fields, "
+                             f"the header {ncol}")
+    return values.reshape(head.count, ncol)
+
+
 def dump_kind(path: str) -> Optional[str]:
-    """What a file is, from its first ITEM lines: "atoms" (``dump custom``: ``ITEM: NUMBER
-    OF ATOMS``), "local" (``dump local``: ``ITEM: NUMBER OF ENTRIES``), or None (no dump,
-    e.g. a log). A pattern with ``*`` or a list (one file per snapshot) is "atoms"."""
+    """What a file is, from its first frame's header (:func:`read_header`): "atoms"
+    (``dump custom``), "local" (``dump local``), or None (no dump, e.g. a log: its first line
+    is not an ITEM line of a frame's start). A pattern with ``*`` or a list (one file per snapshot) is
+    "atoms"."""
     if isinstance(path, (list, tuple)) or "*" in os.fspath(path):
         return "atoms"
     if not os.path.isfile(path):
         raise FileNotFoundError(f"LAMMPS dump not found: {path}")
     with open_dump(path) as handle:
-        for _ in range(4):
-            line = handle.readline().strip()
-            if line == b"ITEM: NUMBER OF ATOMS":
-                return "atoms"
-            if line == b"ITEM: NUMBER OF ENTRIES":
-                return "local"
-    return None
+        line = handle.readline()
+        while line and not line.strip():
+            line = handle.readline()
+        if not line.startswith((b"ITEM: TIMESTEP", b"ITEM: UNITS", b"ITEM: TIME")):
+            return None
+        handle.seek(0)
+        head = read_header(handle, path)
+    return head.kind if head else None
+
+
+def read_local_dump(path: str) -> List[Frame]:
+    """Snapshots of a ``dump local`` text file (``ITEM: ENTRIES`` columns, in file order;
+    ``box`` the lo/hi columns of the bounds)."""
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"LAMMPS dump not found: {path}")
+    frames: List[Frame] = []
+    with open_dump(path) as handle:
+        while True:
+            where = f"{path}: frame {len(frames)}"
+            head = read_header(handle, where)
+            if head is None:
+                return frames
+            if head.kind != "local":
+                raise LogFormatError(f"{where}: an atom dump, not a dump local (read it with "
+                                     "membrane.mda)")
+            data = read_rows(handle, head, where)
+            frames.append(Frame(step=head.step, box=head.box[:, :2].copy(),
+                                columns={n: data[:, k] for k, n in enumerate(head.columns)}))
 
 
 def _read_lines(path: str, what: str) -> List[str]:
@@ -94,92 +269,6 @@ def _read_lines(path: str, what: str) -> List[str]:
         raise FileNotFoundError(f"{what} not found: {path}")
     with open(path, encoding="utf-8", errors="replace") as handle:
         return handle.read().splitlines()
-
-
-def _read_dump(path: str, count_item: str, rows_item: str) -> List[Frame]:
-    lines = _read_lines(path, "LAMMPS dump")
-    frames: List[Frame] = []
-    i = 0
-    n = len(lines)
-
-    def need(k: int, what: str) -> str:
-        if k >= n:
-            raise LogFormatError(f"{path}:{n}: dump ends early (expected {what})")
-        return lines[k]
-
-    while i < n:
-        if not lines[i].strip():
-            i += 1
-            continue
-        if not lines[i].startswith("ITEM: TIMESTEP"):
-            raise LogFormatError(f"{path}:{i + 1}: expected 'ITEM: TIMESTEP', found "
-                                 f"{lines[i].strip()!r}")
-        text = need(i + 1, "the timestep")
-        try:
-            step = int(text.split()[0])
-        except (ValueError, IndexError):
-            raise LogFormatError(f"{path}:{i + 2}: timestep is not an integer") from None
-        i += 2
-        count = None
-        box = np.zeros((3, 2))
-        while True:
-            line = need(i, f"'ITEM: {rows_item}'")
-            if line.startswith(f"ITEM: {count_item}"):
-                text = need(i + 1, "a count")
-                try:
-                    count = int(text.split()[0])
-                except (ValueError, IndexError):
-                    raise LogFormatError(f"{path}:{i + 2}: count is not an integer") from None
-                i += 2
-            elif line.startswith("ITEM: BOX BOUNDS"):
-                for k in range(3):
-                    words = need(i + 1 + k, "box bounds").split()
-                    try:
-                        box[k] = [float(words[0]), float(words[1])]
-                    except (ValueError, IndexError):
-                        raise LogFormatError(f"{path}:{i + 2 + k}: bad box bounds") from None
-                i += 4
-            elif line.startswith(f"ITEM: {rows_item}"):
-                names = line.split()[2:]
-                i += 1
-                break
-            elif line.startswith("ITEM:"):
-                raise LogFormatError(f"{path}:{i + 1}: unexpected {line.strip()!r}")
-            else:
-                raise LogFormatError(f"{path}:{i + 1}: expected an ITEM line, found "
-                                     f"{line.strip()!r}")
-        if count is None:
-            raise LogFormatError(f"{path}:{i}: snapshot at step {step} has no "
-                                 f"'ITEM: {count_item}'")
-        if i + count > n:
-            raise LogFormatError(f"{path}:{n}: dump ends inside the snapshot at step {step} "
-                                 f"({n - i} of {count} rows)")
-        block = lines[i:i + count]
-        try:
-            data = np.array([[float(w) for w in row.split()] for row in block], dtype=float)
-        except ValueError:
-            for k, row in enumerate(block):
-                try:
-                    [float(w) for w in row.split()]
-                except ValueError:
-                    raise LogFormatError(f"{path}:{i + k + 1}: non-number in dump row "
-                                         f"{row.strip()!r}") from None
-            raise
-        if count == 0:
-            data = np.zeros((0, len(names)))
-        if data.ndim != 2 or data.shape[1] != len(names):
-            widths = {len(r.split()) for r in block}
-            raise LogFormatError(f"{path}:{i + 1}: rows of the snapshot at step {step} have "
-                                 f"{sorted(widths)} fields, the header {len(names)}")
-        columns = {name: data[:, k] for k, name in enumerate(names)}
-        frames.append(Frame(step=step, box=box, columns=columns))
-        i += count
-    return frames
-
-
-def read_local_dump(path: str) -> List[Frame]:
-    """Snapshots of a ``dump local`` text file (``ITEM: ENTRIES`` columns, in file order)."""
-    return _read_dump(path, "NUMBER OF ENTRIES", "ENTRIES")
 
 
 @dataclass

@@ -16,7 +16,8 @@ written again by the continuation (the first one at the checkpoint's step itself
 
 Stitching (:func:`stitch_logs`): each log is cut before the first thermo row of the next log
 (the continuation's rows from its restart step on replace the earlier log's), so the stitched
-log reads as one run's log (:mod:`membrane.thermo`). :func:`stitch` writes a folder with the
+log reads as one run's log; the rows are found by :func:`membrane.thermo.row_steps`, the rule
+every reader of the logs uses. :func:`stitch` writes a folder with the
 stitched ``log.lammps`` and links to every other output, for :mod:`membrane.figures`.
 
 Command line::
@@ -45,7 +46,8 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .thermo import concat_runs, is_aside, read_thermo
+from .dumps import DumpCutShort, read_header, skip_rows
+from .thermo import concat_runs, read_thermo, row_steps
 
 CHECKPOINTS = ("a", "b")                 # restart.a / restart.b of the decks' -var checkpoint
 FINISHED = "finished"                    # run_figure.sh writes it when the deck has ended
@@ -115,22 +117,27 @@ def newest_checkpoint(folder: str) -> Optional[Tuple[str, int]]:
 
 def truncate_dump(path: str, step: int) -> int:
     """Cut the LAMMPS text dump ``path`` (custom or local) before the first frame whose
-    ``ITEM: TIMESTEP`` is ``step`` or later; returns the number of frames kept."""
+    ``ITEM: TIMESTEP`` is ``step`` or later, and before a last frame cut short (the run that
+    stopped was writing it: its step is past the checkpoint's); returns the number of frames
+    kept. The frames are read by :func:`membrane.dumps.read_header`."""
     kept = 0
     cut = None
     with open(path, "rb") as handle:
-        offset = 0
-        pending = None                              # offset of an ``ITEM: TIMESTEP`` line
-        for line in handle:
-            if pending is not None:
-                if int(line.split()[0]) >= step:
-                    cut = pending
+        while True:
+            offset = handle.tell()
+            where = f"{path}: frame {kept}"
+            try:
+                head = read_header(handle, where)
+                if head is None:
                     break
-                kept += 1
-                pending = None
-            elif line.startswith(b"ITEM: TIMESTEP"):
-                pending = offset
-            offset += len(line)
+                if head.step >= step:
+                    cut = offset
+                    break
+                skip_rows(handle, head, where)
+            except DumpCutShort:
+                cut = offset
+                break
+            kept += 1
     if cut is not None:
         with open(path, "r+b") as handle:
             handle.truncate(cut)
@@ -175,31 +182,10 @@ def folder_series(folder: str, info: Optional[List[dict]] = None) -> Dict[str, n
     return concat_runs(parts, source=folder)
 
 
-def _row_steps(lines: Sequence[str]):
-    """(index, step) of every thermo row in ``lines``: a line after a ``Step`` header that
-    starts with a number, until a line that does not, a WARNING between rows going on
-    (membrane.thermo's table rule)."""
-    header = False
-    for k, line in enumerate(lines):
-        words = line.split()
-        if words and words[0] == "Step":
-            header = True
-        elif header and words and not is_aside(words):
-            try:
-                yield k, int(float(words[0]))
-            except ValueError:
-                header = False
-
-
-def _first_row_step(text: str) -> Optional[int]:
-    """Step of the first thermo row of a log text."""
-    return next((step for _k, step in _row_steps(text.splitlines())), None)
-
-
-def _cut_before_step(text: str, step: int) -> str:
+def _cut_before_step(text: str, step: int, source: Optional[str] = None) -> str:
     """``text`` up to the first thermo row whose step is ``step`` or later."""
     lines = text.splitlines(keepends=True)
-    cut = next((k for k, s in _row_steps(lines) if s >= step), len(lines))
+    cut = next((line - 1 for line, s in row_steps(text, source) if s >= step), len(lines))
     return "".join(lines[:cut])
 
 
@@ -212,11 +198,12 @@ def stitch_logs(paths: Sequence[str]) -> str:
             texts.append(handle.read())
     out = []
     for k, text in enumerate(texts):
-        step = _first_row_step(texts[k + 1]) if k + 1 < len(texts) else None
-        if step is None:
+        rows = row_steps(texts[k + 1], paths[k + 1]) if k + 1 < len(texts) else []
+        if not rows:
             out.append(text)
             continue
-        out.append(_cut_before_step(text, step))
+        step = rows[0][1]
+        out.append(_cut_before_step(text, step, paths[k]))
         out.append(f"# membrane.runs: {os.path.basename(paths[k])} cut before step {step}, "
                    f"where {os.path.basename(paths[k + 1])} goes on from a checkpoint\n")
     return "".join(out)

@@ -17,6 +17,13 @@ What is an error (:class:`LogFormatError`, naming the file and line):
 A table also ends, without error, at a line that is not a row (``ERROR: ...``, a command
 echo); ``WARNING:`` lines inside a table are skipped and the table goes on.
 
+This is the package's one reader of thermo tables: :mod:`membrane.runs` cuts and stitches
+logs at the rows it finds (:func:`row_steps`), the tests and bench/bench_harness.py read their
+logs and ``Loop time`` facts with it. Only LAMMPS's one-line thermo styles (``one``,
+``custom``) whose first column is ``step`` are tables; ``thermo_style multi`` / ``yaml`` logs
+have none. The numbers are those printed: with ``thermo_modify norm yes`` (the default of
+``units lj``) the extensive columns are per atom, and nothing here undoes that.
+
 Command line::
 
     python3 -m membrane.thermo log.lammps              # list runs and columns
@@ -30,7 +37,7 @@ import argparse
 import os
 import re
 import sys
-from typing import Dict, List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -66,13 +73,14 @@ def parse_thermo(text: str, source: Optional[str] = None, allow_incomplete: bool
     A table starts at a line whose first word is ``Step`` (LAMMPS's one-line thermo style)
     and holds the following rows whose fields are all numbers and as many as the header's.
     ``source`` names the file in error messages. If ``info`` is a list, one dict per table is
-    appended to it: ``first_line``, ``closed`` (a ``Loop time`` line followed), and from the
-    ``Loop time`` line ``procs``, ``steps``, ``atoms``, ``loop_time``.
+    appended to it: ``first_line``, ``header``, ``lines`` (the line number, from 1, of each
+    row), ``rows``, ``closed`` (a ``Loop time`` line followed), and from the ``Loop time``
+    line ``procs``, ``steps``, ``atoms``, ``loop_time``.
     """
     tables: List[Table] = []
     header: List[str] | None = None
     rows: List[List[float]] = []
-    meta: dict = {}
+    meta: dict = {"lines": []}
     loop = re.compile(r"Loop time of\s+(\S+)\s+on\s+(\d+)\s+procs\s+for\s+(\d+)\s+steps\s+with\s+(\d+)\s+atoms")
 
     def close(closed: bool) -> None:
@@ -84,7 +92,7 @@ def parse_thermo(text: str, source: Optional[str] = None, allow_incomplete: bool
             meta["rows"] = len(rows)
             if info is not None:
                 info.append(meta)
-        header, rows, meta = None, [], {}
+        header, rows, meta = None, [], {"lines": []}
 
     lines = text.splitlines()
     for lineno, line in enumerate(lines, start=1):
@@ -92,7 +100,7 @@ def parse_thermo(text: str, source: Optional[str] = None, allow_incomplete: bool
         if words and words[0] == "Step" and not any(_is_number(w) for w in words):
             close(False)
             header = words
-            meta = {"first_line": lineno, "header": words}
+            meta = {"first_line": lineno, "header": words, "lines": []}
             continue
         if header is None:
             match = loop.search(line)
@@ -104,6 +112,7 @@ def parse_thermo(text: str, source: Optional[str] = None, allow_incomplete: bool
             bad = [w for w in words if not _is_number(w)]
             if len(words) == len(header) and not bad:
                 rows.append([float(w) for w in words])
+                meta["lines"].append(lineno)
                 continue
             if allow_incomplete and lineno == len(lines):
                 break  # a last row cut short: keep the complete rows
@@ -130,6 +139,15 @@ def parse_thermo(text: str, source: Optional[str] = None, allow_incomplete: bool
                 f"complete rows")
         close(False)
     return tables
+
+
+def row_steps(text: str, source: Optional[str] = None) -> List[Tuple[int, int]]:
+    """(line number from 1, step) of every thermo row of a log text, in order, by the rule of
+    :func:`parse_thermo` (a log that ends inside a table is accepted: a run that was killed)."""
+    info: List[dict] = []
+    tables = parse_thermo(text, source=source, allow_incomplete=True, info=info)
+    return [(line, int(step)) for table, meta in zip(tables, info) if "Step" in table
+            for line, step in zip(meta["lines"], table["Step"])]
 
 
 def read_thermo(path: str, allow_incomplete: bool = False,
