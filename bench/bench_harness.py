@@ -12,7 +12,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 
-from membrane.thermo import parse_thermo  # noqa: E402  (the package's one log reader)
+from membrane.io.thermo import parse_thermo  # noqa: E402  (the package's one log reader)
 
 
 class RunError(RuntimeError):
@@ -69,7 +69,7 @@ class Runner:
 
 def parse_log(text):
     """Loop time, steps, atoms, procs (of the last run, from its ``Loop time`` line as
-    membrane.thermo reads it), the avg column of the timing breakdown that follows it."""
+    membrane.io.thermo reads it), the avg column of the timing breakdown that follows it."""
     out = {}
     m = re.search(r"^LAMMPS \((.*?)\)", text, re.M)
     if m:

@@ -16,14 +16,14 @@
 #                     W = 80 with --with fig6-full adds the W = 40 curve of the fig6 run
 #   --seeds "S1 S2.." an ensemble: one run per seed (-var seed S, each in its own folder, no
 #                     checkpoints), each member's figure in OUT/seeds/seed-S/<fig>/, and the
-#                     ensemble's numbers (mean, 95% CI; python3 -m membrane.ensemble) in OUT/
+#                     ensemble's numbers (mean, 95% CI; python3 -m membrane.stats.ensemble) in OUT/
 #                     (OUT = --out DIR/<fig>, default examples/<fig>/results/ensemble)
 #   -var NAME VALUE   passed to lmp (part of the run folder's name)
 # Long runs (mode full, or --resume, or --checkpoint) run in a folder outside the work tree,
 #   ${MEMBRANE_RUNS:-${XDG_CACHE_HOME:-~/.cache}/membrane/runs}/figN-<mode>[-NAME-VALUE...],
 # with checkpoints (the deck's -var checkpoint: restart.a/restart.b, restart.end at the end), a
 # log per continuation (log.resume<K>.lammps) and cmd.txt (every command, where it resumed, wall
-# times); the figures are made from the stitched logs and dumps (python3 -m membrane.runs) into
+# times); the figures are made from the stitched logs and dumps (python3 -m membrane.workflow.runs) into
 # examples/figN/results/<mode>/ with the stitched log (log.lammps.gz) and cmd.txt beside them.
 # Each examples/figN/run.sh calls this with its own name.
 # Environment (for a copy of examples/ outside the repository, set the first three):
@@ -79,7 +79,7 @@ command -v "$LMP" >/dev/null 2>&1 || {
   say "no lmp at $LMP: set LMP to the lmp with the MEMBRANE styles (build/lmp of the repository)"
   exit 1
 }
-[ -f "$tools/membrane/figures.py" ] || {
+[ -f "$tools/membrane/figures/make.py" ] || {
   say "no Python package membrane in $tools: set MEMBRANE_TOOLS to the repository's tools/"
   exit 1
 }
@@ -122,7 +122,7 @@ if [ -n "$seeds" ]; then
   done
   say "the ensemble of $(echo "$seeds" | wc -w) runs: $ens"
   # shellcheck disable=SC2086 # members is a list of paths
-  py -m membrane.ensemble "$fig" $members --out "$ens"
+  py -m membrane.stats.ensemble "$fig" $members --out "$ens"
   exit 0
 fi
 
@@ -131,8 +131,8 @@ if [ "$mode" = quick ] && [ "$resume" = 0 ] && [ -z "$checkpoint" ]; then
   cd "$here/results"
   say "stage 1 of 2: running in.$fig on $np rank(s) into $here/results (thermo: cpuremain = time left)"
   deck log.lammps
-  say "stage 2 of 2: making the figure ($PYTHON -m membrane.figures)"
-  py -m membrane.figures "$examples" --only "$fig" --variant "$mode"
+  say "stage 2 of 2: making the figure ($PYTHON -m membrane.figures.make)"
+  py -m membrane.figures.make "$examples" --only "$fig" --variant "$mode"
   say "done: $here/results"
   exit 0
 fi
@@ -153,7 +153,7 @@ fi
 if [ -f finished ]; then
   say "the run in $folder has finished: making its figures only"
 elif [ "$resume" = 1 ] && [ -f log.lammps ]; then
-  facts=$(py -m membrane.runs prepare .) || {
+  facts=$(py -m membrane.workflow.runs prepare .) || {
     say "cannot go on in $folder (see above)"
     exit 1
   }
@@ -176,7 +176,7 @@ else
 fi
 
 say "making the figures ($figures) from the stitched logs and dumps"
-py -m membrane.runs stitch . stitched >/dev/null
+py -m membrane.workflow.runs stitch . stitched >/dev/null
 also=
 for r in $with; do
   case "$r" in /*) ;; *) r="$runs/$r" ;; esac
@@ -188,7 +188,7 @@ for f in $figures; do
   out=${out:-$examples/$f/results/$mode}
   mkdir -p "$out"
   # shellcheck disable=SC2086 # also is a list of words
-  py -m membrane.runs figure "$f" . "$examples/$f" "$out" --variant "$mode" $also
+  py -m membrane.workflow.runs figure "$f" . "$examples/$f" "$out" --variant "$mode" $also
   gzip -9 -n -c stitched/log.lammps >"$out/log.lammps.gz"
   cp cmd.txt "$out/cmd.txt"
 done

@@ -2,7 +2,7 @@
 # Multiple time stepping against the plain integration: the quick figures with
 # bond_style membrane/beam every K (-var membrane_beam_every K) over the seeds of the committed
 # ensembles (examples/figN/results/ensemble, every 1), then each number compared
-# (python3 -m membrane.ensemble_compare: the test ensemble's mean in the reference's 95% CI,
+# (python3 -m membrane.stats.ensemble_compare: the test ensemble's mean in the reference's 95% CI,
 # Welch's t test, the paired differences of the same seeds).
 #   sh examples/mts/run.sh [K] [FIGURES]      (default: 4, all six; ~40 core-minutes for K = 4)
 # writes examples/mts/results/everyK/<fig>/<fig>.json (the ensembles) and
@@ -28,7 +28,7 @@ done
     echo
     echo "## $fig"
     echo
-    PYTHONPATH="$root/tools" "${PYTHON:-/usr/bin/python3}" -m membrane.ensemble_compare \
+    PYTHONPATH="$root/tools" "${PYTHON:-/usr/bin/python3}" -m membrane.stats.ensemble_compare \
       "$root/examples/$fig/results/ensemble/$fig.json" "$out/$fig/$fig.json" \
       --ref-name "every 1" --test-name "every $k"
   done

@@ -26,7 +26,7 @@ if TOOLS and os.path.isdir(TOOLS):
 import numpy as np  # noqa: E402
 
 from membrane import mda  # noqa: E402
-from membrane.common import plt  # noqa: E402
+from membrane.io.output import plt  # noqa: E402
 
 DIAMETER = 1.0   # in.quickstart: membrane/sheet ... diameter 1.0
 YS = 1.0e7       # potentials/paper.membrane: membrane_Ys (Hooke, special_bonds lj 1 1 1)

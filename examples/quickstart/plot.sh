@@ -10,6 +10,6 @@ log="$out/log.lammps"
 W=$(awk '/^variable +W index/ {w=$4} END {print w}' "$log")
 Ys=$(awk '/^variable +membrane_Ys +index/ {y=$4} END {print y}' "$log")
 export PYTHONPATH="$here/../../tools${PYTHONPATH:+:$PYTHONPATH}"
-/usr/bin/python3 -m membrane.stiffness --log "$log" "${W:-40}" --Ys "${Ys:-1e7}" --F f_favg \
+/usr/bin/python3 -m membrane.measures.stiffness --log "$log" "${W:-40}" --Ys "${Ys:-1e7}" --F f_favg \
   --out "$out" --name stiffness
-/usr/bin/python3 -m membrane.energy "$log" --Eb v_Eb --Es v_Es --Em v_Em --out "$out" --name energy
+/usr/bin/python3 -m membrane.measures.energy "$log" --Eb v_Eb --Es v_Es --Em v_Em --out "$out" --name energy

@@ -1,4 +1,4 @@
-"""bench_harness.parse_log takes a run's size from the Loop time lines as membrane.thermo reads
+"""bench_harness.parse_log takes a run's size from the Loop time lines as membrane.io.thermo reads
 them (the package's one reader of LAMMPS logs) and the timing breakdown after the last one."""
 
 import os

@@ -44,14 +44,14 @@ def run_example(lmp, fig, cwd, timeout=900):
 def example_thermo(lmp, tmp_path_factory, fig):
     """Run the quick deck of examples/<fig> in a fresh directory: (directory, its last thermo
     table)."""
-    from membrane.thermo import read_thermo
+    from membrane.io.thermo import read_thermo
     out = tmp_path_factory.mktemp(fig)
     run_example(lmp, fig, out)
     return out, read_thermo(str(out / "log.lammps"))[-1]
 
 
 def figure_root(tmp_path_factory, fig):
-    """A root laid out like examples/ for membrane.figures: <root>/<fig>/results (returned as
+    """A root laid out like examples/ for membrane.figures.make: <root>/<fig>/results (returned as
     the second value) and the figure's analysis*.json next to it."""
     import shutil
     root = tmp_path_factory.mktemp(f"{fig}root")

@@ -26,30 +26,30 @@ DOC_ITEM = {
 # in braces (1-based in the text: f_box[kVecSide + 1] = f_box[1]); each file's rows together
 # must hold all of its f_box[N] (test_every_tool_reference_is_checked).
 TOOL_USES = [
-    ("calibration.py", 't, X = table["Time"], table["f_box[{kVecSide}]"]'),
-    ("calibration.py", 'table["Time"], table["f_box[{kVecSide}]"])'),
-    ("contacts.py", 'phi (default ``f_box[{kVecPhi}]``)'),
-    ("contacts.py", "[--phi f_box[{kVecPhi}]]"),
-    ("contacts.py", 'column: str = "c_pl", phi_col: str = "f_box[{kVecPhi}]",'),
-    ("contacts.py", '                       phi_col: str = "f_box[{kVecPhi}]",'),
-    ("contacts.py", 'parser.add_argument("--phi", default="f_box[{kVecPhi}]")'),
-    ("stiffness.py", "X ``f_box[{kVecSide}]``, F ``f_box[{kVecForce}]``, phi ``f_box[{kVecPhi}]``"),
-    ("stiffness.py", 'cols: Sequence[str] = ("f_box[{kVecSide}]", "f_box[{kVecForce}]",'),
-    ("stiffness.py", '"f_box[{kVecPhi}]"),'),
-    ("stiffness.py", 'parser.add_argument("--X", default="f_box[{kVecSide}]")'),
-    ("stiffness.py", 'parser.add_argument("--F", default="f_box[{kVecForce}]")'),
-    ("stiffness.py", 'parser.add_argument("--phi", default="f_box[{kVecPhi}]")'),
-    ("energy.py", "E_ext ``f_box[{kVecEnergy}]``"),
-    ("energy.py", "W_ext ``f_box[{kVecWork}]``"),
-    ("energy.py", "[--Eext f_box[{kVecEnergy}]]"),
-    ("energy.py", "[--Wext f_box[{kVecWork}]]"),
-    ("energy.py", '"E_ext": ["f_box[{kVecEnergy}]"]'),
-    ("energy.py", 'DEFAULT_WEXT = ["f_box[{kVecWork}]"]'),
-    ("thermo.py", "--columns Step f_box[{kVecSide}]"),
-    ("figures.py", "name; f_box[{kVecSide}], f_box[{kVecForce}], f_box[{kVecPhi}]"),
-    ("figures.py", "(ebond evdwl f_box[{kVecEnergy}] f_damp ke c_rke"),
-    ("figures.py", "        f_box[{kVecWork}])"),
-    ("figures.py", "``log.lammps`` (f_box[{kVecPhi}])"),
+    ("workflow/calibration.py", 't, X = table["Time"], table["f_box[{kVecSide}]"]'),
+    ("workflow/calibration.py", 'table["Time"], table["f_box[{kVecSide}]"])'),
+    ("measures/contacts.py", 'phi (default ``f_box[{kVecPhi}]``)'),
+    ("measures/contacts.py", "[--phi f_box[{kVecPhi}]]"),
+    ("measures/contacts.py", 'column: str = "c_pl", phi_col: str = "f_box[{kVecPhi}]",'),
+    ("measures/contacts.py", '                       phi_col: str = "f_box[{kVecPhi}]",'),
+    ("measures/contacts.py", 'parser.add_argument("--phi", default="f_box[{kVecPhi}]")'),
+    ("measures/stiffness.py", "X ``f_box[{kVecSide}]``, F ``f_box[{kVecForce}]``, phi ``f_box[{kVecPhi}]``"),
+    ("measures/stiffness.py", 'cols: Sequence[str] = ("f_box[{kVecSide}]", "f_box[{kVecForce}]",'),
+    ("measures/stiffness.py", '"f_box[{kVecPhi}]"),'),
+    ("measures/stiffness.py", 'parser.add_argument("--X", default="f_box[{kVecSide}]")'),
+    ("measures/stiffness.py", 'parser.add_argument("--F", default="f_box[{kVecForce}]")'),
+    ("measures/stiffness.py", 'parser.add_argument("--phi", default="f_box[{kVecPhi}]")'),
+    ("measures/energy.py", "E_ext ``f_box[{kVecEnergy}]``"),
+    ("measures/energy.py", "W_ext ``f_box[{kVecWork}]``"),
+    ("measures/energy.py", "[--Eext f_box[{kVecEnergy}]]"),
+    ("measures/energy.py", "[--Wext f_box[{kVecWork}]]"),
+    ("measures/energy.py", '"E_ext": ["f_box[{kVecEnergy}]"]'),
+    ("measures/energy.py", 'DEFAULT_WEXT = ["f_box[{kVecWork}]"]'),
+    ("io/thermo.py", "--columns Step f_box[{kVecSide}]"),
+    ("figures/make.py", "name; f_box[{kVecSide}], f_box[{kVecForce}], f_box[{kVecPhi}]"),
+    ("figures/make.py", "(ebond evdwl f_box[{kVecEnergy}] f_damp ke c_rke"),
+    ("figures/make.py", "        f_box[{kVecWork}])"),
+    ("figures/make.py", "``log.lammps`` (f_box[{kVecPhi}])"),
 ]
 
 
@@ -103,4 +103,5 @@ def test_every_tool_reference_is_checked():
         rows[file] = rows.get(file, 0) + context.count("f_box[")
     for path in sorted(TOOLS.rglob("*.py")):
         n = len(re.findall(r"f_box\[\d+\]", path.read_text()))
-        assert n == rows.get(path.name, 0), (path.name, n, rows.get(path.name, 0))
+        name = path.relative_to(TOOLS).as_posix()
+        assert n == rows.get(name, 0), (name, n, rows.get(name, 0))

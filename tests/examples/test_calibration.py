@@ -26,7 +26,7 @@ at 60% of it:
 import pytest
 
 from conftest import SOURCE, run_lmp
-from membrane.thermo import read_series
+from membrane.io.thermo import read_series
 
 W = 16.0
 SEEDS = (4928459, 11, 22)
@@ -90,7 +90,7 @@ def test_strong_damping_keeps_short_wrinkles_and_folds_sharper(runs):
 
 
 def test_sharp_folds_inside_the_sheet_need_thinner_beams(runs):
-    from membrane.calibration import shape
+    from membrane.workflow.calibration import shape
     for s in SEEDS:
         thick = shape(runs[(50.0, 100000, s, 1.0)]["folder"])
         thin = shape(runs[(50.0, 100000, s, 0.5)]["folder"])

@@ -3,7 +3,7 @@
 Runs examples/fig1/in.fig1 (quick variant: W = 16 sheet, cube X = 18 -> 0.70 W in 1.5e5 steps,
 one segment per stage ended by fix halt) and checks: each stage was reached by its own
 criterion (wrinkles: A/lambda > 0.05 with min p > 0.9; ridges: min p < 0.6; divergence:
-X = 0.70 W), in that order; top and side views exist for all three stages; membrane.figures
+X = 0.70 W), in that order; top and side views exist for all three stages; membrane.figures.make
 (with examples/fig1/analysis.json) makes fig1.{png,svg,json} from them.
 """
 
@@ -13,7 +13,7 @@ import re
 import pytest
 
 from conftest import assert_frames_the_sheet, figure_root, run_example
-from membrane import figures
+from membrane.figures import make as figures
 
 STAGES = ["wrinkle", "ridge", "divergence"]
 LINE = re.compile(r"^FIG1 STAGE (\w+) step (\d+) X (\S+) A/lambda (\S+) minp (\S+) frac (\S+) "

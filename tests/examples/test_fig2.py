@@ -2,7 +2,7 @@
 
 Runs examples/fig2/in.fig2 (quick variant: W = 12 sheet between two walls normal to x, edge
 strips clamped in z, walls closing at 2 x 0.1 d/tau to Delta ~ 4) and analyses its log with
-membrane.figures and examples/fig2/analysis.json (membrane.wrinkles, fit window
+membrane.figures.make and examples/fig2/analysis.json (membrane.measures.wrinkles, fit window
 Delta >= 0.5, above the clamped-Euler threshold of the sheet). Checks the issue's acceptance:
 R^2 of A/lambda = s sqrt(Delta) > 0.95 over the range where the law holds, s within 30% of the
 inextensibility prediction 1/(pi sqrt(W)), and that the figure files are written.
@@ -21,8 +21,11 @@ import numpy as np
 import pytest
 
 from conftest import SOURCE, run_lmp
-from membrane import figures, mda, thermo, wrinkles
+from membrane import mda
 
+from membrane.figures import make as figures
+from membrane.io import thermo
+from membrane.measures import wrinkles
 FIG = SOURCE / "examples" / "fig2"
 
 

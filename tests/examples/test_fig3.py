@@ -1,8 +1,8 @@
 """Fig. 3 quick deck: the lowest-p sites are the highest-beam-energy sites.
 
 Runs examples/fig3/in.fig3 (quick variant: the W = 16 crumple of examples/fig1 stopped at the
-first ridge, min p < 0.6) and analyses dump.ridges with membrane.figures and
-examples/fig3/analysis.quick.json (membrane.ridges, top-sets of 5% of the sites). Checks that
+first ridge, min p < 0.6) and analyses dump.ridges with membrane.figures.make and
+examples/fig3/analysis.quick.json (membrane.measures.ridges, top-sets of 5% of the sites). Checks that
 the run stopped at a ridge, that the overlap of the lowest-p set with the top-E_b set is well
 above what unrelated sets of that size would give (f for a set fraction f), and that the figure
 files are written.
@@ -21,7 +21,7 @@ import re
 import pytest
 
 from conftest import figure_root, run_example
-from membrane import figures
+from membrane.figures import make as figures
 
 
 

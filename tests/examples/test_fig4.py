@@ -2,7 +2,7 @@
 
 Runs examples/fig4/in.fig4 (quick: W = 8 and 12, 3e5 steps each, to phi = 0.80) and checks,
 per width: no bond lost; the time-averaged wall force F rises by more than 100x from first
-contact to the end; phi ends at the deck's 0.80. Then membrane.stiffness on both logs: the
+contact to the end; phi ends at the deck's 0.80. Then membrane.measures.stiffness on both logs: the
 figure and its JSON are written. The fitted numbers are chaotic (one trajectory's round-off
 moves the exponent by more than its fit's CI), so they are asserted on an ensemble of
 ENSEMBLE_SEEDS runs (run_figure.sh --seeds: the 95% CI of the mean over the seeds, Student t):
@@ -24,8 +24,8 @@ import numpy as np
 import pytest
 
 from conftest import SOURCE, assert_force_rises, run_lmp
-from membrane import stiffness
-from membrane.thermo import read_thermo
+from membrane.measures import stiffness
+from membrane.io.thermo import read_thermo
 
 DECK = SOURCE / "examples" / "fig4" / "in.fig4"
 RUNNER = SOURCE / "examples" / "run_figure.sh"

@@ -2,7 +2,7 @@
 
 Runs examples/fig5/in.fig5 (quick: W = 10, 3e5 steps, to phi = 0.80) and checks: the deck's
 residual equals W_ext minus the five terms; |residual| < 2% of W_ext over the whole run (and,
-from membrane.energy, wherever W_ext is above 5% of its final value); every term starts at
+from membrane.measures.energy, wherever W_ext is above 5% of its final value); every term starts at
 zero and ends non-negative; the diverging terms are E_s and E_ext (the paper's Fig. 5B): they
 hold most of W_ext's growth over the last quarter of the run; the figure is written.
 """
@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from conftest import assert_energy_balance, example_thermo
-from membrane import energy
+from membrane.measures import energy
 
 ARGS = ["--dt", "1e-4", "--Eb", "v_Eb", "--Es", "v_Es", "--Em", "v_Em"]
 

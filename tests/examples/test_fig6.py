@@ -3,11 +3,11 @@
 Runs examples/fig6/in.fig6 (quick: W = 10, 3e5 steps, to phi = 0.80, 200 snapshots of every
 touching pair) and checks: each snapshot of dump.contacts sums to the thermo E_s (evdwl) at
 that step, so the dump holds every contact, bonded neighbours included, as the deck documents;
-the IDs of every pair are atoms of the sheet; membrane.contacts picks snapshots within 0.02 of
+the IDs of every pair are atoms of the sheet; membrane.measures.contacts picks snapshots within 0.02 of
 phi = 0.04, 0.37, 0.57, 0.76, each histogram of E_s/<E_s> is normalised (integral 1) and has
 mean 1; <E_s> grows with phi; the figure is written.
 
-The figure's path (membrane.figures with examples/fig6/analysis.json: dump.atoms and data.sheet
+The figure's path (membrane.figures.make with examples/fig6/analysis.json: dump.atoms and data.sheet
 through membrane.mda.ContactEnergies) against the dump local of the same run: the same pairs,
 every energy equal to its c_pl to 1e-9 relative (c_pl is written at %.10g: 5e-10), and the same
 figure JSON (histograms, series, numbers) to 1e-9.
@@ -19,9 +19,11 @@ import numpy as np
 import pytest
 
 from conftest import figure_root, run_example
-from membrane import contacts, figures, mda
-from membrane.dumps import read_local_dump
-from membrane.thermo import read_thermo
+from membrane import mda
+from membrane.figures import make as figures
+from membrane.measures import contacts
+from membrane.io.dumps import read_local_dump
+from membrane.io.thermo import read_thermo
 
 TARGETS = [0.04, 0.37, 0.57, 0.76]
 RTOL = 1e-9  # c_pl at %.10g: 5e-10 per energy, x = E/<E> twice that
@@ -36,7 +38,7 @@ def run(lmp, tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def figure_json(run):
-    """fig6.json by membrane.figures (the examples' config: the atom dump path)."""
+    """fig6.json by membrane.figures.make (the examples' config: the atom dump path)."""
     out, _ = run
     status = figures.make_all(str(out.parents[1]), only=["fig6"], variant="quick")
     assert status == {"fig6": "made"}, status

@@ -4,7 +4,7 @@
 import pytest
 
 from conftest import SOURCE, run_lmp
-from membrane.thermo import parse_thermo
+from membrane.io.thermo import parse_thermo
 
 POTENTIALS = SOURCE / "potentials"
 

@@ -17,7 +17,7 @@ import pytest
 
 from conftest import (SOURCE, assert_energy_balance, assert_force_rises, assert_frames_the_sheet,
                       run_lmp)
-from membrane.thermo import read_thermo
+from membrane.io.thermo import read_thermo
 
 QUICKSTART = SOURCE / "examples" / "quickstart"
 W, SPACING = 10, 1.0

@@ -22,8 +22,8 @@ import numpy as np
 import pytest
 from conftest import SOURCE
 
-from membrane.runs import restart_step, stitch_logs
-from membrane.thermo import parse_thermo, read_series
+from membrane.workflow.runs import restart_step, stitch_logs
+from membrane.io.thermo import parse_thermo, read_series
 
 RUNNER = SOURCE / "examples" / "run_figure.sh"
 CHECKPOINT = 30000

@@ -1,9 +1,9 @@
-"""Tests of membrane.calibration: the stage row of a run of examples/fig1/in.fig1."""
+"""Tests of membrane.workflow.calibration: the stage row of a run of examples/fig1/in.fig1."""
 
 import numpy as np
 import pytest
 
-from membrane.calibration import (first_wrinkle_stress, main, markdown, parse_params, row,
+from membrane.workflow.calibration import (first_wrinkle_stress, main, markdown, parse_params, row,
                                   sheet_scales)
 
 HEADER = ("Step Time f_box[1] v_epsnow f_box[11] v_Fs c_bend[1] c_bend[2] c_bend[3] "
@@ -120,7 +120,7 @@ def test_cli(run, tmp_path, capsys):
     ({"contact": None}, ""),              # an old log: the law not known, not a change
 ])
 def test_variant_names_what_a_row_changes(changes, expected):
-    from membrane.calibration import variant
+    from membrane.workflow.calibration import variant
     base = {"theory": "euler", "h": 1.0, "contact": "hooke", "noise": 0.05,
             "potential": "calibrated"}
     assert variant({**base, **changes}) == expected
@@ -155,7 +155,7 @@ def test_shape(tmp_path):
     """dump.shape of a square 16 x 16 grid: flat, then h = 0.5 cos(2 pi x / 8) with one row
     pushed against the wall at +X/2 (X = 20 at t = 700 in make_log's schedule: 42 - 2 t/100)."""
     from synthetic import atom_dump_text
-    from membrane.calibration import shape
+    from membrane.workflow.calibration import shape
     n = 16
     gx, gy = np.meshgrid(np.arange(n, dtype=float) - 7.5, np.arange(n, dtype=float) - 7.5)
     x, y = gx.ravel(), gy.ravel()

@@ -1,12 +1,12 @@
-"""Tests of membrane.contacts: normalised histograms of scaled contact energies (Fig. 6)."""
+"""Tests of membrane.measures.contacts: normalised histograms of scaled contact energies (Fig. 6)."""
 
 import json
 
 import numpy as np
 import pytest
 
-from membrane import contacts
-from membrane.dumps import dump_kind
+from membrane.measures import contacts
+from membrane.io.dumps import dump_kind
 from synthetic import atom_dump_text, contact_files, log_text
 
 

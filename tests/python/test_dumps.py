@@ -1,10 +1,10 @@
-"""Tests of membrane.dumps: local dumps and data files (atom dumps: test_mda.py)."""
+"""Tests of membrane.io.dumps: local dumps and data files (atom dumps: test_mda.py)."""
 
 import numpy as np
 import pytest
 
-from membrane import dumps
-from membrane.thermo import LogFormatError
+from membrane.io import dumps
+from membrane.io.thermo import LogFormatError
 from synthetic import DATA_FILE, local_dump_text
 
 
@@ -39,8 +39,8 @@ def test_read_data_truncated_count(tmp_path):
         dumps.read_data(str(path))
 
 
-# The one reader of dump headers (dumps.read_header): atom dumps (membrane.dumpreader), local
-# dumps (read_local_dump) and the cuts of membrane.runs.truncate_dump all go through it.
+# The one reader of dump headers (dumps.read_header): atom dumps (membrane.io.dumpreader), local
+# dumps (read_local_dump) and the cuts of membrane.workflow.runs.truncate_dump all go through it.
 HEADERS = {
     "atoms": ("ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ss ss ss\n"
               "-1 1\n-2 2\n-3 3\nITEM: ATOMS id x y z\n"),

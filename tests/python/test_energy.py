@@ -1,11 +1,13 @@
-"""Tests of membrane.energy: the balance W_ext = E_b + E_s + E_ext + E_d + E_m."""
+"""Tests of membrane.measures.energy: the balance W_ext = E_b + E_s + E_ext + E_d + E_m."""
 
 import json
 
 import numpy as np
 import pytest
 
-from membrane import energy, thermo
+from membrane.io import thermo
+
+from membrane.measures import energy
 from synthetic import energy_log
 
 

@@ -1,11 +1,11 @@
-"""membrane.ensemble: the mean and 95% CI of a figure's numbers over runs (seeds)."""
+"""membrane.stats.ensemble: the mean and 95% CI of a figure's numbers over runs (seeds)."""
 
 import json
 import math
 
 import pytest
 
-from membrane.ensemble import aggregate, label, main, mean_ci
+from membrane.stats.ensemble import aggregate, label, main, mean_ci
 
 
 @pytest.mark.parametrize("values, half", [

@@ -1,15 +1,15 @@
-"""Tests of membrane.ensemble_compare: two ensembles of one figure side by side."""
+"""Tests of membrane.stats.ensemble_compare: two ensembles of one figure side by side."""
 
 import json
 
 import pytest
 from scipy import stats
 
-from membrane.ensemble_compare import compare, main, welch_p
+from membrane.stats.ensemble_compare import compare, main, welch_p
 
 
 def ensemble(members, numbers):
-    """An ensemble JSON as membrane.ensemble writes it: per number the members' values."""
+    """An ensemble JSON as membrane.stats.ensemble writes it: per number the members' values."""
     return {"ensemble": {"n": len(members), "members": members},
             "numbers": {k: {"values": v} for k, v in numbers.items()}}
 

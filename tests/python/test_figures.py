@@ -6,7 +6,9 @@ import matplotlib.image as mpimg
 import numpy as np
 import pytest
 
-from membrane import figures, ridges, snapshots, stiffness
+from membrane.figures import make as figures, snapshots
+
+from membrane.measures import ridges, stiffness
 from synthetic import (DATA_FILE, atom_dump_text, contact_files, energy_log, ridge_dump,
                        stiffness_log, wrinkle_log)
 

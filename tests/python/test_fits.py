@@ -1,11 +1,11 @@
-"""Tests of membrane.fits: power law with offset, sqrt law, its range, saturation."""
+"""Tests of membrane.stats.fits: power law with offset, sqrt law, its range, saturation."""
 
 import json
 
 import numpy as np
 import pytest
 
-from membrane import fits
+from membrane.stats import fits
 
 
 def _sample(p, xc, side, C=2.0, n=60, noise=0.03, seed=0):

@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 
 from membrane import mda
-from membrane.bending import opposite_pairs
-from membrane.contact_energies import special_factors
-from membrane.dumpreader import MembraneDumpReader
-from membrane.thermo import LogFormatError
+from membrane.measures.bending import opposite_pairs
+from membrane.measures.contact_energies import special_factors
+from membrane.io.dumpreader import MembraneDumpReader
+from membrane.io.thermo import LogFormatError
 from synthetic import DATA_FILE, atom_dump_text, ridge_dump
 
 ATOMS = atom_dump_text([(100, [[2, 1, 1.0, 0.1, 0, 0.5, 2.0, 0.0],
@@ -43,7 +43,7 @@ def test_reader_sorts_by_id_and_keeps_every_column(tmp_path):
 
 def test_registered_format_name(tmp_path):
     import MDAnalysis as MDA
-    from membrane.dumps import mda_copy
+    from membrane.io.dumps import mda_copy
     data = mda_copy(write(tmp_path, DATA_FILE, "data.sheet"))
     text = atom_dump_text([(0, [[i, 1, i, 2 * i, 0, 0.1 * i] for i in (4, 3, 2, 1)])],
                           columns=("id", "type", "x", "y", "z", "c_bend"))
@@ -246,10 +246,10 @@ def test_ridges_class_equals_the_sets_of_its_frame(tmp_path):
 
 @pytest.mark.parametrize("module, extra, expect", [
     ("membrane.mda", [], "3 atoms, 2 bonds (lattice), 2 frames, steps 100 .. 200"),
-    ("membrane.dumpreader", [], "2 frames of 3 atoms, steps 100 .. 200"),
-    ("membrane.bending", [], "step 200: mean 1, min 1, fraction_below 0"),
-    ("membrane.contact_energies", ["--Ys", "1e7", "--diameter", "1.2"], "step 200: total "),
-    ("membrane.heightfield", ["--grid", "4", "4"], "step 100: wavelength"),
+    ("membrane.io.dumpreader", [], "2 frames of 3 atoms, steps 100 .. 200"),
+    ("membrane.measures.bending", [], "step 200: mean 1, min 1, fraction_below 0"),
+    ("membrane.measures.contact_energies", ["--Ys", "1e7", "--diameter", "1.2"], "step 200: total "),
+    ("membrane.measures.heightfield", ["--grid", "4", "4"], "step 100: wavelength"),
 ])
 def test_command_lines(tmp_path, module, extra, expect):
     import os
@@ -261,14 +261,22 @@ def test_command_lines(tmp_path, module, extra, expect):
 
 
 def test_pyproject_entry_points_exist():
+    """Every module of the package with a main() has a console script (io.universe's is
+    membrane-mda, through the face membrane.mda), and every script's target exists."""
+    import ast
     import importlib
     import pathlib
     import tomllib
     path = pathlib.Path(__file__).resolve().parents[2] / "tools" / "pyproject.toml"
     scripts = tomllib.loads(path.read_text())["project"]["scripts"]
-    modules = {p.stem for p in path.parent.glob("membrane/*.py")} - {"__init__", "common",
-                                                                      "analysis"}
-    assert {t.split(":")[0].split(".")[1] for t in scripts.values()} == modules
+    package = path.parent / "membrane"
+    with_main = set()
+    for p in package.rglob("*.py"):
+        tree = ast.parse(p.read_text())
+        if any(isinstance(n, ast.FunctionDef) and n.name == "main" for n in tree.body):
+            with_main.add(".".join(("membrane",) + p.relative_to(package).with_suffix("").parts))
+    targets = {t.split(":")[0] for t in scripts.values()}
+    assert targets == with_main - {"membrane.io.universe"} | {"membrane.mda"}
     for target in scripts.values():
         module, func = target.split(":")
         assert callable(getattr(importlib.import_module(module), func)), target

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 from membrane import mda
-from membrane.thermo import read_thermo
+from membrane.io.thermo import read_thermo
 
 HERE = pathlib.Path(__file__).resolve().parent
 SOURCE = HERE.parents[1]

@@ -5,7 +5,9 @@ import json
 
 import numpy as np
 
-from membrane import common, ridges, wrinkles
+from membrane.io import output as common
+
+from membrane.measures import ridges, wrinkles
 from synthetic import ridge_dump, wrinkle_log
 
 
@@ -68,7 +70,7 @@ def test_results_files_store_paths_relative_to_their_folder(tmp_path):
 
 
 def test_results_files_store_paths_given_relative_to_the_working_directory(tmp_path, monkeypatch):
-    """membrane.figures passes paths relative to where it runs (examples/fig3/results/...)."""
+    """membrane.figures.make passes paths relative to where it runs (examples/fig3/results/...)."""
     out = tmp_path / "examples" / "fig3" / "results"
     out.mkdir(parents=True)
     (out / "dump.ridges").write_text("")

@@ -1,8 +1,12 @@
-"""Tests of membrane.report: doc/REPRODUCTION.md from figure outputs."""
+"""Tests of membrane.workflow.report: doc/REPRODUCTION.md from figure outputs."""
 
 import json
 
-from membrane import energy, ensemble, report, wrinkles
+from membrane.measures import energy, wrinkles
+
+from membrane.stats import ensemble
+
+from membrane.workflow import report
 from synthetic import energy_log, wrinkle_log
 
 

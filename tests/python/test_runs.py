@@ -1,4 +1,4 @@
-"""membrane.runs: restart headers, checkpoint choice, dump cuts, log stitching.
+"""membrane.workflow.runs: restart headers, checkpoint choice, dump cuts, log stitching.
 
 The restart header is built here byte by byte after LAMMPS's WriteRestart::header (4 Feb
 2025); tests/examples/test_run_figure.py reads files that LAMMPS wrote.
@@ -10,9 +10,9 @@ import struct
 import numpy as np
 import pytest
 
-from membrane.runs import (RestartFormatError, figure, newest_checkpoint, next_log, prepare,
+from membrane.workflow.runs import (RestartFormatError, figure, newest_checkpoint, next_log, prepare,
                            restart_step, stages_done, stitch, stitch_logs, truncate_dump)
-from membrane.thermo import log_inputs, read_series
+from membrane.io.thermo import log_inputs, read_series
 from synthetic import stiffness_log
 
 

@@ -1,9 +1,9 @@
-"""Tests of membrane.thermo: LAMMPS log tables, truncated logs, runs joined."""
+"""Tests of membrane.io.thermo: LAMMPS log tables, truncated logs, runs joined."""
 
 import numpy as np
 import pytest
 
-from membrane.thermo import (LogFormatError, concat_runs, main, parse_thermo, read_series,
+from membrane.io.thermo import (LogFormatError, concat_runs, main, parse_thermo, read_series,
                              read_thermo, row_steps, run_info)
 
 LOG = """LAMMPS (4 Feb 2025)
@@ -111,7 +111,7 @@ def test_command_line_error(tmp_path, capsys):
     assert "LAMMPS log not found" in capsys.readouterr().err
 
 
-# One reader for every log the package and its tests read (membrane.runs stitches by its rows,
+# One reader for every log the package and its tests read (membrane.workflow.runs stitches by its rows,
 # bench/bench_harness.py and tests/reliability read theirs with it): the cases LAMMPS writes.
 NORM_YES = """LAMMPS (4 Feb 2025)
 units lj
@@ -133,7 +133,7 @@ STITCHED = """LAMMPS (4 Feb 2025)
    Step          f_box[1]
          0   10
        100   9
-# membrane.runs: log.lammps cut before step 200, where log.resume1.lammps goes on from a checkpoint
+# membrane.workflow.runs: log.lammps cut before step 200, where log.resume1.lammps goes on from a checkpoint
 LAMMPS (4 Feb 2025)
 read_restart restart.b
    Step          f_box[1]

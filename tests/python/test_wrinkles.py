@@ -1,11 +1,13 @@
-"""Tests of membrane.wrinkles: sinusoid spectrum, the sqrt law A/lambda = (1/pi) sqrt(Delta/W)."""
+"""Tests of membrane.measures.wrinkles: sinusoid spectrum, the sqrt law A/lambda = (1/pi) sqrt(Delta/W)."""
 
 import json
 
 import numpy as np
 import pytest
 
-from membrane import fits, wrinkles
+from membrane.measures import wrinkles
+
+from membrane.stats import fits
 from synthetic import W_PAPER, wrinkle_log
 
 

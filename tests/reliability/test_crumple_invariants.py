@@ -16,7 +16,7 @@ import subprocess
 import numpy as np
 
 from conftest import SOURCE
-from membrane.thermo import parse_thermo
+from membrane.io.thermo import parse_thermo
 
 DECK = SOURCE / "tests" / "reliability" / "decks" / "in.quickstart_restart"
 W, SPACING = 10, 1.0

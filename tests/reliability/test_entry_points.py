@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from conftest import SOURCE, mpirun, run_lmp
-from membrane.thermo import parse_thermo
+from membrane.io.thermo import parse_thermo
 
 DECK = SOURCE / "examples" / "quickstart" / "in.quickstart"
 QUICK = ["-var", "quick", "1", "-var", "nrun", "3000",    # flat stage: no contact yet

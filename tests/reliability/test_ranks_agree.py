@@ -28,7 +28,7 @@ import numpy as np
 import pytest
 
 from conftest import SOURCE, mpirun
-from membrane.thermo import parse_thermo
+from membrane.io.thermo import parse_thermo
 
 DECK = SOURCE / "tests" / "reliability" / "decks" / "in.quickstart_restart"
 NSTEPS = 14000

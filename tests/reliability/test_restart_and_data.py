@@ -51,7 +51,7 @@ import numpy as np
 import pytest
 
 from conftest import SOURCE, mpirun
-from membrane.thermo import concat_runs, read_thermo
+from membrane.io.thermo import concat_runs, read_thermo
 
 DECK = SOURCE / "tests" / "reliability" / "decks" / "in.quickstart_restart"
 N = 25000
@@ -93,7 +93,7 @@ def run_all(cmds, cwd):
 
 def rows(log):
     """The header and the thermo rows of a log as {step: row of floats}, read by
-    membrane.thermo (a run's first row, which repeats the previous run's last, is dropped)."""
+    membrane.io.thermo (a run's first row, which repeats the previous run's last, is dropped)."""
     series = concat_runs(read_thermo(str(log)), source=str(log))
     header = list(series)
     table = np.column_stack([series[h] for h in header])

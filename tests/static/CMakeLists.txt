@@ -5,6 +5,7 @@
 #   static.clang-format                 every *.h, *.cpp of src/, tests/, bench/ is formatted
 #   static.shellcheck                   every shell script of the tree
 #   static.pyflakes                     the Python of tools/, tests/, bench/
+#   static.layers                       the layers of tools/membrane (check_layers.py)
 # tools/setup/install_packages.sh installs every tool. A test whose tool is missing fails
 # when MEMBRANE_REQUIRE_TOOLS=1 in the environment (.ci/run sets it) and is skipped otherwise
 # (ctest reports it as "Not Run", not as passed).
@@ -41,3 +42,8 @@ membrane_static_test(shellcheck MEMBRANE_SHELLCHECK shellcheck
 membrane_static_test(pyflakes MEMBRANE_PYFLAKES pyflakes3
                      ${MEMBRANE_PYTHON} ${_here}/check_python.py ${PROJECT_SOURCE_DIR}
                      ${MEMBRANE_PYFLAKES})
+# static.layers: the layers of tools/membrane (its __init__ docstring): no import cycle, no
+# import up a layer (ast over every file, imports inside functions too); no tool needed.
+add_test(NAME static.layers
+         COMMAND ${MEMBRANE_PYTHON} ${_here}/check_layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(static.layers PROPERTIES LABELS "static" TIMEOUT 60)

@@ -24,7 +24,7 @@ Results (``.run()``): ``p`` (n_frames x n_atoms), ``mean``, ``min``, ``fraction_
 
 Command line::
 
-    python3 -m membrane.bending dump.atoms [--data data.sheet] [--threshold 0.6] [--out p.json]
+    python3 -m membrane.measures.bending dump.atoms [--data data.sheet] [--threshold 0.6] [--out p.json]
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ from typing import List
 import numpy as np
 
 from .analysis import MembraneAnalysis, analysis_cli
-from .dumpreader import frame_positions, positions
+from ..io.dumpreader import frame_positions, positions
 
 OPPOSITE_BOND_COS = -0.9  # kOppositeBondCos of membrane_bending_kernel.h
 DIRECTIONS = 3            # kLatticeDirections

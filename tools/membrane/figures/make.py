@@ -29,7 +29,7 @@ message; one whose inputs are broken is reported as failed (exit status 1 if any
 
 Command line::
 
-    python3 -m membrane.figures [ROOT] [--out DIR] [--only fig2 fig5] [--variant quick]
+    python3 -m membrane.figures.make [ROOT] [--out DIR] [--only fig2 fig5] [--variant quick]
 """
 
 from __future__ import annotations
@@ -42,7 +42,9 @@ import re
 import sys
 from typing import Dict, List, Optional, Tuple
 
-from . import contacts, energy, ridges, snapshots, stiffness, wrinkles
+from ..measures import contacts, energy, ridges, stiffness, wrinkles
+
+from . import snapshots
 
 FIGURES = ["fig1", "fig2", "fig3", "fig4", "fig5", "fig6"]
 

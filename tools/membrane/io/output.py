@@ -2,7 +2,7 @@
 
 Every figure command writes ``<out>/<name>.png``, ``<out>/<name>.svg`` and ``<out>/<name>.json``.
 The JSON has the keys ``figure``, ``inputs`` (file names, run size), ``numbers`` (each
-``{"value", "ci", "paper", "unit", "note"}``, read by :mod:`membrane.report`), ``fits`` and
+``{"value", "ci", "paper", "unit", "note"}``, read by :mod:`membrane.workflow.report`), ``fits`` and
 ``notes``. Matplotlib is used with the Agg backend (no display needed).
 """
 

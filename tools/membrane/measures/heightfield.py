@@ -22,7 +22,7 @@ lambda, the compute's array columns 1-3) and ``power`` (n_frames x n_modes, d^2)
 
 Command line::
 
-    python3 -m membrane.heightfield dump.atoms [--grid 32 32] [--axis both] [--out w.json]
+    python3 -m membrane.measures.heightfield dump.atoms [--grid 32 32] [--axis both] [--out w.json]
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ from typing import List, Optional, Sequence
 import numpy as np
 
 from .analysis import MembraneAnalysis, analysis_cli
-from .dumpreader import frame_positions, positions
+from ..io.dumpreader import frame_positions, positions
 
 AXES = ("x", "y", "both")
 

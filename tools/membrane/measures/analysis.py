@@ -4,7 +4,7 @@
 group (``.run(start, stop, step, verbose=...)``, ``.results``). :func:`analysis_cli` is the
 command line of each analysis module::
 
-    python3 -m membrane.<module> dump.atoms[.gz] [--data data.sheet] [--diameter D]
+    python3 -m membrane.measures.<module> dump.atoms[.gz] [--data data.sheet] [--diameter D]
         [--start N] [--stop N] [--step N] [--verbose] [--out results.json] [module options]
 
 It opens the dump with :func:`membrane.mda.universe`, runs the analysis, prints one line per
@@ -24,7 +24,7 @@ with warnings.catch_warnings():
     warnings.simplefilter("ignore", DeprecationWarning)  # xdrlib, inside MDAnalysis 2.4
     from MDAnalysis.analysis.base import AnalysisBase
 
-from .common import run_cli, write_json
+from ..io.output import run_cli, write_json
 
 
 class MembraneAnalysis(AnalysisBase):
@@ -57,7 +57,7 @@ def analysis_cli(doc: str, argv: Optional[List[str]], add_options: Callable,
     args = parser.parse_args(argv)
 
     def body():
-        from .mda import universe
+        from ..io.universe import universe
         u = universe(args.dump, args.data, diameter=args.diameter)
         analysis = make(u, args).run(args.start, args.stop, args.step, verbose=args.verbose)
         res = analysis.results

@@ -3,7 +3,7 @@
 A crumple is chaotic: one trajectory of a small sheet settles no number (its round-off moves
 fig4's exponent by more than its fit's CI). ``examples/run_figure.sh figN quick --seeds "..."``
 runs the deck once per seed (``-var seed S``, the z noise of membrane/sheet) and makes the
-figure of each; this module reads those figure JSONs (``figN.json`` of :mod:`membrane.figures`)
+figure of each; this module reads those figure JSONs (``figN.json`` of :mod:`membrane.figures.make`)
 and writes the ensemble's:
 
 - for every number that all members have: ``value`` = the mean over the n members,
@@ -19,7 +19,7 @@ band), and the paper's value (a dashed line).
 
 Command line::
 
-    python3 -m membrane.ensemble fig4 seeds/*/fig4/fig4.json --out results/ensemble
+    python3 -m membrane.stats.ensemble fig4 seeds/*/fig4/fig4.json --out results/ensemble
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 from scipy import stats
 
-from .common import plt, run_cli, save_figure, write_json
+from ..io.output import plt, run_cli, save_figure, write_json
 
 _TARGET = re.compile(r" = [-+0-9.eE]+ \(target ([-+0-9.eE]+)\)")
 
@@ -80,7 +80,7 @@ def aggregate(members: Sequence[dict], names: Optional[Sequence[str]] = None) ->
             "ensemble": {"n": len(members),
                          "members": list(names) if names else list(range(len(members)))},
             "numbers": out, "missing": missing,
-            "notes": ["ensemble over seeds: see membrane.ensemble"]}
+            "notes": ["ensemble over seeds: see membrane.stats.ensemble"]}
 
 
 def figure(data: dict, out: str, name: str) -> List[str]:

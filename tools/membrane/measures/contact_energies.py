@@ -15,16 +15,16 @@ pair). Both spheres must be in the atom group. On a box with every boundary peri
 
 The sum over the contacts of a frame is the thermo ``evdwl`` of that step; half of each E goes
 to each sphere (``per_atom``, as ``compute pe/atom pair``). The scaled distribution is that of
-x = E/<E> over the contacts (membrane.contacts.scaled_histogram: density, integral 1).
+x = E/<E> over the contacts (membrane.stats.distributions.scaled_histogram: density, integral 1).
 
 Results (``.run()``): ``total``, ``count``, ``mean`` (<E> over E > 0; NaN without contact),
 ``second_moment`` (<x^2>, 2 for exp(-x)) per frame; ``energies`` and ``pairs`` (atom ids)
 per frame (lists of arrays); ``per_atom`` (n_frames x n_atoms); ``histograms`` (per frame, a
-membrane.contacts.Histogram or None below ``min_contacts``); ``steps``.
+membrane.stats.distributions.Histogram or None below ``min_contacts``); ``steps``.
 
 Command line::
 
-    python3 -m membrane.contact_energies dump.atoms --Ys 1e7 [--law hooke] [--special 1 1 1]
+    python3 -m membrane.measures.contact_energies dump.atoms --Ys 1e7 [--law hooke] [--special 1 1 1]
         [--data data.sheet | --diameter 1] [--out e.json]
 """
 
@@ -38,8 +38,8 @@ from scipy import sparse
 from scipy.spatial import cKDTree
 
 from .analysis import MembraneAnalysis, analysis_cli
-from .contacts import scaled_histogram
-from .dumpreader import positions
+from ..stats.distributions import scaled_histogram
+from ..io.dumpreader import positions
 
 LAWS = ("hooke", "hertz")
 

@@ -17,8 +17,8 @@ What it does that MDAnalysis 2.4's LAMMPSDUMP reader does not:
   (:func:`membrane.mda.positions` picks them);
 - **streaming**: one pass over the file at open records the byte offset of every frame
   (``reader.offsets``) and its step (``reader.steps``); a frame is parsed when it is read;
-- the frame headers are read by :func:`membrane.dumps.read_header` (the package's one reader of
-  dump headers, also for local dumps and the cuts of :mod:`membrane.runs`);
+- the frame headers are read by :func:`membrane.io.dumps.read_header` (the package's one reader of
+  dump headers, also for local dumps and the cuts of :mod:`membrane.workflow.runs`);
 - ``.gz`` and ``.bz2`` files are read through :mod:`gzip` / :mod:`bz2` (same numbers);
 - one file per snapshot (``dump ... dump.quickstart.*``): give the pattern with ``*`` or a
   list of files; the files are read in the order of the numbers in their names.
@@ -32,7 +32,7 @@ Lengths in the deck's units (``units lj``: d); nothing is converted.
 
 Command line::
 
-    python3 -m membrane.dumpreader dump.atoms[.gz]     # frames, steps, columns
+    python3 -m membrane.io.dumpreader dump.atoms[.gz]     # frames, steps, columns
 """
 
 from __future__ import annotations
@@ -69,7 +69,7 @@ def index_dump(path: str) -> Tuple[List[int], List[int], Header]:
                 break
             if head.kind != "atoms":
                 raise LogFormatError(f"{where}: a dump local, not an atom dump (read it with "
-                                     "membrane.dumps.read_local_dump)")
+                                     "membrane.io.dumps.read_local_dump)")
             skip_rows(handle, head, where)
             offsets.append(offset)
             steps.append(head.step)

@@ -13,7 +13,7 @@ steps (the nearest thermo step is used; the largest step mismatch is reported), 
 - an atom dump (``dump custom ... id type x y z [radius]``, ``%.17g``) with the ``write_data``
   file of the sheet (``--data``): read as an MDAnalysis Universe (:func:`membrane.mda.universe`),
   E_s of every touching pair from the positions and radii by
-  :class:`membrane.contact_energies.ContactEnergies` (``--Ys``, ``--law``, ``--special``: the
+  :class:`membrane.measures.contact_energies.ContactEnergies` (``--Ys``, ``--law``, ``--special``: the
   deck's pair_coeff and special_bonds lj); the figure's path (examples/fig6); or
 - a ``dump local`` file of ``compute pair/local eng`` (one block per snapshot: ``ITEM:
   TIMESTEP`` / ``ITEM: NUMBER OF ENTRIES`` / ``ITEM: ENTRIES c_pl``; column ``--column``):
@@ -21,54 +21,29 @@ steps (the nearest thermo step is used; the largest step mismatch is reported), 
   no atom dump (or one at %g, whose 6 digits lose the overlaps delta ~ 1e-3 d), and pair styles
   other than the Hooke/Hertz law of membrane/contact.
 
-The kind of dump is told by its first ITEM lines (:func:`membrane.dumps.dump_kind`).
+The kind of dump is told by its first ITEM lines (:func:`membrane.io.dumps.dump_kind`).
 
 Command line::
 
-    python3 -m membrane.contacts dump.atoms log.lammps --data data.sheet --Ys 1e7 --out DIR
+    python3 -m membrane.measures.contacts dump.atoms log.lammps --data data.sheet --Ys 1e7 --out DIR
         [--law hooke] [--special 1 1 1] [--phi f_box[11]] [--targets 0.04 0.37 0.57 0.76]
-    python3 -m membrane.contacts dump.contacts log.lammps --out DIR [--column c_pl]
+    python3 -m membrane.measures.contacts dump.contacts log.lammps --out DIR [--column c_pl]
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
-from typing import Dict, List, NamedTuple, Optional, Sequence
+from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
-from . import thermo
-from .common import number, plt, run_cli, save_figure, write_json
-from .dumps import dump_kind, read_local_dump
+from ..io import thermo
+from ..io.output import number, plt, run_cli, save_figure, write_json
+from ..io.dumps import dump_kind, read_local_dump
+from ..stats.distributions import scaled_histogram
 
 PAPER = {"targets": [0.04, 0.37, 0.57, 0.76], "crossover": 0.72}
-
-
-class Histogram(NamedTuple):
-    x: np.ndarray        # bin centres of E/<E>
-    density: np.ndarray  # normalised: sum(density * diff(edges)) = 1
-    mean: float          # <E> over E > 0 [energy units]
-    edges: np.ndarray
-
-
-def scaled_histogram(energies, bins: int = 30, xmax: float = 8.0) -> Histogram:
-    """Histogram of x = E/<E> over E > 0: ``bins`` equal bins on [0, xmax] and, if any x is
-    larger, one wide last bin up to max x; the density integrates to 1."""
-    e = np.asarray(energies, float)
-    e = e[np.isfinite(e) & (e > 0)]
-    if e.size == 0:
-        raise ValueError("no contact with positive energy")
-    mean = float(e.mean())
-    x = e / mean
-    top = max(xmax, float(x.max()))
-    # uniform bins up to xmax, one wide last bin for the tail so nothing is dropped
-    edges = np.linspace(0.0, xmax, bins + 1)
-    if top > xmax:
-        edges = np.append(edges, top * (1 + 1e-12))
-    hist, edges = np.histogram(x, bins=edges, density=True)
-    centres = 0.5 * (edges[1:] + edges[:-1])
-    return Histogram(centres, hist, mean, edges)
 
 
 def _phi_rows(log: str, phi_col: str, allow_incomplete: bool):
@@ -101,8 +76,9 @@ def universe_snapshots(dump: str, log: str, Ys: float, data: Optional[str] = Non
                        phi_col: str = "f_box[11]", allow_incomplete: bool = False,
                        verbose: bool = False) -> List[Dict]:
     """Per frame of an atom dump: step, phi, and the E_s of every contact from
-    :class:`membrane.contact_energies.ContactEnergies` (energies in the deck's units)."""
-    from .mda import ContactEnergies, universe
+    :class:`membrane.measures.contact_energies.ContactEnergies` (energies in the deck's units)."""
+    from ..io.universe import universe
+    from .contact_energies import ContactEnergies
     u = universe(dump, data)
     ce = ContactEnergies(u.atoms, Ys, law, special).run(verbose=verbose)
     steps, phis = _phi_rows(log, phi_col, allow_incomplete)

@@ -27,7 +27,7 @@ out of the numbers (with a note), not reported next to the paper's value.
 
 Command line::
 
-    python3 -m membrane.stiffness --log log.W40 40 --log log.W80 80 --Ys 1e7 --out DIR
+    python3 -m membrane.measures.stiffness --log log.W40 40 --log log.W80 80 --Ys 1e7 --out DIR
 """
 
 from __future__ import annotations
@@ -38,8 +38,10 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import fits, thermo
-from .common import number, plt, run_cli, save_figure, write_json
+from ..stats import fits
+
+from ..io import thermo
+from ..io.output import number, plt, run_cli, save_figure, write_json
 
 PAPER = {"exponent": -1.85, "eps_sat": 0.03, "phi_hat_c": 0.76, "phi_c": 0.67, "beta": 1.62,
          "crossover": 0.72}

@@ -13,8 +13,8 @@ Units are those of the inputs (nothing is converted). Results are dataclasses wi
 
 Command line (fits two columns of a whitespace table)::
 
-    python3 -m membrane.fits powerlaw data.txt --side above
-    python3 -m membrane.fits sqrt data.txt
+    python3 -m membrane.stats.fits powerlaw data.txt --side above
+    python3 -m membrane.stats.fits sqrt data.txt
 """
 
 from __future__ import annotations

@@ -17,7 +17,7 @@ which leaves the balance intact).
 
 Command line::
 
-    python3 -m membrane.energy log.lammps --out DIR [--dt 1e-4] [--name fig5]
+    python3 -m membrane.measures.energy log.lammps --out DIR [--dt 1e-4] [--name fig5]
         [--Eb ebond] [--Es evdwl] [--Eext f_box[9]] [--Ed f_damp] [--Em ke c_rke]
         [--Wext f_box[10]]
 """
@@ -31,8 +31,8 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
-from . import thermo
-from .common import number, plt, run_cli, save_figure, write_json
+from ..io import thermo
+from ..io.output import number, plt, run_cli, save_figure, write_json
 
 DEFAULT_TERMS: Dict[str, List[str]] = {
     "E_b": ["ebond"],

@@ -12,8 +12,8 @@
 
 Command line::
 
-    python3 -m membrane.dumps dump.contacts         # list snapshots and columns of a local dump
-    python3 -m membrane.dumps data.sheet --data     # atoms, bonds, box of a data file
+    python3 -m membrane.io.dumps dump.contacts         # list snapshots and columns of a local dump
+    python3 -m membrane.io.dumps data.sheet --data     # atoms, bonds, box of a data file
 """
 
 from __future__ import annotations
@@ -117,8 +117,8 @@ def read_header(handle, where: str) -> Optional[Header]:
     blank lines skipped), leaving it at the first row; None at the end of the file.
 
     This is the package's one reader of dump headers (atom dumps through
-    :mod:`membrane.dumpreader`, local dumps through :func:`read_local_dump`, the cuts of
-    :func:`membrane.runs.truncate_dump`). A frame is, as LAMMPS writes it (DumpCustom and
+    :mod:`membrane.io.dumpreader`, local dumps through :func:`read_local_dump`, the cuts of
+    :func:`membrane.workflow.runs.truncate_dump`). A frame is, as LAMMPS writes it (DumpCustom and
     DumpLocal ``header_item``): ``ITEM: UNITS`` and its value (first frame only, ``dump_modify
     units yes``), ``ITEM: TIME`` and its value (``dump_modify time yes``), ``ITEM: TIMESTEP``
     and the step, then in any order ``ITEM: NUMBER OF ATOMS`` or ``ENTRIES`` and its count, ``ITEM: BOX BOUNDS [xy xz yz] <flags>`` and three lines of

@@ -14,7 +14,7 @@ Inputs, either
 - an atom dump (``dump custom ... id type x y z``, ``%.17g``; ``--data``: the ``write_data``
   file of the sheet at step 0) read as an MDAnalysis Universe (:func:`membrane.mda.universe`):
   A/lambda and the extent along the compression of every frame from
-  :class:`membrane.heightfield.Wrinkles` (the measure of compute membrane/wrinkle; reference
+  :class:`membrane.measures.heightfield.Wrinkles` (the measure of compute membrane/wrinkle; reference
   the first frame, which must be the positions at which the deck defined the compute;
   ``--grid`` and ``--axis`` as the compute's); the figure's path (examples/fig2); or
 - a log, with the thermo columns of ``compute membrane/wrinkle`` (global vector [1] lambda,
@@ -23,16 +23,16 @@ Inputs, either
   v_delta``): for runs that wrote no atom dump (the compute's numbers at 8 digits).
 
 Delta = W - extent with W the first extent (or ``--width``). The kind of input is told by its
-first lines (:func:`membrane.dumps.dump_kind`).
+first lines (:func:`membrane.io.dumps.dump_kind`).
 
 Also a Python check of what the compute does: :func:`spectrum` gives lambda and A of a sampled
 height profile h(x) (rfft; A = 2|H_k|/N at the strongest k > 0, lambda = L/k).
 
 Command line::
 
-    python3 -m membrane.wrinkles dump.atoms --data data.sheet --grid 24 4 --out DIR
+    python3 -m membrane.measures.wrinkles dump.atoms --data data.sheet --grid 24 4 --out DIR
         [--log log.lammps] [--axis x] [--width W] [--tol 0.1] [--delta-min 0]
-    python3 -m membrane.wrinkles log.lammps --out DIR [--ratio c_wr[3]] [--extent c_wr[4]]
+    python3 -m membrane.measures.wrinkles log.lammps --out DIR [--ratio c_wr[3]] [--extent c_wr[4]]
         [--width W] [--delta COLUMN] [--tol 0.1] [--delta-min 0]
 
 ``--delta-min`` starts the fit window above the buckling threshold: a sheet compressed between
@@ -47,9 +47,11 @@ from typing import List, Optional, Tuple
 
 import numpy as np
 
-from . import fits, thermo
-from .common import number, plt, run_cli, save_figure, write_json
-from .dumps import dump_kind
+from ..stats import fits
+
+from ..io import thermo
+from ..io.output import number, plt, run_cli, save_figure, write_json
+from ..io.dumps import dump_kind
 
 PAPER = {"delta_stop": 6.0, "W": 23.4}
 
@@ -97,10 +99,11 @@ def load(path: str, ratio: str = "c_wr[3]", extent: str = "c_wr[4]",
 
 def load_dump(dump, data: Optional[str] = None, grid=(64, 64), axis: str = "x",
               width: Optional[float] = None, verbose: bool = False):
-    """(Delta, A/lambda, W) from an atom dump by :class:`membrane.heightfield.Wrinkles`:
+    """(Delta, A/lambda, W) from an atom dump by :class:`membrane.measures.heightfield.Wrinkles`:
     the extent along ``axis`` (x for "x" and "both", y for "y"), Delta = W - extent with W
     the first frame's extent (or ``width``)."""
-    from .mda import Wrinkles, universe
+    from ..io.universe import universe
+    from .heightfield import Wrinkles
     u = universe(dump, data)
     res = Wrinkles(u.atoms, tuple(grid), axis).run(verbose=verbose).results
     ext = res.extent[:, 1 if axis == "y" else 0]

@@ -8,7 +8,7 @@ of (B) and (C) have as many sites as (A) (or ``--fraction`` of the sites). That 
 same ridges is measured by the overlap |A and B|/|A| (etc.) and the Jaccard index
 |A and B|/|A or B|, against the value for unrelated sets of the same size (the set fraction f).
 The same is measured again over the interior sites alone (six bonded partners,
-:func:`membrane.bending.interior_sites`): an edge site's p is the mean over its one or two
+:func:`membrane.measures.bending.interior_sites`): an edge site's p is the mean over its one or two
 lattice lines and passes 0.6 at a smaller bend (doc/CALIBRATION.md), so set (A) of a sheet
 whose edge folds against the walls is mostly its edge; the paper's ridges are inside.
 
@@ -16,13 +16,13 @@ Inputs: an atom dump (``dump custom ... id type x y z c_bend c_eb c_es``; column
 ``compute membrane/bending`` (p), ``compute pe/atom bond`` (E_b), ``compute pe/atom pair`` (E_s),
 read as an MDAnalysis Universe (:func:`membrane.mda.universe`, the columns in ``ts.data``);
 :class:`Ridges` is the MDAnalysis analysis (per frame: the sets and their overlaps). p may
-also be computed from the positions (``p=None``: :class:`membrane.bending.LocalBending`'s
+also be computed from the positions (``p=None``: :class:`membrane.measures.bending.LocalBending`'s
 Eq. 1). Reference coordinates: the first snapshot of the dump, or a data file (``--data``).
 Lengths in d.
 
 Command line::
 
-    python3 -m membrane.ridges dump.ridges --step 4000000 --out DIR [--data data.sheet]
+    python3 -m membrane.measures.ridges dump.ridges --step 4000000 --out DIR [--data data.sheet]
         [--p c_bend] [--eb c_eb] [--es c_es] [--pmax 0.6]
 """
 
@@ -36,9 +36,9 @@ import numpy as np
 
 from .analysis import MembraneAnalysis
 from .bending import interior_sites, local_bending, reference_pairs
-from .common import number, plt, run_cli, save_figure, write_json
-from .dumpreader import frame_positions, positions
-from .dumps import read_data
+from ..io.output import number, plt, run_cli, save_figure, write_json
+from ..io.dumpreader import frame_positions, positions
+from ..io.dumps import read_data
 
 
 def top_set(values: np.ndarray, size: int) -> np.ndarray:
@@ -236,7 +236,7 @@ def main(argv: List[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     def body():
-        from .mda import universe
+        from ..io.universe import universe
         u = universe(args.dump, args.data)
         k = pick(u.trajectory.steps, args.step)
         ridge = Ridges(u.atoms, args.p, args.eb, args.es, args.pmax, args.fraction).run(k, k + 1)

@@ -16,18 +16,18 @@ written again by the continuation (the first one at the checkpoint's step itself
 
 Stitching (:func:`stitch_logs`): each log is cut before the first thermo row of the next log
 (the continuation's rows from its restart step on replace the earlier log's), so the stitched
-log reads as one run's log; the rows are found by :func:`membrane.thermo.row_steps`, the rule
+log reads as one run's log; the rows are found by :func:`membrane.io.thermo.row_steps`, the rule
 every reader of the logs uses. :func:`stitch` writes a folder with the
-stitched ``log.lammps`` and links to every other output, for :mod:`membrane.figures`.
+stitched ``log.lammps`` and links to every other output, for :mod:`membrane.figures.make`.
 
 Command line::
 
-    python3 -m membrane.runs prepare FOLDER      # cut the dumps, print resume=a|b step=S log=...
-    python3 -m membrane.runs stitch FOLDER OUT   # OUT/log.lammps stitched, links to the rest
-    python3 -m membrane.runs step restart.a      # the step of a restart file
-    python3 -m membrane.runs figure fig5 FOLDER examples/fig5 OUT [--variant full]
+    python3 -m membrane.workflow.runs prepare FOLDER      # cut the dumps, print resume=a|b step=S log=...
+    python3 -m membrane.workflow.runs stitch FOLDER OUT   # OUT/log.lammps stitched, links to the rest
+    python3 -m membrane.workflow.runs step restart.a      # the step of a restart file
+    python3 -m membrane.workflow.runs figure fig5 FOLDER examples/fig5 OUT [--variant full]
                                                  # fig5 from FOLDER/stitched into OUT
-    python3 -m membrane.runs figure fig4 FOLDER examples/fig4 OUT --also FOLDER2
+    python3 -m membrane.workflow.runs figure fig4 FOLDER examples/fig4 OUT --also FOLDER2
                                                  # fig4 of two widths run apart
 """
 
@@ -46,8 +46,8 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .dumps import DumpCutShort, read_header, skip_rows
-from .thermo import concat_runs, read_thermo, row_steps
+from ..io.dumps import DumpCutShort, read_header, skip_rows
+from ..io.thermo import concat_runs, read_thermo, row_steps
 
 CHECKPOINTS = ("a", "b")                 # restart.a / restart.b of the decks' -var checkpoint
 FINISHED = "finished"                    # run_figure.sh writes it when the deck has ended
@@ -119,7 +119,7 @@ def truncate_dump(path: str, step: int) -> int:
     """Cut the LAMMPS text dump ``path`` (custom or local) before the first frame whose
     ``ITEM: TIMESTEP`` is ``step`` or later, and before a last frame cut short (the run that
     stopped was writing it: its step is past the checkpoint's); returns the number of frames
-    kept. The frames are read by :func:`membrane.dumps.read_header`."""
+    kept. The frames are read by :func:`membrane.io.dumps.read_header`."""
     kept = 0
     cut = None
     with open(path, "rb") as handle:
@@ -172,7 +172,7 @@ def next_log(folder: str) -> str:
 def folder_series(folder: str, info: Optional[List[dict]] = None) -> Dict[str, np.ndarray]:
     """The thermo rows of all logs of a run folder joined into one series (a continuation's
     rows from its restart step on replace the earlier log's); ``info`` as for
-    :func:`membrane.thermo.parse_thermo`, one dict per run of every log."""
+    :func:`membrane.io.thermo.parse_thermo`, one dict per run of every log."""
     parts = [concat_runs(read_thermo(log, allow_incomplete=True, info=info), source=log)
              for log in logs(folder)]
     for k in range(len(parts) - 1):    # cut each log where the next one resumed
@@ -191,7 +191,7 @@ def _cut_before_step(text: str, step: int, source: Optional[str] = None) -> str:
 
 def stitch_logs(paths: Sequence[str]) -> str:
     """One log text from a run's logs: each cut before the next one's first thermo row, with a
-    comment line where it was cut (which ends the thermo table there, see membrane.thermo)."""
+    comment line where it was cut (which ends the thermo table there, see membrane.io.thermo)."""
     texts = []
     for path in paths:
         with open(path, encoding="utf-8", errors="replace") as handle:
@@ -204,7 +204,7 @@ def stitch_logs(paths: Sequence[str]) -> str:
             continue
         step = rows[0][1]
         out.append(_cut_before_step(text, step, paths[k]))
-        out.append(f"# membrane.runs: {os.path.basename(paths[k])} cut before step {step}, "
+        out.append(f"# membrane.workflow.runs: {os.path.basename(paths[k])} cut before step {step}, "
                    f"where {os.path.basename(paths[k + 1])} goes on from a checkpoint\n")
     return "".join(out)
 
@@ -320,7 +320,7 @@ def figure(fig: str, folder: str, deck_folder: str, out: str,
     ``results/...`` point into the stitched folder); the figure's files go to ``out``.
     The stitched log is also offered as ``log.W<W>.lammps`` (fig4's name for one width), and so
     is the stitched log of each run folder in ``also`` (fig4's other widths, run apart)."""
-    from . import figures                          # figures imports the analysis modules
+    from ..figures import make as figures          # figures imports the measures
 
     stitched = _stitched(folder)
     others = [_stitched(f) for f in also]

@@ -1,10 +1,10 @@
 """Two ensembles of one figure side by side: is a change of the run (e.g. the beams' multiple
 time stepping, ``-var membrane_beam_every 4``) inside the seed-to-seed spread of the reference?
 
-Reads two ensemble JSONs of :mod:`membrane.ensemble` (``figN.json``: per number the members'
+Reads two ensemble JSONs of :mod:`membrane.stats.ensemble` (``figN.json``: per number the members'
 ``values``, in the order of ``ensemble.members``) and, for every number both have, gives
 
-- each ensemble's mean and 95% CI of the mean (Student t, as :mod:`membrane.ensemble`);
+- each ensemble's mean and 95% CI of the mean (Student t, as :mod:`membrane.stats.ensemble`);
 - ``inside``: whether the test ensemble's mean lies in the reference's 95% CI;
 - ``welch_p``: the two-sided p of Welch's t test for equal means (no equal variances assumed);
 - for the seeds both ran (matched by member name), the paired differences test − reference:
@@ -17,7 +17,7 @@ a difference could still hide).
 
 Command line::
 
-    python3 -m membrane.ensemble_compare REF.json TEST.json [--json OUT.json]
+    python3 -m membrane.stats.ensemble_compare REF.json TEST.json [--json OUT.json]
 
 prints a markdown table.
 """
@@ -33,7 +33,7 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 from scipy import stats
 
-from .common import run_cli
+from ..io.output import run_cli
 from .ensemble import mean_ci
 
 

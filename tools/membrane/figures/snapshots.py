@@ -9,7 +9,7 @@ and side (below) views.
 
 Command line::
 
-    python3 -m membrane.snapshots FOLDER --out DIR [--pattern "snap*.png"] [--columns 3]
+    python3 -m membrane.figures.snapshots FOLDER --out DIR [--pattern "snap*.png"] [--columns 3]
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from typing import List
 
 import matplotlib.image as mpimg
 
-from .common import plt, run_cli, save_figure, write_json
+from ..io.output import plt, run_cli, save_figure, write_json
 
 
 def find(folder: str, pattern: str = "*.png") -> List[str]:

@@ -17,7 +17,7 @@ What is an error (:class:`LogFormatError`, naming the file and line):
 A table also ends, without error, at a line that is not a row (``ERROR: ...``, a command
 echo); ``WARNING:`` lines inside a table are skipped and the table goes on.
 
-This is the package's one reader of thermo tables: :mod:`membrane.runs` cuts and stitches
+This is the package's one reader of thermo tables: :mod:`membrane.workflow.runs` cuts and stitches
 logs at the rows it finds (:func:`row_steps`), the tests and bench/bench_harness.py read their
 logs and ``Loop time`` facts with it. Only LAMMPS's one-line thermo styles (``one``,
 ``custom``) whose first column is ``step`` are tables; ``thermo_style multi`` / ``yaml`` logs
@@ -26,9 +26,9 @@ have none. The numbers are those printed: with ``thermo_modify norm yes`` (the d
 
 Command line::
 
-    python3 -m membrane.thermo log.lammps              # list runs and columns
-    python3 -m membrane.thermo log.lammps --run -1 --columns Step PotEng
-    python3 -m membrane.thermo log.lammps --concat --columns Step f_box[1]
+    python3 -m membrane.io.thermo log.lammps              # list runs and columns
+    python3 -m membrane.io.thermo log.lammps --run -1 --columns Step PotEng
+    python3 -m membrane.io.thermo log.lammps --concat --columns Step f_box[1]
 """
 
 from __future__ import annotations
@@ -220,7 +220,7 @@ def run_info(path: str) -> List[dict]:
 def run_steps(tables: List[Table], info: List[dict]) -> int:
     """Steps a log covers: each table's span of ``Step`` (the ``Loop time`` count where it has
     no Step column), plus the gap before a table that starts after the previous one ended (a
-    stitched log, :mod:`membrane.runs`: the rows of a killed run are cut where its continuation
+    stitched log, :mod:`membrane.workflow.runs`: the rows of a killed run are cut where its continuation
     went on, and a killed run has no ``Loop time`` line)."""
     total, last = 0, None
     for table, meta in zip(tables, info):

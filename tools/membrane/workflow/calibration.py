@@ -28,13 +28,13 @@ Stages come from the thermo rows (every nsteps/100 steps); the ridge from the de
 ``FIG1 STAGE ridge ... reached 1`` line (``fix halt``, checked every ncheck steps) where that is
 earlier (the deck looks for the ridge only after its wrinkle stage, so its line can be late).
 
-:func:`shape` reads ``dump.shape`` with MDAnalysis (:class:`membrane.heightfield.Wrinkles`,
+:func:`shape` reads ``dump.shape`` with MDAnalysis (:class:`membrane.measures.heightfield.Wrinkles`,
 axis both): per frame the dominant wavelength and amplitude of the height field, and the number
 of spheres touching a wall (centre within one radius, 0.5 d, of a wall at +-X/2).
 
 Command line::
 
-    python3 -m membrane.calibration RUN_DIR [RUN_DIR ...] [--out DIR] [--shape [RUN ...]]
+    python3 -m membrane.workflow.calibration RUN_DIR [RUN_DIR ...] [--out DIR] [--shape [RUN ...]]
 
 prints the table (markdown) and writes ``DIR/calibration.json`` and ``DIR/calibration.png/.svg``
 (stage X/W against rate_damping, the paper's X/W at t = 200 and t = 500 marked) and
@@ -53,7 +53,7 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
-from .common import plt, run_cli, save_figure, write_json
+from ..io.output import plt, run_cli, save_figure, write_json
 from .runs import folder_series, logs
 
 PAPER_T = 700.0          # the paper's schedule: (X - X_c)/X_c = 1.6 at t = 700 (Fig. 1)
@@ -149,11 +149,11 @@ def row(folder: str) -> Dict[str, object]:
 
 def shape(folder: str, grid: Optional[Sequence[int]] = None) -> Dict[str, List[float]]:
     """Per frame of ``dump.shape``: t, X, dominant lambda and A of the height field
-    (MDAnalysis, :class:`membrane.heightfield.Wrinkles`, axis both) and the number of spheres
+    (MDAnalysis, :class:`membrane.measures.heightfield.Wrinkles`, axis both) and the number of spheres
     touching a wall (|x_k| > X/2 - 0.5 on any axis; the cube is centred on 0)."""
-    from .heightfield import Wrinkles
-    from .bending import interior_sites
-    from .mda import universe
+    from ..measures.heightfield import Wrinkles
+    from ..measures.bending import interior_sites
+    from ..io.universe import universe
 
     with open(logs(folder)[0], encoding="utf-8", errors="replace") as handle:
         params = parse_params(handle.read())

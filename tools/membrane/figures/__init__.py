@@ -1,0 +1,1 @@
+"""Layer 4 of :mod:`membrane`: which inputs make which figure (:mod:`membrane.figures.make`)."""

@@ -1,0 +1,1 @@
+"""Layer 1 of :mod:`membrane`: LAMMPS's logs, dumps and data files, and the files we write."""

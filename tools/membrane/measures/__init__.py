@@ -1,0 +1,1 @@
+"""Layer 3 of :mod:`membrane`: the paper's quantities from run outputs, each with its panel."""

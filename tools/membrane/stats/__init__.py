@@ -1,0 +1,1 @@
+"""Layer 2 of :mod:`membrane`: fits, distributions and ensemble statistics (numbers only)."""

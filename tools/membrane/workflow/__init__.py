@@ -1,0 +1,1 @@
+"""Layer 5 of :mod:`membrane`: long runs, the reproduction report and the calibration table."""
