@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # MEMBRANE: a LAMMPS plugin package for stiff tethered membranes.
 #
 # Out-of-source build against an installed LAMMPS 4Feb2025 with PLUGIN and BPM

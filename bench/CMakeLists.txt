@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # Benchmarks: MEMBRANE styles side by side with the stock LAMMPS styles they replace, run by
 # bench/run.sh (./membrane bench, or the "bench" target), which writes bench/results.md and
 # bench/results.json. None is a timed test; tests/bench runs the harness with --tiny.

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-2.0-only
 """MEMBRANE benchmark harness: every MEMBRANE style against the stock LAMMPS set-up it replaces.
 
 Runs the cases below with build/lmp, REPEAT times each (interleaved between the compared

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The benchmark cases against stock LAMMPS (beam, contact, crumple, scaling, parallel), their
 sizes and the performance targets; the parallel ones (hybrid, costmodel, profile) are in
 bench_parallel.py."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The benchmark harness: running LAMMPS decks (Runner), parsing their logs, the statistics
 of repeats and the machine's description. Used by bench.py and its cases."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The benchmark cases of parallel runs beyond the MPI efficiency: OpenMP against MPI on the
 crumple state (hybrid), and the cost model of a cluster run (costmodel, bench/cost_model.py).
 Called by bench.py, which owns the runner, the statistics and the report."""

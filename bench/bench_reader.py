@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Reading a 100-frame W = 80 dump: the MEMBRANEDUMP reader against the old parser.
 
 The old parser (``membrane.dumps.read_atom_dump`` at commit 3be7b78, taken from git) loads

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """bench/results.md from the cases' results (bench.py writes results.json beside it).
 
 The prose is bench/results.md.in, one block per case ("@@ name" lines); this module only

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Cost model of a MEMBRANE crumple on a cluster, from counts and times measured here.
 
 Per rank and step (the slowest rank sets the pace; times in ns):

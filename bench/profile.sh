@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-2.0-only
 # Instruction profile of the MEMBRANE styles with valgrind --tool=callgrind (instruction counts
 # are stable on a loaded machine, unlike times), collected inside Verlet::run only (set-up and
 # read_data excluded). Small cases: the crumple step mix on a W = 20

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-2.0-only
 # Run every MEMBRANE benchmark against the build in $1 (default: build) and write
 # bench/results.md and bench/results.json (the cases: bench/bench_cases.py, bench/bench_parallel.py).
 #   bench/run.sh [build-dir] [bench.py options: --repeat N, --only CASES, --out DIR, --tiny]

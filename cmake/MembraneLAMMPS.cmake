@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # Locate an installed LAMMPS as the plugins of LAMMPS's examples/plugins do: the plugin is
 # compiled against LAMMPS's headers only and does not link liblammps (its LAMMPS symbols
 # resolve in the lmp or the library that loads it, so a statically linked lmp gets no second

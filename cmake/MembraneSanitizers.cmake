@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # membrane_sanitize(<target>): compile and link <target> with the sanitizers in
 # MEMBRANE_SANITIZE (e.g. "address,undefined"); no-op when it is empty.
 #

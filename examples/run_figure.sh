@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-2.0-only
 # Run the deck of one figure and make the figure.
 #   examples/run_figure.sh fig2                    quick variant, 1 rank, in examples/fig2/results
 #   examples/run_figure.sh fig4 full 8             full variant on 8 ranks (mpirun), as a long run

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # The MEMBRANE test suite, all under one ctest run:
 #   unit/    header-only kernels, GoogleTest, no LAMMPS
 #   styles/  styles through the LAMMPS C++ library API with the plugin loaded: the physics

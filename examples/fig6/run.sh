@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-2.0-only
 # Fig. 6: run the deck into examples/fig6/results and make the figure there.
 #   ./run.sh            quick variant, 1 rank
 #   ./run.sh full 8     full variant on 8 ranks (mpirun)

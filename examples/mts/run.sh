@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-2.0-only
 # Multiple time stepping against the plain integration: the quick figures with
 # bond_style membrane/beam every K (-var membrane_beam_every K) over the seeds of the committed
 # ensembles (examples/figN/results/ensemble, every 1), then each number compared

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-2.0-only
 """The quickstart's dumps through MDAnalysis: local bending p and contact energies E_s over time.
 
     /usr/bin/python3 analysis.py [FOLDER]      (FOLDER: where the quickstart ran; default .)

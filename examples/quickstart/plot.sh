@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-2.0-only
 # Plots of a quickstart run: F/(Y_s W) against (X - X_c)/X_c and phi (stiffness.png) and the
 # energy balance (energy.png), from the log in folder $1 (default: this folder).
 # W and Y_s are read from the log (the deck prints them).

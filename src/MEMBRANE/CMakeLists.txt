@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # The MEMBRANE plugin: every style of the package in one membraneplugin.so,
 # registered by membraneplugin.cpp. Sources are listed explicitly.
 set(MEMBRANE_STYLE_SOURCES

@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: bond_style membrane/beam
 
    LAMMPS glue for the corotational beam of membrane_beam_kernel.h: it gathers

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: bond_style membrane/beam
    Corotational Euler-Bernoulli / Timoshenko beam between two rotating spheres.
    Physics: membrane_beam_kernel.h; documentation: doc/bond_membrane_beam.rst

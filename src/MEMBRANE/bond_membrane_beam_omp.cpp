@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: bond_style membrane/beam/omp (see the header)
 ------------------------------------------------------------------------- */
 

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: bond_style membrane/beam/omp
    membrane/beam with its bond loop split over OpenMP threads (package omp,
    -sf omp). The same loop as membrane/beam (BondMembraneBeam::compute_bonds),

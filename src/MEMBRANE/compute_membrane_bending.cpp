@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: compute membrane/bending
 
    LAMMPS glue for membrane_bending_kernel.h. The reference lattice is the

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: compute membrane/bending
    Per-atom local bending p of the paper's Eq. (1) from the three pairs of
    opposite bonds found in the reference lattice; global mean, minimum and

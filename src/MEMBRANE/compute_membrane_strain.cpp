@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: compute membrane/strain
 
    LAMMPS glue for membrane_strain_kernel.h: every membrane/beam bond with

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: compute membrane/strain
    Global statistics of the axial strains of the membrane/beam bonds of a group:
    max, mean, fraction above a threshold, number longer than sqrt(3) d.

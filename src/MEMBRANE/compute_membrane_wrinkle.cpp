@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: compute membrane/wrinkle
 
    LAMMPS glue for membrane_wrinkle_kernel.h. The reference is the unwrapped

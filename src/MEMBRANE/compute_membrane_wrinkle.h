@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: compute membrane/wrinkle
    Height field of the sheet along the reference normal on a regular grid over
    the reference plane, its FFT (FFTW r2c), the dominant wavelength and

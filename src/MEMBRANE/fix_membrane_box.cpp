@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix membrane/box
 
    LAMMPS glue for membrane_wall_kernel.h: per step it sets the side X of the

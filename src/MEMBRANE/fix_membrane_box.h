@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix membrane/box
    The six walls of a cube of side X(t) around the group: wall forces,
    elastic energy E_ext, work W_ext of the moving walls, packing fraction.

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix membrane/box/omp
    membrane/box with its per-atom wall loop split over OpenMP threads
    (package omp, -sf omp); the threads' sums are merged in thread order.

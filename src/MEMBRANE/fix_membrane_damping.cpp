@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix membrane/damping
 
    LAMMPS glue for membrane_damping_kernel.h: per atom of the group it adds

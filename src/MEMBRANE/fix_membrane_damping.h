@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix membrane/damping
    Viscous force -gamma_t v and torque -gamma_r omega, with the dissipated
    energy tallied. Physics: membrane_damping_kernel.h;

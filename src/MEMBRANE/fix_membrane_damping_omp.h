@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix membrane/damping/omp
    membrane/damping with its per-atom loop split over OpenMP threads
    (package omp, -sf omp); the threads' dissipated energies are summed in

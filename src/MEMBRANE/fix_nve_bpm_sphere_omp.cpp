@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix nve/bpm/sphere/omp (see the header). The loop
    bodies are those of LAMMPS's src/BPM/fix_nve_bpm_sphere.cpp (4 Feb 2025),
    one atom per iteration; tests/styles/test_omp_variants.cpp compares the two

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix nve/bpm/sphere/omp
    The BPM package's fix nve/bpm/sphere (velocity Verlet with Richardson
    quaternion updates) with its per-atom loops split over OpenMP threads, so

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: corotational beam bond, physics kernel.
 
    Header-only, no LAMMPS includes: plain numbers in, energy/forces/torques out.

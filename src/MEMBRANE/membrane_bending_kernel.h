@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: local bending of a triangular lattice (header-only kernel).
 
    The paper's Eq. (1):

@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: checks of a deck's set-up that the styles share
    (membrane_checks.h; doc/design.rst, "Checks")
 ------------------------------------------------------------------------- */

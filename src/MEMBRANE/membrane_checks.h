@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: checks of a deck's set-up that the styles share
 
    Legal LAMMPS input that gives silently wrong physics with the MEMBRANE

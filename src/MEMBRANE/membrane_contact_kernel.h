@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: frictionless sphere contact laws (header-only kernel).
 
    Shared by pair_style membrane/contact (sphere-sphere) and fix membrane/box

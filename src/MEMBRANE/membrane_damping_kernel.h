@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: viscous damping and its dissipated energy (header-only).
 
    Used by fix membrane/damping.  No LAMMPS includes.

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: what every physics kernel shares (header-only).
 
    The kernel contract. A kernel (membrane_<name>_kernel.h) holds the physics

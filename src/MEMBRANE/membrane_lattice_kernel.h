@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: triangular-lattice sheet geometry (header-only).
 
    Used by the membrane/sheet command.  No LAMMPS includes.

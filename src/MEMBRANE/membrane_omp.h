@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: what the /omp variants of the fixes share (no LAMMPS
    includes). The pair and bond variants use the OPENMP package's ThrOMP.
 ------------------------------------------------------------------------- */

@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: membrane/sheet command
 
    LAMMPS glue for membrane_lattice_kernel.h: every rank builds the same

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: membrane/sheet command
    Creates a triangular-lattice membrane of bpm/sphere atoms with
    nearest-neighbour bonds. Geometry: membrane_lattice_kernel.h;

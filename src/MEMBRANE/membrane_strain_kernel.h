@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: beam strain statistics, physics kernel.
 
    Header-only, no LAMMPS includes. Used by compute membrane/strain and by the

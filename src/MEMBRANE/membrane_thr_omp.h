@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: the OPENMP package's per-thread set-up, written once
    for the /omp styles with a ThrOMP loop (membrane/beam/omp,
    membrane/contact/omp): each thread takes its share of n items

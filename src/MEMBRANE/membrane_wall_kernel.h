@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: the six walls of a cube (header-only kernel).
 
    Used by fix membrane/box.  No LAMMPS includes.

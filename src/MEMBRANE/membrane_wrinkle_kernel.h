@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: wrinkles of a sheet, the paper's Fig. 2 (header-only kernel).
 
    The height field h on a regular grid over the reference plane, its real-to-complex

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Registers every MEMBRANE style with LAMMPS (plugin entry point).
 #include "lammpsplugin.h"
 #include "version.h"

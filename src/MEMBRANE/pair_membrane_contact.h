@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: pair_style membrane/contact
    Frictionless Hooke or Hertz contact between spheres of any radii.
    Physics: membrane_contact_kernel.h;

@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: pair_style membrane/contact/omp (see the header)
 ------------------------------------------------------------------------- */
 

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: pair_style membrane/contact/omp
    membrane/contact with its neighbor-list loop split over OpenMP threads
    (package omp, -sf omp): the same loop (PairMembraneContact::eval), each

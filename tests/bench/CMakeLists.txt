@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # The benchmark harness (bench/run.sh -> bench/bench.py --tiny) on tiny systems, so that it
 # does not rot; no timing is asserted. Writes only to a pytest temporary directory.
 set(_env "MEMBRANE_LMP=${CMAKE_BINARY_DIR}/lmp;MEMBRANE_SOURCE_DIR=${PROJECT_SOURCE_DIR};MEMBRANE_MPIEXEC=${MPIEXEC_EXECUTABLE}")

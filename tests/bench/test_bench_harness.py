@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The benchmark harness (bench/run.sh -> bench/bench.py) runs end to end on tiny systems.
 
 No timing is asserted: this only keeps the harness, its decks and its parsing from rotting.

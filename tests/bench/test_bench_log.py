@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """bench_harness.parse_log takes a run's size from the Loop time lines as membrane.io.thermo reads
 them (the package's one reader of LAMMPS logs) and the timing breakdown after the last one."""
 

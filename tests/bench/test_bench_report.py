@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """bench/results.md is the template bench/results.md.in filled from bench/results.json.
 
 bench.py writes both files in one run, so the committed report must be what the committed

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """bench/cost_model.py against closed forms: LAMMPS's processor grids, the ghost shell (M3),
 and the parts of a step (M1, M4)."""
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Decks of bonded bpm/sphere atoms for the membrane/beam tests: atoms are created one by
 // one (create_atoms single) so their IDs do not depend on the processor count.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // main() for GoogleTest binaries that create LAMMPS instances: MPI is initialised
 // once for the process; under mpirun only rank 0 prints GoogleTest's report.
 #include <gtest/gtest.h>

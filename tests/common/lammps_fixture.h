@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // A small GoogleTest fixture that drives LAMMPS through its C++ library API with the
 // MEMBRANE plugin loaded, so that a style test reads as its physics:
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Helpers for the pytest tests that run decks through build/lmp (tests/examples and
 tests/reliability; their conftest.py makes them importable as `from conftest import ...`)."""
 

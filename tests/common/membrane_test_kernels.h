@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE tests: closed forms and mappings that only the tests use, beside
    the kernels of src/MEMBRANE (which ship only what the styles call).
 ------------------------------------------------------------------------- */

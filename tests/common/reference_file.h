@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // A reference file of tests/reference: a YAML mapping of keys to strings (plain scalars and
 // literal blocks), read with libyaml and written back in the same key order. The keys and
 // what the driver does with them: tests/reference/README.md.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # Doc pages: every registered style has doc/<kind>_<name>.rst with the LAMMPS sections, and
 # the Examples of each page run through build/lmp (conventions: doc/README.md).
 add_test(NAME docs.pages

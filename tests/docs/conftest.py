@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Fixtures for the doc page tests: build/lmp, the registered styles, the set-up decks."""
 
 import math

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Read the doc pages of doc/: style -> page name, section titles, Examples code blocks.
 
 The conventions (and the ``.. doc-test:`` markers) are described in doc/README.md.

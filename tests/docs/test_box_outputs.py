@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """fix membrane/box's global vector: one definition (the kVec* indices of
 src/MEMBRANE/fix_membrane_box.h); its doc page's list and tools/membrane's column defaults
 must agree with it."""

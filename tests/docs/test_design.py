@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """doc/design.rst, the project's design page: everything the repository cites of it exists in
 it, nothing points at a design file outside the repository, and the settings the doc pages
 recommend are those of potentials/ (the one rule of "Bonded neighbours keep their contact")."""

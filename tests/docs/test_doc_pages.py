@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Every style the plugin registers has a doc page with the LAMMPS sections, and the page's
 Examples run: each `.. code-block:: LAMMPS` of the Examples section is run by build/lmp after
 a generic set-up deck (a small bonded bpm/sphere sheet), then `run 0`. Conventions and the

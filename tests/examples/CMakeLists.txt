@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # The examples' decks and figure commands run through build/lmp in their quick variants
 # (helpers: tests/common/lmp_decks.py).
 # membrane_example_test(<name> <labels> <timeout s>): pytest over test_<name>.py of the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The calibration's conclusion on a small, cheap sheet (doc/CALIBRATION.md).
 
 The calibration finds that what decides the crumple's stages is the damping against the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Fig. 1 quick deck: snapshots at the wrinkle, ridge and onset-of-divergence stages.
 
 Runs examples/fig1/in.fig1 (quick variant: W = 16 sheet, cube X = 18 -> 0.70 W in 1.5e5 steps,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Fig. 2 quick deck: A/lambda of the wrinkles grows like sqrt(Delta), slope ~ 1/(pi sqrt(W)).
 
 Runs examples/fig2/in.fig2 (quick variant: W = 12 sheet between two walls normal to x, edge

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Fig. 3 quick deck: the lowest-p sites are the highest-beam-energy sites.
 
 Runs examples/fig3/in.fig3 (quick variant: the W = 16 crumple of examples/fig1 stopped at the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Fig. 4 quick deck: the stiffness of crumpled sheets diverges, then saturates.
 
 Runs examples/fig4/in.fig4 (quick: W = 8 and 12, 3e5 steps each, to phi = 0.80) and checks,

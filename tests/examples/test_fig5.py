@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Fig. 5 quick deck: the energy balance W_ext = E_b + E_s + E_ext + E_d + E_m closes.
 
 Runs examples/fig5/in.fig5 (quick: W = 10, 3e5 steps, to phi = 0.80) and checks: the deck's

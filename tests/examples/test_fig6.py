@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Fig. 6 quick deck: contact-energy distributions at the paper's solid fractions.
 
 Runs examples/fig6/in.fig6 (quick: W = 10, 3e5 steps, to phi = 0.80, 200 snapshots of every

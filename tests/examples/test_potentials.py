@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The parameter sets in potentials/ load and give the stiffnesses they state."""
 
 

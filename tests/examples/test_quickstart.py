@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The quick quickstart crumple shows the paper's sequence and closes its energy balance.
 
 Runs examples/quickstart/in.quickstart with -var quick 1 (a W = 10 sheet) at half the time step

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """examples/run_figure.sh as a long run: checkpoints, a run killed and resumed, stitched figures.
 
 The quick fig6 deck (W = 10, 3e5 steps, the paper's damping) runs twice through run_figure.sh

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # The same decks on 1, 2 and 4 MPI ranks, compared inside one mpirun with a serial
 # instance that rank 0 runs on MPI_COMM_SELF.
 set(MEMBRANE_MPI_TESTS

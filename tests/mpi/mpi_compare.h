@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Run one deck serially (rank 0, MPI_COMM_SELF) and in parallel (MPI_COMM_WORLD) and
 // return what each gave, gathered by atom ID on every rank.
 #pragma once

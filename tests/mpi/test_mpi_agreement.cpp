@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // The same decks on the ranks of this mpirun and serially on rank 0 agree.
 #include "mpi_compare.h"
 

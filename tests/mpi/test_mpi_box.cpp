@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // fix membrane/box on the ranks of this mpirun agrees with the serial run on rank 0.
 #include "mpi_compare.h"
 

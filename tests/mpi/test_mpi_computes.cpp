@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // compute membrane/bending, membrane/wrinkle and membrane/strain give the same outputs on 1, 2
 // and 4 ranks:
 // a folded, wrinkled beam sheet vibrating (atoms migrate, bonds cross sub-domains).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // pair_style membrane/contact: a dense random packing gives the same forces, energies and
 // virial, and the same short trajectory, on the ranks of this mpirun as serially.
 #include "mpi_compare.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // membrane/sheet: the same sheet (IDs, positions with noise, per-atom properties, bond
 // topology) on the ranks of this mpirun as serially, for newton_bond on and off and for
 // processor grids that cut the sheet across its plane and along it.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Put tools/ on sys.path so that ``import membrane`` finds the analysis package."""
 
 import pathlib

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Synthetic LAMMPS outputs with known answers, for the tests of tools/membrane."""
 
 from __future__ import annotations

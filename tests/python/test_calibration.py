@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Tests of membrane.workflow.calibration: the stage row of a run of examples/fig1/in.fig1."""
 
 import numpy as np

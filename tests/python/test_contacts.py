@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Tests of membrane.measures.contacts: normalised histograms of scaled contact energies (Fig. 6)."""
 
 import json

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Tests of membrane.io.dumps: local dumps and data files (atom dumps: test_mda.py)."""
 
 import numpy as np

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Tests of membrane.measures.energy: the balance W_ext = E_b + E_s + E_ext + E_d + E_m."""
 
 import json

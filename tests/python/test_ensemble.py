@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """membrane.stats.ensemble: the mean and 95% CI of a figure's numbers over runs (seeds)."""
 
 import json

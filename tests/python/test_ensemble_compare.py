@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Tests of membrane.stats.ensemble_compare: two ensembles of one figure side by side."""
 
 import json

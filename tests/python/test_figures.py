@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Each figure command writes PNG, SVG and JSON from synthetic inputs; the all-figures entry."""
 
 import json

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Tests of membrane.stats.fits: power law with offset, sqrt law, its range, saturation."""
 
 import json

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """membrane.mda on synthetic dumps with known answers: the reader, the Universe, the analyses.
 
 (Against the styles on a real crumple: test_mda_lammps.py.)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """membrane.mda against the styles, on the dumps of a crumple run by build/lmp.
 
 tests/python/decks/in.mda_crumple squeezes the W = 10 sheet of the quick quickstart to

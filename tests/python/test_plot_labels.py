@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Figure details of issue 17: fig3's axis labels inside the picture, fig2 saying which width W
 its prediction uses, and results files with paths relative to their folder."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Tests of membrane.workflow.report: doc/REPRODUCTION.md from figure outputs."""
 
 import json

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """membrane.workflow.runs: restart headers, checkpoint choice, dump cuts, log stitching.
 
 The restart header is built here byte by byte after LAMMPS's WriteRestart::header (4 Feb

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Tests of membrane.io.thermo: LAMMPS log tables, truncated logs, runs joined."""
 
 import numpy as np

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Tests of membrane.measures.wrinkles: sinusoid spectrum, the sqrt law A/lambda = (1/pi) sqrt(Delta/W)."""
 
 import json

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # Reference-data tests (as LAMMPS's unittest/force-styles): one ctest reference.<style> per
 # reference file <style>.yaml of this folder, found when CMake configures (a new file needs
 # no edit here), run by one driver. `cmake --build build --target reference_generate`

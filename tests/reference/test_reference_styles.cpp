@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // The reference-data driver (as LAMMPS's unittest/force-styles): one reference file per style
 // in tests/reference (<style>.yaml: the deck, the energies, virial, per-atom data and outputs
 // after `run 0` and after a short run), run as

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # build/lmp as a user meets it, beyond the examples: the entry points (-in, stdin, mpirun),
 # the bad-input catalogue (every error message of the styles, see test_bad_input.py), restart
 # and data files, the invariants of a whole crumple, 1/2/4 ranks agreeing, usability

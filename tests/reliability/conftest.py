@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The helpers of tests/common/lmp_decks.py for the reliability tests (`from conftest import
 ...`), and its lmp fixture."""
 

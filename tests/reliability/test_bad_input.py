@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Catalogue of bad input: every error path of the MEMBRANE styles that a deck can reach.
 
 Each case is a small deck (a W = 4 sheet of the paper's parameters in a cube, 10 steps) with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Invariants of a whole quick crumple: nothing is lost, nothing leaves the cube.
 
 Runs tests/reliability/decks/in.quickstart_restart (the quickstart set-up, W = 10, the paper's parameters)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """build/lmp runs a MEMBRANE deck from -in, from stdin and under mpirun -np 2."""
 
 import shutil

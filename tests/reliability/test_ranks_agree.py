@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The quick quickstart crumple agrees on 1, 2 and 4 ranks until chaos separates the runs.
 
 Runs tests/reliability/decks/in.quickstart_restart (the quickstart set-up of examples/quickstart/in.quickstart

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """A run split by write_restart / read_restart continues the unsplit run.
 
 The deck tests/reliability/decks/in.quickstart_restart is the quick quickstart crumple (W = 10, the paper's

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """What a user meets outside the styles (issue 17): the examples run from a copy of examples/
 with LMP, MEMBRANE_TOOLS and MEMBRANE_POTENTIALS, say which stage they are at and how long is
 left (cpuremain in every deck's thermo), point only at scripts that exist, and the committed

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # sanitize.styles (label sanitize): a second, sanitized build tree of the same source
 # (${CMAKE_BINARY_DIR}/sanitize, MEMBRANE_SANITIZE=address,undefined) whose unit and style
 # tests must pass with no sanitizer report. A cold sanitized build takes several minutes,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # The sanitized test run behind the ctest test `sanitize.styles` (label `sanitize`):
 # configure and build a second build tree of the same source with
 # MEMBRANE_SANITIZE=address,undefined (ccache if present), then run its unit and style

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Linked into the sanitized test executables only (MEMBRANE_SANITIZE not empty, see
 // cmake/MembraneSanitizers.cmake); never into the plugin.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # Static checks (label static); any finding fails its test:
 #   static.cppcheck, static.clang-tidy  src/MEMBRANE with this build's compile_commands.json
 #                                       (cppcheck: seconds; clang-tidy: about 80 s of CPU);
@@ -6,6 +7,7 @@
 #   static.shellcheck                   every shell script of the tree
 #   static.pyflakes                     the Python of tools/, tests/, bench/
 #   static.layers                       the layers of tools/membrane (check_layers.py)
+#   static.licence                      LICENSE and the SPDX line of every source file
 # tools/setup/install_packages.sh installs every tool. A test whose tool is missing fails
 # when MEMBRANE_REQUIRE_TOOLS=1 in the environment (.ci/run sets it) and is skipped otherwise
 # (ctest reports it as "Not Run", not as passed).
@@ -47,3 +49,8 @@ membrane_static_test(pyflakes MEMBRANE_PYFLAKES pyflakes3
 add_test(NAME static.layers
          COMMAND ${MEMBRANE_PYTHON} ${_here}/check_layers.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(static.layers PROPERTIES LABELS "static" TIMEOUT 60)
+# static.licence: LICENSE is the GPL version 2 and every C++, Python, shell and CMake file has
+# the SPDX line GPL-2.0-only (check_licence.py says why "only"); no tool needed.
+add_test(NAME static.licence
+         COMMAND ${MEMBRANE_PYTHON} ${_here}/check_licence.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(static.licence PROPERTIES LABELS "static" TIMEOUT 60)

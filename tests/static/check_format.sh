@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-2.0-only
 # The C++ of the tree is clang-formatted with the committed .clang-format: every *.h and *.cpp
 # under src/, tests/ and bench/. Lists the files that are not; exits non-zero if any.
 #   check_format.sh SOURCE_DIR [CLANG_FORMAT]

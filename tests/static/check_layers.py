@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The layers of the analysis package tools/membrane (its docstring): no import cycle, no
 import up a layer, no module outside a layer.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """pyflakes (Debian's pyflakes3) over the Python of tools/, tests/ and bench/: no findings.
 
     check_python.py SOURCE_DIR [PYFLAKES]

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-2.0-only
 # Runs shellcheck over every shell script of the tree (files whose first line is a sh or bash
 # shebang, outside build trees and .git). Exits non-zero on any finding.
 #   check_shell.sh SOURCE_DIR [SHELLCHECK]

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-2.0-only
 # A static check whose tool is not installed: fails when MEMBRANE_REQUIRE_TOOLS=1 (CI sets it,
 # .ci/run), is skipped (exit 77, ctest's SKIP_RETURN_CODE) otherwise.
 #   tool_missing.sh TOOL

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # Style tests: LAMMPS instances through the library API, plugin loaded by the fixture.
 set(MEMBRANE_STYLE_TESTS
   test_plugin.cpp

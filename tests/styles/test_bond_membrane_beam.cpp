@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // bond_style membrane/beam through LAMMPS: cantilevers against closed forms, objectivity,
 // exact gradient, balance laws, energy conservation, outputs, tethers, large rotations
 // (newton on/off, restart, data file, single(), extract(): tests/reference; error messages:

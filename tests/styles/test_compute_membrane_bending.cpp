@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // compute membrane/bending through LAMMPS: flat sheet, a fold along a lattice line against
 // the closed form of Eq. (1), per-atom p, the threshold fraction, rigid motion, group atoms,
 // restart keeping the reference pairs of a fold

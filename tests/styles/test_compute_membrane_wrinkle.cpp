@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // compute membrane/wrinkle through LAMMPS: a sheet deformed to a known sinusoid returns its
 // wavelength and amplitude (matched grid: exactly; default grid: to the 1%), A/lambda,
 // the extents after a compression, axis y and both, the power spectrum (Parseval), restart

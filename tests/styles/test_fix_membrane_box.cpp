@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // fix membrane/box: wall forces of a squeezed sphere, virial, work-energy balance
 // (with and without damping), packing fraction, pressure control, restart mid-ramp,
 // shrink-wrapped boundaries, the wall-speed warning (newton on/off, restart, data file: tests/reference; error messages: tests/reliability).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // fix membrane/damping: exponential decay, KE + E_d conservation, the disc inertia
 // (newton on/off, restart, data file: tests/reference; error messages: tests/reliability).
 #include "lammps_fixture.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // membrane/sheet through LAMMPS: atom and bond counts of square and disc sheets, per-atom
 // bond counts (compute nbond/atom), bond lengths, per-atom properties, noise, newton_bond
 // on/off storage, use twice, the printed summary, a flat sheet under membrane/beam, a

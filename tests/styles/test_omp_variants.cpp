@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // The OpenMP variants (membrane/beam/omp, membrane/contact/omp, membrane/box/omp,
 // membrane/damping/omp, and BPM's integrator as nve/bpm/sphere/omp; package omp, suffix omp) against the plain styles: a crumpling sheet
 // with beams, contacts, walls and damping, on 1 and 2 threads, newton on and off. Forces,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // pair_style membrane/contact: closed forms, stock pair granular, energy derivatives,
 // compute pair/local and pe/atom, special bonds, the overlap guard (newton on/off, restart,
 // data file, single(), extract(): tests/reference; error messages: tests/reliability).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // The plugin loads and registers every MEMBRANE style.
 #include "lammps_fixture.h"
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # Kernel tests: plain numbers in and out, no LAMMPS.
 set(MEMBRANE_UNIT_TESTS
   test_beam_kernel.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Unit tests of the corotational beam kernel (membrane_beam_kernel.h).
 // Everything is compared with hand formulas, closed forms of beam theory or
 // finite differences of the kernel's own energy; no output of the code is hard-coded.

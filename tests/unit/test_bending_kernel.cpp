@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // membrane_bending_kernel.h: Eq. (1) of the paper, p = 1 flat, closed forms of folds,
 // pairing of opposite bonds, invariances, global summary.
 #include "membrane_bending_kernel.h"

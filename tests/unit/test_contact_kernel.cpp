@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Unit tests of membrane_contact_kernel.h (doc/design.rst, "Contact").
 
 #include "membrane_contact_kernel.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Unit tests of membrane_damping_kernel.h.
 //
 // A free sphere (and a damped harmonic oscillator) is integrated here with the

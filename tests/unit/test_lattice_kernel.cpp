@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Unit tests of membrane_lattice_kernel.h: sheet counts, positions, neighbour pairs, noise.
 //
 // The bond lists are checked against a brute-force search over all pairs of sites, and

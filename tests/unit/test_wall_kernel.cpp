@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Unit tests of membrane_wall_kernel.h (doc/design.rst, "Cube").
 
 #include "membrane_test_kernels.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // membrane_wrinkle_kernel.h: grid cells, empty-cell filling, the FFT of known sinusoids
 // (wavelength and amplitude back exactly), Parseval, mode bookkeeping.
 #include "membrane_wrinkle_kernel.h"

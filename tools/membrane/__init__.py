@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """MEMBRANE analysis tools: reading LAMMPS output and the measures of the paper.
 
 Modules are small and each has a command-line entry (``python3 -m membrane.<layer>.<module>

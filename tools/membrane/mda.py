@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The MDAnalysis face of MEMBRANE: a Universe of a sheet from its dumps, and the paper's measures.
 
 One import for a user (``from membrane import mda``): :func:`universe` (and the reader's

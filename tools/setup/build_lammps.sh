@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # Unpack and build the pinned LAMMPS once, cached outside the work tree.
 #
 # Usage: build_lammps.sh

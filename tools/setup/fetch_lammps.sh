@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # Fetch the pinned LAMMPS source tarball ("4 Feb 2025", Debian 13 source package
 # lammps 20250204+dfsg.1) and check its SHA-256.
 #

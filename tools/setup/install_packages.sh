@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # Install the Debian packages MEMBRANE needs, only those that are missing.
 # Needs root (or sudo) when something is missing; does nothing otherwise.
 set -euo pipefail

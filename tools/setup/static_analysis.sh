@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # Static analysis of src/MEMBRANE with the compile flags of a build tree's
 # compile_commands.json (CMAKE_EXPORT_COMPILE_COMMANDS is on): cppcheck 2.10 and clang-tidy 14.
 # Exits non-zero on any finding. Run by ctest as static.cppcheck and static.clang-tidy
@@ -69,5 +70,5 @@ case "$tool" in
   cppcheck) run_cppcheck ;;
   clang-tidy) run_clang_tidy ;;
   all) rc=0; run_cppcheck || rc=1; run_clang_tidy || rc=1; exit $rc ;;
-  *) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 2 ;;
+  *) sed -n '3,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 2 ;;
 esac

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Make every figure of the paper from a folder of LAMMPS outputs (PNG + SVG + JSON each).
 
 Layout: ``ROOT/fig1`` ... ``ROOT/fig6`` (``ROOT`` = ``examples`` by default). In each folder

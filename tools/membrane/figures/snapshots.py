@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Snapshots of the crumpling membrane (Fig. 1 of the paper): a contact sheet.
 
 The pictures themselves come from LAMMPS ``dump image`` (PNG files, e.g.

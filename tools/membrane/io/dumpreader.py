@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """MDAnalysis reader of LAMMPS ``dump custom`` text files, plain or compressed: format MEMBRANEDUMP.
 
 Importing this module registers :class:`MembraneDumpReader` with MDAnalysis under the format

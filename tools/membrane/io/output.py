@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Shared helpers of the figure modules: output files (PNG + SVG + JSON) and command-line errors.
 
 Every figure command writes ``<out>/<name>.png``, ``<out>/<name>.svg`` and ``<out>/<name>.json``.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Read the thermo tables of a LAMMPS log file.
 
 A LAMMPS log prints one table per ``run``: a header line of column names (``Step Temp ...``)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """An MDAnalysis Universe of a sheet from its dumps (the paper's measures: :mod:`membrane.mda`).
 
 ``universe(dump, data=None)`` gives an MDAnalysis Universe whose trajectory is a ``dump custom``

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Shared parts of the MDAnalysis analysis classes: the base class and the command line.
 
 :class:`MembraneAnalysis` is an MDAnalysis ``AnalysisBase`` over the trajectory of an atom

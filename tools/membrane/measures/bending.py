@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Local bending p of a triangular-lattice sheet, the paper's Eq. (1), as an MDAnalysis analysis.
 
     p = (1/3) sum_{i=1..3} (l_i^n . l_i^m) / (|l_i^n| |l_i^m|)    (dimensionless)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Energies of the sphere contacts, from positions and radii, as an MDAnalysis analysis (Fig. 6).
 
 The law of ``pair_style membrane/contact`` (doc/pair_membrane_contact.rst): spheres i, j with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Distributions of sphere-contact energies (Fig. 6 of the paper).
 
 For each snapshot the contact energies E_s = (1/2) Y_s delta^2 (energy units of the deck) of the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Energy balance of a crumpling run (Fig. 5 of the paper).
 
     W_ext(t) = E_b + E_s + E_ext + E_d + E_m

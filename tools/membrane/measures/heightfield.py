@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Wrinkles of a sheet from its height field (the paper's Fig. 2), as an MDAnalysis analysis.
 
 The measure of ``compute membrane/wrinkle`` (doc/compute_membrane_wrinkle.rst,

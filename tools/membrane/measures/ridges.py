@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Ridges at an early stage of crumpling (Fig. 3 of the paper).
 
 Three maps over the sheet's reference (flat) coordinates, at one snapshot (paper: t = 400):

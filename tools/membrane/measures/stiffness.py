@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Stiffness of the crumpled membrane (Fig. 4 of the paper).
 
 (A) F/(Y_s W) against (X - X_c)/X_c on log-log axes, with the fitted law

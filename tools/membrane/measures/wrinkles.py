@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Wrinkles of the compressed sheet (Fig. 2 of the paper).
 
 Inextensibility: a sinusoid of amplitude A and wavelength lambda over a width W shortened by

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Distributions of measured values: the histogram of energies scaled by their mean (Fig. 6).
 
 Units: x = E/<E> is a pure number; ``mean`` is in the energy unit of the input.

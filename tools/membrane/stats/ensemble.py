@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """One figure's numbers over an ensemble of runs (seeds): mean, spread and 95% CI of the mean.
 
 A crumple is chaotic: one trajectory of a small sheet settles no number (its round-off moves

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Two ensembles of one figure side by side: is a change of the run (e.g. the beams' multiple
 time stepping, ``-var membrane_beam_every 4``) inside the seed-to-seed spread of the reference?
 

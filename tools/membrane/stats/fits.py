@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Fits of the paper's laws, with 95% confidence intervals.
 
 - Power law with an offset (Fig. 4): ``y = C |x - x_c|^p`` on one side of ``x_c``

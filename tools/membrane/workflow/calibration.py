@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Calibration rows: when a crumple reaches the paper's stages (doc/CALIBRATION.md).
 
 Each run is a folder with the ``log.lammps`` of ``examples/fig1/in.fig1`` (its ``FIG1 PARAMS``

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Write doc/REPRODUCTION.md: for each figure of the paper the picture, our numbers next to
 the paper's (with 95% CIs), the run size, and the remarks: ``<root>/figN/remarks.md`` (markdown,
 written by hand next to the deck: how far the run agrees with the paper, what differs and why,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Long runs in a run folder: checkpoints, continuing, and the stitched outputs a figure reads.
 
 A run folder holds one deck's run (``examples/run_figure.sh figN full --resume``): the first
