@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: GPL-2.0-only
-"""Read LAMMPS local dumps and data files (atom dumps: :mod:`membrane.mda`).
+"""Read LAMMPS dump headers, local dumps and data files (atom dumps: :mod:`membrane.mda`).
 
+- Dump headers, atom and local alike: :func:`read_header` (the package's one reader of them,
+  used by :mod:`membrane.io.dumpreader` and :mod:`membrane.workflow.runs`), then
+  :func:`read_rows` or :func:`skip_rows`; :func:`dump_kind` tells the kind of a file.
 - Local dumps (``dump local`` of e.g. ``compute pair/local eng``): ``ITEM: NUMBER OF ENTRIES``
   / ``ITEM: ENTRIES c_pl ...``: :func:`read_local_dump`, one :class:`Frame` per snapshot
   (MDAnalysis reads no local dump).
@@ -8,7 +11,8 @@
   ``id molecule type diameter density x y z [ix iy iz]``, then ``Velocities``
   (``id vx vy vz wx wy wz``) and ``Bonds`` (``id type atom1 atom2``): :func:`read_data`;
   :func:`mda_copy` writes a copy with only the sections MDAnalysis 2.4's DATA parser knows
-  (for :func:`membrane.mda.universe`, which reads atom dumps with the MEMBRANEDUMP reader).
+  (for :func:`membrane.io.universe.universe`, which reads atom dumps with the MEMBRANEDUMP
+  reader).
   Lengths in the deck's units (``units lj``: d).
 
 Command line::
