@@ -23,8 +23,9 @@ import numpy as np
 import pytest
 from conftest import SOURCE
 
-from membrane.workflow.runs import restart_step, stitch_logs
+from membrane.io.dumps import read_header
 from membrane.io.thermo import parse_thermo, read_series
+from membrane.workflow.runs import restart_step, stitch_logs
 
 RUNNER = SOURCE / "examples" / "run_figure.sh"
 CHECKPOINT = 30000
@@ -71,15 +72,14 @@ def runs(lmp, tmp_path_factory):
 
 
 def frames(path):
-    """(steps, atom lines of each frame) of a text dump."""
+    """(steps, row lines of each frame) of a text dump, atom or local; the headers are read by
+    membrane.io.dumps.read_header (LAMMPS flushes a dump after each frame, so a killed run's
+    dump ends at a frame's end)."""
     steps, bodies = [], []
-    lines = open(path).read().split("ITEM: TIMESTEP\n")[1:]
-    for frame in lines:
-        rows = frame.splitlines()
-        steps.append(int(rows[0]))
-        start = next(i for i, r in enumerate(rows) if r.startswith("ITEM: ATOMS") or
-                     r.startswith("ITEM: ENTRIES"))
-        bodies.append(rows[start + 1:])
+    with open(path, "rb") as handle:
+        while (head := read_header(handle, str(path))) is not None:
+            steps.append(head.step)
+            bodies.append([handle.readline() for _ in range(head.count)])
     return steps, bodies
 
 
