@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The benchmark harness: running LAMMPS decks (Runner), parsing their logs, the statistics
 of repeats and the machine's description. Used by bench.py and its cases."""
 
@@ -6,9 +7,13 @@ import platform
 import re
 import statistics
 import subprocess
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+
+from membrane.io.thermo import parse_thermo  # noqa: E402  (the package's one log reader)
 
 
 class RunError(RuntimeError):
@@ -64,18 +69,21 @@ class Runner:
 
 
 def parse_log(text):
-    """Loop time, steps, atoms, procs, the avg column of the timing breakdown (last run)."""
+    """Loop time, steps, atoms, procs (of the last run, from its ``Loop time`` line as
+    membrane.io.thermo reads it), the avg column of the timing breakdown that follows it."""
     out = {}
     m = re.search(r"^LAMMPS \((.*?)\)", text, re.M)
     if m:
         out["lammps_version"] = m.group(1)
-    loops = re.findall(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms",
-                       text, re.M)
+    info = []
+    parse_thermo(text, allow_incomplete=True, info=info)
+    loops = [run for run in info if "loop_time" in run]
     if not loops:
         raise RunError("no Loop time line in the log")
-    loop, procs, steps, atoms = loops[-1]
-    out.update(loop=float(loop), procs=int(procs), steps=int(steps), atoms=int(atoms))
-    out["loops"] = [(float(t), int(n)) for t, _, n, _ in loops]    # every run: time, steps
+    last = loops[-1]
+    out.update(loop=last["loop_time"], procs=last["procs"], steps=last["steps"],
+               atoms=last["atoms"])
+    out["loops"] = [(run["loop_time"], run["steps"]) for run in loops]    # every run: time, steps
     last = text[text.rfind("Loop time of"):]
     sections = {}
     for name, avg in re.findall(r"^(\w+)\s+\|\s*\S+\s*\|\s*(\S+)\s*\|", last, re.M):

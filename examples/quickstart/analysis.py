@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-2.0-only
 """The quickstart's dumps through MDAnalysis: local bending p and contact energies E_s over time.
 
     /usr/bin/python3 analysis.py [FOLDER]      (FOLDER: where the quickstart ran; default .)
@@ -26,7 +27,7 @@ if TOOLS and os.path.isdir(TOOLS):
 import numpy as np  # noqa: E402
 
 from membrane import mda  # noqa: E402
-from membrane.common import plt  # noqa: E402
+from membrane.io.output import plt  # noqa: E402
 
 DIAMETER = 1.0   # in.quickstart: membrane/sheet ... diameter 1.0
 YS = 1.0e7       # potentials/paper.membrane: membrane_Ys (Hooke, special_bonds lj 1 1 1)

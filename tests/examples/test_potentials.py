@@ -1,10 +1,11 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The parameter sets in potentials/ load and give the stiffnesses they state."""
 
 
 import pytest
 
 from conftest import SOURCE, run_lmp
-from membrane.thermo import parse_thermo
+from membrane.io.thermo import parse_thermo
 
 POTENTIALS = SOURCE / "potentials"
 

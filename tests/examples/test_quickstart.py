@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The quick quickstart crumple shows the paper's sequence and closes its energy balance.
 
 Runs examples/quickstart/in.quickstart with -var quick 1 (a W = 10 sheet) at half the time step
@@ -17,7 +18,7 @@ import pytest
 
 from conftest import (SOURCE, assert_energy_balance, assert_force_rises, assert_frames_the_sheet,
                       run_lmp)
-from membrane.thermo import read_thermo
+from membrane.io.thermo import read_thermo
 
 QUICKSTART = SOURCE / "examples" / "quickstart"
 W, SPACING = 10, 1.0

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """examples/run_figure.sh as a long run: checkpoints, a run killed and resumed, stitched figures.
 
 The quick fig6 deck (W = 10, 3e5 steps, the paper's damping) runs twice through run_figure.sh
@@ -22,8 +23,9 @@ import numpy as np
 import pytest
 from conftest import SOURCE
 
-from membrane.runs import restart_step, stitch_logs
-from membrane.thermo import parse_thermo, read_series
+from membrane.io.dumps import read_header
+from membrane.io.thermo import parse_thermo, read_series
+from membrane.workflow.runs import restart_step, stitch_logs
 
 RUNNER = SOURCE / "examples" / "run_figure.sh"
 CHECKPOINT = 30000
@@ -70,15 +72,14 @@ def runs(lmp, tmp_path_factory):
 
 
 def frames(path):
-    """(steps, atom lines of each frame) of a text dump."""
+    """(steps, row lines of each frame) of a text dump, atom or local; the headers are read by
+    membrane.io.dumps.read_header (LAMMPS flushes a dump after each frame, so a killed run's
+    dump ends at a frame's end)."""
     steps, bodies = [], []
-    lines = open(path).read().split("ITEM: TIMESTEP\n")[1:]
-    for frame in lines:
-        rows = frame.splitlines()
-        steps.append(int(rows[0]))
-        start = next(i for i, r in enumerate(rows) if r.startswith("ITEM: ATOMS") or
-                     r.startswith("ITEM: ENTRIES"))
-        bodies.append(rows[start + 1:])
+    with open(path, "rb") as handle:
+        while (head := read_header(handle, str(path))) is not None:
+            steps.append(head.step)
+            bodies.append([handle.readline() for _ in range(head.count)])
     return steps, bodies
 
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Each figure command writes PNG, SVG and JSON from synthetic inputs; the all-figures entry."""
 
 import json
@@ -6,7 +7,9 @@ import matplotlib.image as mpimg
 import numpy as np
 import pytest
 
-from membrane import figures, ridges, snapshots, stiffness
+from membrane.figures import make as figures, snapshots
+
+from membrane.measures import ridges, stiffness
 from synthetic import (DATA_FILE, atom_dump_text, contact_files, energy_log, ridge_dump,
                        stiffness_log, wrinkle_log)
 

@@ -1,11 +1,12 @@
-"""Tests of membrane.fits: power law with offset, sqrt law, its range, saturation."""
+# SPDX-License-Identifier: GPL-2.0-only
+"""Tests of membrane.stats.fits: power law with offset, sqrt law, its range, saturation."""
 
 import json
 
 import numpy as np
 import pytest
 
-from membrane import fits
+from membrane.stats import fits
 
 
 def _sample(p, xc, side, C=2.0, n=60, noise=0.03, seed=0):

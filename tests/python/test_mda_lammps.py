@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """membrane.mda against the styles, on the dumps of a crumple run by build/lmp.
 
 tests/python/decks/in.mda_crumple squeezes the W = 10 sheet of the quick quickstart to
@@ -19,7 +20,7 @@ import numpy as np
 import pytest
 
 from membrane import mda
-from membrane.thermo import read_thermo
+from membrane.io.thermo import read_thermo
 
 HERE = pathlib.Path(__file__).resolve().parent
 SOURCE = HERE.parents[1]

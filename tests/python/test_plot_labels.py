@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Figure details of issue 17: fig3's axis labels inside the picture, fig2 saying which width W
 its prediction uses, and results files with paths relative to their folder."""
 
@@ -5,7 +6,9 @@ import json
 
 import numpy as np
 
-from membrane import common, ridges, wrinkles
+from membrane.io import output as common
+
+from membrane.measures import ridges, wrinkles
 from synthetic import ridge_dump, wrinkle_log
 
 
@@ -68,7 +71,7 @@ def test_results_files_store_paths_relative_to_their_folder(tmp_path):
 
 
 def test_results_files_store_paths_given_relative_to_the_working_directory(tmp_path, monkeypatch):
-    """membrane.figures passes paths relative to where it runs (examples/fig3/results/...)."""
+    """membrane.figures.make passes paths relative to where it runs (examples/fig3/results/...)."""
     out = tmp_path / "examples" / "fig3" / "results"
     out.mkdir(parents=True)
     (out / "dump.ridges").write_text("")

@@ -1,4 +1,5 @@
-"""membrane.runs: restart headers, checkpoint choice, dump cuts, log stitching.
+# SPDX-License-Identifier: GPL-2.0-only
+"""membrane.workflow.runs: restart headers, checkpoint choice, dump cuts, log stitching.
 
 The restart header is built here byte by byte after LAMMPS's WriteRestart::header (4 Feb
 2025); tests/examples/test_run_figure.py reads files that LAMMPS wrote.
@@ -10,9 +11,9 @@ import struct
 import numpy as np
 import pytest
 
-from membrane.runs import (RestartFormatError, figure, newest_checkpoint, next_log, prepare,
+from membrane.workflow.runs import (RestartFormatError, figure, newest_checkpoint, next_log, prepare,
                            restart_step, stages_done, stitch, stitch_logs, truncate_dump)
-from membrane.thermo import log_inputs, read_series
+from membrane.io.thermo import log_inputs, read_series
 from synthetic import stiffness_log
 
 
@@ -79,6 +80,17 @@ def test_truncate_dump_keeps_the_frames_before_the_step(tmp_path, cut, kept):
     assert truncate_dump(str(path), cut) == kept
     assert path.read_text() == dump_text(steps[:kept])
     assert truncate_dump(str(path), cut) == kept             # a second cut changes nothing
+
+
+@pytest.mark.parametrize("cut, kept", [(3000, 2), (10**9, 3)])
+def test_truncate_dump_cuts_a_last_frame_cut_short_and_the_time_line(tmp_path, cut, kept):
+    # the run that stopped was writing step 4500 (dump_modify time yes: ITEM: TIME first)
+    def timed(steps):
+        return "".join(f"ITEM: TIME\n{0.005 * s}\n" + dump_text([s]) for s in steps)
+    path = tmp_path / "dump.atoms"
+    path.write_text(timed([0, 1500, 3000, 4500])[:-12])
+    assert truncate_dump(str(path), cut) == kept
+    assert path.read_text() == timed([0, 1500, 3000][:kept])
 
 
 def log_text(rows, header="Step v_a v_b", loop=True, extra=""):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Invariants of a whole quick crumple: nothing is lost, nothing leaves the cube.
 
 Runs tests/reliability/decks/in.quickstart_restart (the quickstart set-up, W = 10, the paper's parameters)
@@ -16,7 +17,7 @@ import subprocess
 import numpy as np
 
 from conftest import SOURCE
-from membrane.thermo import parse_thermo
+from membrane.io.thermo import parse_thermo
 
 DECK = SOURCE / "tests" / "reliability" / "decks" / "in.quickstart_restart"
 W, SPACING = 10, 1.0

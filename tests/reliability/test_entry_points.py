@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """build/lmp runs a MEMBRANE deck from -in, from stdin and under mpirun -np 2."""
 
 import os
@@ -9,7 +10,7 @@ import numpy as np
 import pytest
 
 from conftest import SOURCE, mpirun, run_lmp
-from membrane.thermo import parse_thermo
+from membrane.io.thermo import parse_thermo
 
 DECK = SOURCE / "examples" / "quickstart" / "in.quickstart"
 QUICK = ["-var", "quick", "1", "-var", "nrun", "3000",    # flat stage: no contact yet

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The quick quickstart crumple agrees on 1, 2 and 4 ranks until chaos separates the runs.
 
 Runs tests/reliability/decks/in.quickstart_restart (the quickstart set-up of examples/quickstart/in.quickstart
@@ -28,7 +29,7 @@ import numpy as np
 import pytest
 
 from conftest import SOURCE, mpirun
-from membrane.thermo import parse_thermo
+from membrane.io.thermo import parse_thermo
 
 DECK = SOURCE / "tests" / "reliability" / "decks" / "in.quickstart_restart"
 NSTEPS = 14000

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // fix membrane/box: wall forces of a squeezed sphere, virial, work-energy balance
 // (with and without damping), packing fraction, pressure control, restart mid-ramp, a ramp
 // over chunked runs (run N start S stop E),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Snapshots of the crumpling membrane (Fig. 1 of the paper): a contact sheet.
 
 The pictures themselves come from LAMMPS ``dump image`` (PNG files, e.g.
@@ -9,7 +10,7 @@ and side (below) views.
 
 Command line::
 
-    python3 -m membrane.snapshots FOLDER --out DIR [--pattern "snap*.png"] [--columns 3]
+    python3 -m membrane.figures.snapshots FOLDER --out DIR [--pattern "snap*.png"] [--columns 3]
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from typing import List
 
 import matplotlib.image as mpimg
 
-from .common import plt, run_cli, save_figure, write_json
+from ..io.output import plt, run_cli, save_figure, write_json
 
 
 def find(folder: str, pattern: str = "*.png") -> List[str]:

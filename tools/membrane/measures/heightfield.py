@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Wrinkles of a sheet from its height field (the paper's Fig. 2), as an MDAnalysis analysis.
 
 The measure of ``compute membrane/wrinkle`` (doc/compute_membrane_wrinkle.rst,
@@ -22,7 +23,7 @@ lambda, the compute's array columns 1-3) and ``power`` (n_frames x n_modes, d^2)
 
 Command line::
 
-    python3 -m membrane.heightfield dump.atoms [--grid 32 32] [--axis both] [--out w.json]
+    python3 -m membrane.measures.heightfield dump.atoms [--grid 32 32] [--axis both] [--out w.json]
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ from typing import List, Optional, Sequence
 import numpy as np
 
 from .analysis import MembraneAnalysis, analysis_cli
-from .dumpreader import frame_positions, positions
+from ..io.dumpreader import frame_positions, positions
 
 AXES = ("x", "y", "both")
 

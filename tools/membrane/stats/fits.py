@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Fits of the paper's laws, with 95% confidence intervals.
 
 - Power law with an offset (Fig. 4): ``y = C |x - x_c|^p`` on one side of ``x_c``
@@ -13,8 +14,8 @@ Units are those of the inputs (nothing is converted). Results are dataclasses wi
 
 Command line (fits two columns of a whitespace table)::
 
-    python3 -m membrane.fits powerlaw data.txt --side above
-    python3 -m membrane.fits sqrt data.txt
+    python3 -m membrane.stats.fits powerlaw data.txt --side above
+    python3 -m membrane.stats.fits sqrt data.txt
 """
 
 from __future__ import annotations

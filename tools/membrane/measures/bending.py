@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Local bending p of a triangular-lattice sheet, the paper's Eq. (1), as an MDAnalysis analysis.
 
     p = (1/3) sum_{i=1..3} (l_i^n . l_i^m) / (|l_i^n| |l_i^m|)    (dimensionless)
@@ -24,7 +25,7 @@ Results (``.run()``): ``p`` (n_frames x n_atoms), ``mean``, ``min``, ``fraction_
 
 Command line::
 
-    python3 -m membrane.bending dump.atoms [--data data.sheet] [--threshold 0.6] [--out p.json]
+    python3 -m membrane.measures.bending dump.atoms [--data data.sheet] [--threshold 0.6] [--out p.json]
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ from typing import List
 import numpy as np
 
 from .analysis import MembraneAnalysis, analysis_cli
-from .dumpreader import frame_positions, positions
+from ..io.dumpreader import frame_positions, positions
 
 OPPOSITE_BOND_COS = -0.9  # kOppositeBondCos of membrane_bending_kernel.h
 DIRECTIONS = 3            # kLatticeDirections
