@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix membrane/fire
 
    LAMMPS glue for membrane_fire_kernel.h: at end_of_step (after the

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix membrane/fire
    FIRE 2.0 relaxation to mechanical equilibrium inside a run, on the
    translations and rotations of the atoms that a time integrator (fix

@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix membrane/nve
 
    LAMMPS glue for membrane_integrator_kernel.h and membrane_damping_kernel.h:

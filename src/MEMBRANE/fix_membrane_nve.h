@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix membrane/nve
    Velocity Verlet of bpm/sphere atoms (translation, rotation, orientation)
    with the viscous damping of fix membrane/damping and its E_d tally fused

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: fix membrane/nve/omp
    membrane/nve with its two per-atom passes split over OpenMP threads
    (package omp, -sf omp); the threads' dissipated energies are summed in

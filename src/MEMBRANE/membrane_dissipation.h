@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: the dissipated-energy tally E_d (D2) that fix
    membrane/damping and fix membrane/nve keep: each rank's sum since the run
    began, the global total over the ranks, and its restart record (LAMMPS

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: FIRE 2.0 relaxation rules for translating and rotating
    spheres (header-only).
 

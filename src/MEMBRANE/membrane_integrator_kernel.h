@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
    MEMBRANE package: velocity Verlet for rotating spheres (header-only).
 
    Used by fix membrane/nve (the fused integrator) and fix membrane/fire (its

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """Every shipped deck under the OPENMP suffix (issue 31): `-sf omp` gives the same run.
 
 Each deck's quick variant (examples/quickstart with -var quick 1, examples/fig1..fig6 in mode

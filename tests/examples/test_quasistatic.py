@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 """The quasi-static crumple (potentials/quasistatic.protocol, `-var protocol quasistatic` of
 examples/fig6/in.fig6): the quick sheet (W = 10) crumpled in stages of 10% of X to phi = 0.3,
 relaxed to rest by fix membrane/fire after each. Every stage converges, the table qs.txt has a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // fix membrane/fire: a single beam and a 10-beam cantilever relax to the closed forms of their
 // tip deflection and end rotation; a crumpled W = 16 sheet relaxes to a largest force of 1e-6
 // of its mean contact force, with the walls held; the run ends at convergence, the run's time

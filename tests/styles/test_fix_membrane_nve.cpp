@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // fix membrane/nve: with rotate richardson it is fix nve/bpm/sphere + fix membrane/damping bit
 // for bit over a crumple; every orientation update conserves a beam system's energy at second
 // order with the same error; a free spin follows the closed form; the damping tally closes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Unit tests of membrane_fire_kernel.h: the FIRE 2.0 rules (R2)-(R4) step by step, and a
 // relaxation of a stiff and a soft harmonic mode with velocity Verlet (the order of fix
 // membrane/fire: half kick, drift, force, half kick, then the rules).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Unit tests of membrane_integrator_kernel.h: the three orientation updates (I3) against the
 // closed form of a free rigid rotation (a sphere spins about a fixed axis at constant omega).
 #include "membrane_integrator_kernel.h"
