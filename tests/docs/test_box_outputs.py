@@ -50,6 +50,12 @@ TOOL_USES = [
     ("figures.py", "(ebond evdwl f_box[{kVecEnergy}] f_damp ke c_rke"),
     ("figures.py", "        f_box[{kVecWork}])"),
     ("figures.py", "``log.lammps`` (f_box[{kVecPhi}])"),
+    ("ratescan.py", "phi (f_box[{kVecPhi}])"),
+    ("ratescan.py", "the wall force f_box[{kVecForce}] over"),
+    ("ratescan.py", "and F_inst (f_box[{kVecForce}] at the row)"),
+    ("ratescan.py", "W_ext = f_box[{kVecWork}], both"),
+    ("ratescan.py", '"f_favg", "f_box[{kVecForce}]", "f_box[{kVecPhi}]"'),
+    ("ratescan.py", '"f_damp", "f_box[{kVecWork}]", "c_strain[4]"'),
 ]
 
 

@@ -1,0 +1,74 @@
+"""membrane.ratescan: the per-run numbers of the issue-28 rate scan from a synthetic run folder."""
+
+import json
+import pathlib
+
+import numpy as np
+import pytest
+
+from membrane import ratescan
+from synthetic import log_text
+
+POTENTIALS = pathlib.Path(__file__).resolve().parents[2] / "potentials"
+COLUMNS = ["Step", "Time", "f_box[1]", "f_box[11]", "f_box[2]", "f_favg", "f_damp",
+           "f_box[10]", "c_strain[4]"]
+
+
+def run_folder(tmp_path, name="r", nsteps=1000, resume=False):
+    """A run folder with known columns: phi = 0.01 + 0.7 s, F = 1e3 (1 + phi), f_favg = 2 F,
+    W_ext = 100 phi, E_d = 60 phi^2 (so Delta E_d / Delta W_ext over 0.02-0.3 is 0.6 * 0.32)."""
+    folder = tmp_path / name
+    folder.mkdir()
+    steps = np.linspace(0, nsteps, 41)
+    phi = 0.01 + 0.7 * steps / nsteps
+    F = 1e3 * (1 + phi)
+    rows = np.column_stack([steps, steps * 1e-4, 30 - steps / nsteps, phi, F, 2 * F,
+                            60 * phi**2, 100 * phi, (phi > 0.5).astype(float)])
+    args = (f"-var W 24 -var nsteps {nsteps} -var membrane_gamma_t 12.5 "
+            "-var membrane_gamma_r 1.25")
+    cmd = f"/x/lmp -in /x/in.fig6 -var mode full {args} -var checkpoint 100 -log log.lammps"
+    (folder / "args.txt").write_text(args + "\n")
+    lines = [f"cmd: {cmd}", "start: 2026-01-01T00:00:00Z"]
+    if resume:
+        (folder / "log.lammps").write_text(log_text(COLUMNS, rows[:30], truncate=True))
+        (folder / "log.resume1.lammps").write_text(log_text(COLUMNS, rows[20:]))
+        lines += ["end: 2026-01-01T00:01:00Z rc 143 wall_s 60",
+                  f"cmd: {cmd.replace('log.lammps', 'log.resume1.lammps')} -var resume a",
+                  "start: 2026-01-01T00:02:00Z", "end: 2026-01-01T00:03:00Z rc 0 wall_s 40"]
+    else:
+        (folder / "log.lammps").write_text(log_text(COLUMNS, rows))
+        lines += ["end: 2026-01-01T00:01:40Z rc 0 wall_s 100"]
+    (folder / "cmd.txt").write_text("\n".join(lines) + "\n")
+    return folder
+
+
+@pytest.mark.parametrize("resume", [False, True])
+def test_analyse_reads_the_run(tmp_path, resume):
+    run = ratescan.analyse(str(run_folder(tmp_path, resume=resume)), str(POTENTIALS))
+    Ys = float(ratescan.potential_values(str(POTENTIALS / "paper.membrane"))["membrane_Ys"])
+    assert run["Y_s"] == Ys
+    assert (run["gamma_t"], run["gamma_r"], run["nsteps"], run["W"]) == (12.5, 1.25, 1000, 24)
+    assert run["h"] == 0.5                                   # calibrated.membrane's, not paper's
+    assert run["rate"] == pytest.approx(12.5 * 700 / (1000 * 1e-4))
+    assert run["finished"] and run["last_step"] == 1000
+    assert run["wall_s"] == 100                          # 60 + 40 when resumed
+    assert len(run["phi"]) == 41                             # the resumed rows replace, not add
+    assert run["F_over_YsW_at"]["0.3"] == pytest.approx(2e3 * 1.3 / (Ys * 24))
+    assert run["F_inst_over_YsW"][0] == pytest.approx(1e3 * 1.01 / (Ys * 24))
+    assert run["dissipated_fraction_0.02_0.3"] == pytest.approx(0.6 * 0.32, rel=1e-2)
+    assert run["max_beams_longer_than_sqrt3"] == 1.0
+
+
+def test_main_writes_json_and_plot(tmp_path):
+    runs = tmp_path / "runs"
+    runs.mkdir()
+    run_folder(runs, "a")
+    run_folder(runs, "b", nsteps=2000)
+    out = tmp_path / "out"
+    assert ratescan.main(["--runs", str(runs), "--out", str(out),
+                          "--potentials", str(POTENTIALS)]) == 0
+    data = json.loads((out / "ratescan.json").read_text())
+    assert set(data) == {"a", "b"}
+    assert data["b"]["rate"] == pytest.approx(data["a"]["rate"] / 2)
+    assert data["a"]["cmd"].startswith("/x/lmp -in /x/in.fig6")
+    assert (out / "ratescan.png").is_file()

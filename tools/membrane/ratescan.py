@@ -1,0 +1,215 @@
+"""The rate scan of issue 28 (item 4, dynamic half): F(phi) of the fig6 deck at several rates.
+
+Each run is one folder (``doc/calibration/ratescan/run.sh NAME ...``) holding ``args.txt`` (the
+run's ``-var`` arguments), ``cmd.txt`` (every exact lmp command line with its wall time) and the
+logs (``log.lammps``, ``log.resume<K>.lammps``), which are joined with
+:func:`membrane.runs.folder_series` (a continuation's rows replace the earlier log's from its
+restart step on) and read with :mod:`membrane.thermo`.
+
+Per run: gamma_t, gamma_r, h (the ``-var`` arguments, else the values of the set the deck
+included: ``calibrated.membrane``, then ``paper.membrane``, read from the files), nsteps, the
+rate gamma_t * 700 / T (T = nsteps * dt), phi (f_box[11]), F/(Y_s W) with F = f_favg (the deck's
+``fix ave/time`` of the wall force f_box[2] over each thermo interval, the column fig. 4 reads)
+and F_inst (f_box[2] at the row), Y_s = membrane_Ys of ``paper.membrane``, and the dissipated
+fraction (E_d(phi_b) - E_d(phi_a)) / (W_ext(phi_b) - W_ext(phi_a)) over phi 0.02-0.3
+(E_d = f_damp, W_ext = f_box[10], both linearly interpolated in phi), wall_s (the sum of the
+runs' wall times in cmd.txt) and the LAMMPS loop time.
+
+Command line::
+
+    python3 -m membrane.ratescan [--runs ~/.cache/membrane/ratescan] [--out doc/calibration/ratescan]
+        [--potentials potentials] [NAME ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import shlex
+from typing import Dict, List, Optional, Sequence
+
+import numpy as np
+
+from . import runs, thermo
+from .common import plt, run_cli, save_figure, to_jsonable
+
+T_PAPER = 700.0
+PHI_POINTS = (0.05, 0.1, 0.3, 0.6)
+DISSIPATION_WINDOW = (0.02, 0.3)
+F_COLUMN, F_INST_COLUMN, PHI_COLUMN = "f_favg", "f_box[2]", "f_box[11]"
+ED_COLUMN, WEXT_COLUMN, LONG_BEAMS_COLUMN = "f_damp", "f_box[10]", "c_strain[4]"
+_INDEX = re.compile(r"^\s*variable\s+(\S+)\s+index\s+(\S+)", re.M)
+
+
+def potential_values(path: str) -> Dict[str, str]:
+    """The ``variable NAME index VALUE`` lines of a parameter file (NAME -> VALUE as written)."""
+    with open(path, encoding="utf-8") as handle:
+        return {m.group(1): m.group(2) for m in _INDEX.finditer(handle.read())}
+
+
+def set_values(potentials: str, name: str = "calibrated") -> Dict[str, str]:
+    """The values of a parameter set as the deck sees them: the set's own index variables first
+    (LAMMPS keeps the first definition of an index variable), then those of the file it includes
+    (calibrated.membrane includes paper.membrane)."""
+    values = potential_values(os.path.join(potentials, f"{name}.membrane"))
+    if name != "paper":
+        for key, value in potential_values(os.path.join(potentials, "paper.membrane")).items():
+            values.setdefault(key, value)
+    return values
+
+
+def command_vars(args: Sequence[str]) -> Dict[str, str]:
+    """``-var NAME VALUE`` pairs of a command line."""
+    out = {}
+    for k, word in enumerate(args):
+        if word in ("-var", "-v") and k + 2 < len(args):
+            out[args[k + 1]] = args[k + 2]
+    return out
+
+
+def read_cmd(folder: str) -> Dict[str, object]:
+    """The first lmp command line of a run folder's cmd.txt, its continuations, the sum of the
+    wall times and whether the last command ended with exit code 0."""
+    with open(os.path.join(folder, "cmd.txt"), encoding="utf-8") as handle:
+        lines = handle.read().splitlines()
+    cmds = [line[len("cmd: "):] for line in lines if line.startswith("cmd: ")]
+    ends = [line for line in lines if line.startswith("end: ")]
+    wall = [int(m.group(1)) for m in (re.search(r"wall_s (\d+)", e) for e in ends) if m]
+    rc = [int(m.group(1)) for m in (re.search(r" rc (\d+)", e) for e in ends) if m]
+    return {"cmd": cmds[0] if cmds else None, "continuations": cmds[1:],
+            "wall_s": sum(wall) if wall else None,
+            "ended": len(ends) == len(cmds) and bool(rc) and rc[-1] == 0}
+
+
+def interp(phi: np.ndarray, y: np.ndarray, at: float) -> Optional[float]:
+    """y at phi = ``at`` (linear; None outside the rows' phi range)."""
+    if phi.size == 0 or at < phi.min() or at > phi.max():
+        return None
+    order = np.argsort(phi, kind="stable")
+    return float(np.interp(at, phi[order], y[order]))
+
+
+def dissipated_fraction(phi: np.ndarray, Ed: np.ndarray, Wext: np.ndarray,
+                        window: Sequence[float] = DISSIPATION_WINDOW) -> Optional[float]:
+    """Delta E_d / Delta W_ext between phi = window[0] and window[1] (None if not reached)."""
+    lo, hi = window
+    vals = [interp(phi, v, at) for v in (Ed, Wext) for at in (lo, hi)]
+    if any(v is None for v in vals):
+        return None
+    ed_lo, ed_hi, w_lo, w_hi = vals
+    return (ed_hi - ed_lo) / (w_hi - w_lo) if w_hi != w_lo else None
+
+
+def analyse(folder: str, potentials: str) -> Dict[str, object]:
+    """One run folder's entry of ratescan.json."""
+    cmd = read_cmd(folder)
+    words = shlex.split(cmd["cmd"]) if cmd["cmd"] else []
+    given = command_vars(words)
+    mode = given.get("mode", "quick")
+    values = set_values(potentials, given.get("membrane_potential",
+                                              "calibrated" if mode == "full" else "paper"))
+    paper = potential_values(os.path.join(potentials, "paper.membrane"))
+    Ys = float(paper["membrane_Ys"])
+
+    def var(name: str) -> float:
+        return float(given.get(name, values.get(name)))
+
+    gamma_t, gamma_r, h, dt = (var(n) for n in ("membrane_gamma_t", "membrane_gamma_r",
+                                                  "membrane_h", "membrane_dt"))
+    W = float(given.get("W", 40 if mode == "full" else 10))
+    nsteps = int(float(given.get("nsteps", 7000000 if mode == "full" else 300000)))
+    info: List[dict] = []
+    table = runs.folder_series(folder, info=info)
+    phi = np.asarray(thermo.column(table, PHI_COLUMN, folder), float)
+    F = np.asarray(thermo.column(table, F_COLUMN, folder), float)
+    Finst = np.asarray(thermo.column(table, F_INST_COLUMN, folder), float)
+    Ed = np.asarray(thermo.column(table, ED_COLUMN, folder), float)
+    Wext = np.asarray(thermo.column(table, WEXT_COLUMN, folder), float)
+    long_beams = np.asarray(thermo.column(table, LONG_BEAMS_COLUMN, folder), float)
+    steps = np.asarray(thermo.column(table, "Step", folder), float)
+    y, yinst = F / (Ys * W), Finst / (Ys * W)
+    last = int(steps.max()) if steps.size else 0
+    return {
+        "gamma_t": gamma_t, "gamma_r": gamma_r, "h": h, "W": W, "nsteps": nsteps, "dt": dt,
+        "T": nsteps * dt, "rate": gamma_t * T_PAPER / (nsteps * dt),
+        "cmd": cmd["cmd"], "continuations": cmd["continuations"],
+        "finished": bool(cmd["ended"] and last >= nsteps), "last_step": last,
+        "Y_s": Ys, "F_column": F_COLUMN, "phi": phi, "F_over_YsW": y,
+        "F_inst_over_YsW": yinst,
+        "F_over_YsW_at": {str(p): interp(phi, y, p) for p in PHI_POINTS},
+        "dissipated_fraction_0.02_0.3": dissipated_fraction(phi, Ed, Wext),
+        "max_beams_longer_than_sqrt3": float(long_beams.max()) if long_beams.size else None,
+        "phi_first_beam_longer_than_sqrt3": (float(phi[np.argmax(long_beams > 0)])
+                                              if np.any(long_beams > 0) else None),
+        "wall_s": cmd["wall_s"],
+        "loop_s": sum(i.get("loop_time", 0.0) for i in info) or None,
+    }
+
+
+def _label(name: str, run: Dict[str, object]) -> str:
+    return (f"{run['rate']:g}, h {run['h']:g}, T {run['T']:g}"
+            + ("" if run["finished"] else f" (to step {run['last_step']})"))
+
+
+def plot(results: Dict[str, Dict[str, object]], out: str) -> List[str]:
+    """log F/(Y_s W) against phi, one curve per run (colour: rate; dashed: h = 1; thin: T other
+    than the scan's 175)."""
+    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    rates = sorted({r["rate"] for r in results.values()})
+    cmap = plt.get_cmap("viridis")
+    colour = {rate: cmap(k / max(1, len(rates) - 1)) for k, rate in enumerate(rates)}
+    for name, run in sorted(results.items(), key=lambda kv: (kv[1]["h"], -kv[1]["rate"], kv[0])):
+        phi, y = np.asarray(run["phi"]), np.asarray(run["F_over_YsW"])
+        keep = y > 0
+        ax.semilogy(phi[keep], y[keep], color=colour[run["rate"]],
+                    ls="--" if run["h"] != 0.5 else "-",
+                    lw=1.0 if abs(run["T"] - 175.0) > 1e-9 else 1.8,
+                    marker=None if abs(run["T"] - 175.0) < 1e-9 else ".", ms=3,
+                    label=_label(name, run))
+    ax.set_xlabel(r"$\phi$")
+    ax.set_ylabel(r"$F/(Y_s W)$  ($F$: f_favg, wall force averaged per thermo interval)")
+    ax.set_title(r"fig6 deck, W = 24: rate scan, legend $\gamma_t\cdot 700/T$, h, T")
+    ax.legend(fontsize=7, loc="lower right", title=r"$\gamma_t\cdot700/T$, h, T", title_fontsize=7)
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    return save_figure(fig, out, "ratescan")
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    parser = argparse.ArgumentParser(prog="python3 -m membrane.ratescan", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("names", nargs="*", help="run folders under --runs (default: all)")
+    parser.add_argument("--runs", default=os.path.expanduser("~/.cache/membrane/ratescan"))
+    parser.add_argument("--out", default="doc/calibration/ratescan")
+    parser.add_argument("--potentials", default="potentials")
+    args = parser.parse_args(argv)
+
+    def body():
+        names = args.names or sorted(
+            n for n in os.listdir(args.runs)
+            if os.path.isfile(os.path.join(args.runs, n, "args.txt")))
+        results = {}
+        for name in names:
+            results[name] = analyse(os.path.join(args.runs, name), args.potentials)
+        os.makedirs(args.out, exist_ok=True)
+        path = os.path.join(args.out, "ratescan.json")
+        with open(path, "w", encoding="utf-8") as handle:
+            json.dump(to_jsonable(results), handle, indent=1)
+            handle.write("\n")
+        plot(results, args.out)
+        for name, run in results.items():
+            at = " ".join(f"{v:.3g}" if v is not None else "-"
+                          for v in run["F_over_YsW_at"].values())
+            frac = run["dissipated_fraction_0.02_0.3"]
+            print(f"{name}: rate {run['rate']:g} h {run['h']:g} T {run['T']:g} "
+                  f"step {run['last_step']}/{run['nsteps']} F/(YsW) at {PHI_POINTS}: {at}; "
+                  f"dissipated {frac if frac is None else round(frac, 3)}; wall {run['wall_s']}")
+        print(path)
+
+    return run_cli(body)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
