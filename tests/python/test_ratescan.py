@@ -11,7 +11,7 @@ from synthetic import log_text
 
 POTENTIALS = pathlib.Path(__file__).resolve().parents[2] / "potentials"
 COLUMNS = ["Step", "Time", "f_box[1]", "f_box[11]", "f_box[2]", "f_favg", "f_damp",
-           "f_box[10]", "c_strain[4]"]
+           "f_box[10]", "c_strain[4]", "v_Em"]
 
 
 def run_folder(tmp_path, name="r", nsteps=1000, resume=False):
@@ -23,7 +23,7 @@ def run_folder(tmp_path, name="r", nsteps=1000, resume=False):
     phi = 0.01 + 0.7 * steps / nsteps
     F = 1e3 * (1 + phi)
     rows = np.column_stack([steps, steps * 1e-4, 30 - steps / nsteps, phi, F, 2 * F,
-                            60 * phi**2, 100 * phi, (phi > 0.5).astype(float)])
+                            60 * phi**2, 100 * phi, (phi > 0.5).astype(float), 10 * phi])
     args = (f"-var W 24 -var nsteps {nsteps} -var membrane_gamma_t 12.5 "
             "-var membrane_gamma_r 1.25")
     cmd = f"/x/lmp -in /x/in.fig6 -var mode full {args} -var checkpoint 100 -log log.lammps"
@@ -57,6 +57,10 @@ def test_analyse_reads_the_run(tmp_path, resume):
     assert run["F_inst_over_YsW"][0] == pytest.approx(1e3 * 1.01 / (Ys * 24))
     assert run["dissipated_fraction_0.02_0.3"] == pytest.approx(0.6 * 0.32, rel=1e-2)
     assert run["max_beams_longer_than_sqrt3"] == 1.0
+    assert run["E_m_over_W_ext_at"]["0.1"] == pytest.approx(0.1)
+    assert run["F_over_YsW_median_phi_pm10pct"]["0.6"] == pytest.approx(2e3 * 1.6 / (Ys * 24),
+                                                                          rel=0.02)
+    assert run["errors"] == []
 
 
 def test_main_writes_json_and_plot(tmp_path):
@@ -64,11 +68,15 @@ def test_main_writes_json_and_plot(tmp_path):
     runs.mkdir()
     run_folder(runs, "a")
     run_folder(runs, "b", nsteps=2000)
+    going = run_folder(runs, "c")
+    (going / "cmd.txt").write_text("cmd: /x/lmp -in /x/in.fig6 -var mode full\nstart: now\n")
     out = tmp_path / "out"
     assert ratescan.main(["--runs", str(runs), "--out", str(out),
-                          "--potentials", str(POTENTIALS)]) == 0
+                          "--potentials", str(POTENTIALS), "--logs"]) == 0
     data = json.loads((out / "ratescan.json").read_text())
     assert set(data) == {"a", "b"}
     assert data["b"]["rate"] == pytest.approx(data["a"]["rate"] / 2)
     assert data["a"]["cmd"].startswith("/x/lmp -in /x/in.fig6")
     assert (out / "ratescan.png").is_file()
+    assert (out / "logs" / "a.log.lammps.gz").is_file() and (out / "logs" / "b.cmd.txt").is_file()
+    assert not (out / "logs" / "c.log.lammps.gz").exists()

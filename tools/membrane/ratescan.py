@@ -18,12 +18,13 @@ runs' wall times in cmd.txt) and the LAMMPS loop time.
 Command line::
 
     python3 -m membrane.ratescan [--runs ~/.cache/membrane/ratescan] [--out doc/calibration/ratescan]
-        [--potentials potentials] [NAME ...]
+        [--potentials potentials] [--logs] [--running] [NAME ...]
 """
 
 from __future__ import annotations
 
 import argparse
+import gzip
 import json
 import os
 import re
@@ -40,6 +41,7 @@ PHI_POINTS = (0.05, 0.1, 0.3, 0.6)
 DISSIPATION_WINDOW = (0.02, 0.3)
 F_COLUMN, F_INST_COLUMN, PHI_COLUMN = "f_favg", "f_box[2]", "f_box[11]"
 ED_COLUMN, WEXT_COLUMN, LONG_BEAMS_COLUMN = "f_damp", "f_box[10]", "c_strain[4]"
+EM_COLUMN = "v_Em"                      # kinetic energy, translations and rotations
 _INDEX = re.compile(r"^\s*variable\s+(\S+)\s+index\s+(\S+)", re.M)
 
 
@@ -80,7 +82,8 @@ def read_cmd(folder: str) -> Dict[str, object]:
     rc = [int(m.group(1)) for m in (re.search(r" rc (\d+)", e) for e in ends) if m]
     return {"cmd": cmds[0] if cmds else None, "continuations": cmds[1:],
             "wall_s": sum(wall) if wall else None,
-            "ended": len(ends) == len(cmds) and bool(rc) and rc[-1] == 0}
+            "ended": len(ends) == len(cmds) and bool(rc) and rc[-1] == 0,
+            "stopped": len(ends) == len(cmds)}
 
 
 def interp(phi: np.ndarray, y: np.ndarray, at: float) -> Optional[float]:
@@ -89,6 +92,12 @@ def interp(phi: np.ndarray, y: np.ndarray, at: float) -> Optional[float]:
         return None
     order = np.argsort(phi, kind="stable")
     return float(np.interp(at, phi[order], y[order]))
+
+
+def window_median(phi: np.ndarray, y: np.ndarray, at: float, half: float = 0.1) -> Optional[float]:
+    """Median of y over the rows with phi within (1 +- half) * ``at`` (None if there is none)."""
+    keep = (phi >= (1 - half) * at) & (phi <= (1 + half) * at)
+    return float(np.median(y[keep])) if np.any(keep) else None
 
 
 def dissipated_fraction(phi: np.ndarray, Ed: np.ndarray, Wext: np.ndarray,
@@ -127,18 +136,27 @@ def analyse(folder: str, potentials: str) -> Dict[str, object]:
     Finst = np.asarray(thermo.column(table, F_INST_COLUMN, folder), float)
     Ed = np.asarray(thermo.column(table, ED_COLUMN, folder), float)
     Wext = np.asarray(thermo.column(table, WEXT_COLUMN, folder), float)
+    Em = np.asarray(thermo.column(table, EM_COLUMN, folder), float)
     long_beams = np.asarray(thermo.column(table, LONG_BEAMS_COLUMN, folder), float)
     steps = np.asarray(thermo.column(table, "Step", folder), float)
     y, yinst = F / (Ys * W), Finst / (Ys * W)
+    errors = []
+    for log in runs.logs(folder):
+        with open(log, encoding="utf-8", errors="replace") as handle:
+            errors += [line.strip() for line in handle if line.startswith("ERROR")]
     last = int(steps.max()) if steps.size else 0
     return {
         "gamma_t": gamma_t, "gamma_r": gamma_r, "h": h, "W": W, "nsteps": nsteps, "dt": dt,
         "T": nsteps * dt, "rate": gamma_t * T_PAPER / (nsteps * dt),
         "cmd": cmd["cmd"], "continuations": cmd["continuations"],
         "finished": bool(cmd["ended"] and last >= nsteps), "last_step": last,
+        "last_phi": float(phi[-1]) if phi.size else None, "errors": errors,
         "Y_s": Ys, "F_column": F_COLUMN, "phi": phi, "F_over_YsW": y,
         "F_inst_over_YsW": yinst,
         "F_over_YsW_at": {str(p): interp(phi, y, p) for p in PHI_POINTS},
+        "F_over_YsW_median_phi_pm10pct": {str(p): window_median(phi, y, p) for p in PHI_POINTS},
+        "E_m_over_W_ext_at": {str(p): (lambda e, w: e / w if e is not None and w else None)(
+            interp(phi, Em, p), interp(phi, Wext, p)) for p in PHI_POINTS},
         "dissipated_fraction_0.02_0.3": dissipated_fraction(phi, Ed, Wext),
         "max_beams_longer_than_sqrt3": float(long_beams.max()) if long_beams.size else None,
         "phi_first_beam_longer_than_sqrt3": (float(phi[np.argmax(long_beams > 0)])
@@ -150,7 +168,7 @@ def analyse(folder: str, potentials: str) -> Dict[str, object]:
 
 def _label(name: str, run: Dict[str, object]) -> str:
     return (f"{run['rate']:g}, h {run['h']:g}, T {run['T']:g}"
-            + ("" if run["finished"] else f" (to step {run['last_step']})"))
+            + ("" if run["finished"] else f" (ended at phi {run['last_phi']:.2f})"))
 
 
 def plot(results: Dict[str, Dict[str, object]], out: str) -> List[str]:
@@ -158,8 +176,8 @@ def plot(results: Dict[str, Dict[str, object]], out: str) -> List[str]:
     than the scan's 175)."""
     fig, ax = plt.subplots(figsize=(7.5, 5.0))
     rates = sorted({r["rate"] for r in results.values()})
-    cmap = plt.get_cmap("viridis")
-    colour = {rate: cmap(k / max(1, len(rates) - 1)) for k, rate in enumerate(rates)}
+    cmap = plt.get_cmap("plasma")
+    colour = {rate: cmap(0.85 * k / max(1, len(rates) - 1)) for k, rate in enumerate(rates)}
     for name, run in sorted(results.items(), key=lambda kv: (kv[1]["h"], -kv[1]["rate"], kv[0])):
         phi, y = np.asarray(run["phi"]), np.asarray(run["F_over_YsW"])
         keep = y > 0
@@ -177,13 +195,36 @@ def plot(results: Dict[str, Dict[str, object]], out: str) -> List[str]:
     return save_figure(fig, out, "ratescan")
 
 
+def save_log(folder: str, out: str, name: str, limit: int = 200_000) -> Optional[str]:
+    """Write the folder's stitched log (:func:`membrane.runs.stitch_logs`) as
+    ``out/logs/<name>.log.lammps.gz`` and its cmd.txt as ``<name>.cmd.txt``; a compressed log
+    larger than ``limit`` bytes is not kept (None)."""
+    os.makedirs(os.path.join(out, "logs"), exist_ok=True)
+    path = os.path.join(out, "logs", f"{name}.log.lammps.gz")
+    data = gzip.compress(runs.stitch_logs(runs.logs(folder)).encode(), mtime=0)
+    if len(data) > limit:
+        return None
+    with open(path, "wb") as handle:
+        handle.write(data)
+    with open(os.path.join(folder, "cmd.txt"), encoding="utf-8") as src, \
+            open(os.path.join(out, "logs", f"{name}.cmd.txt"), "w", encoding="utf-8") as dst:
+        dst.write(src.read())
+    return path
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="python3 -m membrane.ratescan", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("names", nargs="*", help="run folders under --runs (default: all)")
+    parser.add_argument("names", nargs="*",
+                        help="run folders under --runs (default: all that ended)")
     parser.add_argument("--runs", default=os.path.expanduser("~/.cache/membrane/ratescan"))
     parser.add_argument("--out", default="doc/calibration/ratescan")
     parser.add_argument("--potentials", default="potentials")
+    parser.add_argument("--logs", action="store_true",
+                        help="also write OUT/logs/NAME.log.lammps.gz (stitched, if < 200 kB) "
+                             "and NAME.cmd.txt")
+    parser.add_argument("--running", action="store_true",
+                        help="also the runs still going (default: the runs that ended)")
     args = parser.parse_args(argv)
 
     def body():
@@ -192,7 +233,13 @@ def main(argv: Optional[List[str]] = None) -> int:
             if os.path.isfile(os.path.join(args.runs, n, "args.txt")))
         results = {}
         for name in names:
-            results[name] = analyse(os.path.join(args.runs, name), args.potentials)
+            folder = os.path.join(args.runs, name)
+            if not args.names and not args.running and not read_cmd(folder)["stopped"]:
+                print(f"{name}: still running, left out (--running takes it in)")
+                continue
+            results[name] = analyse(folder, args.potentials)
+            if args.logs and save_log(folder, args.out, name) is None:
+                print(f"{name}: compressed log over 200 kB, not kept")
         os.makedirs(args.out, exist_ok=True)
         path = os.path.join(args.out, "ratescan.json")
         with open(path, "w", encoding="utf-8") as handle:
