@@ -11,7 +11,7 @@ from synthetic import log_text
 
 POTENTIALS = pathlib.Path(__file__).resolve().parents[2] / "potentials"
 COLUMNS = ["Step", "Time", "f_box[1]", "f_box[11]", "f_box[2]", "f_favg", "f_damp",
-           "f_box[10]", "c_strain[4]", "v_Em"]
+           "f_box[10]", "c_strain[4]", "v_Em", "v_balance"]
 
 
 def run_folder(tmp_path, name="r", nsteps=1000, resume=False):
@@ -23,7 +23,8 @@ def run_folder(tmp_path, name="r", nsteps=1000, resume=False):
     phi = 0.01 + 0.7 * steps / nsteps
     F = 1e3 * (1 + phi)
     rows = np.column_stack([steps, steps * 1e-4, 30 - steps / nsteps, phi, F, 2 * F,
-                            60 * phi**2, 100 * phi, (phi > 0.5).astype(float), 10 * phi])
+                            60 * phi**2, 100 * phi, (phi > 0.5).astype(float), 10 * phi,
+                            -phi])
     args = (f"-var W 24 -var nsteps {nsteps} -var membrane_gamma_t 12.5 "
             "-var membrane_gamma_r 1.25")
     cmd = f"/x/lmp -in /x/in.fig6 -var mode full {args} -var checkpoint 100 -log log.lammps"
@@ -60,6 +61,7 @@ def test_analyse_reads_the_run(tmp_path, resume):
     assert run["E_m_over_W_ext_at"]["0.1"] == pytest.approx(0.1)
     assert run["F_over_YsW_median_phi_pm10pct"]["0.6"] == pytest.approx(2e3 * 1.6 / (Ys * 24),
                                                                           rel=0.02)
+    assert run["balance_over_W_ext_at"]["0.3"] == pytest.approx(-0.01)
     assert run["errors"] == []
 
 

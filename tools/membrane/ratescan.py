@@ -15,6 +15,9 @@ fraction (E_d(phi_b) - E_d(phi_a)) / (W_ext(phi_b) - W_ext(phi_a)) over phi 0.02
 (E_d = f_damp, W_ext = f_box[10], both linearly interpolated in phi), wall_s (the sum of the
 runs' wall times in cmd.txt) and the LAMMPS loop time.
 
+Outputs in --out: ratescan.json, ratescan.png/.svg, table.md (the README's table), and with
+--logs logs/NAME.log.lammps.gz and logs/NAME.cmd.txt.
+
 Command line::
 
     python3 -m membrane.ratescan [--runs ~/.cache/membrane/ratescan] [--out doc/calibration/ratescan]
@@ -42,6 +45,7 @@ DISSIPATION_WINDOW = (0.02, 0.3)
 F_COLUMN, F_INST_COLUMN, PHI_COLUMN = "f_favg", "f_box[2]", "f_box[11]"
 ED_COLUMN, WEXT_COLUMN, LONG_BEAMS_COLUMN = "f_damp", "f_box[10]", "c_strain[4]"
 EM_COLUMN = "v_Em"                      # kinetic energy, translations and rotations
+BALANCE_COLUMN = "v_balance"            # W_ext - (E_b + E_s + E_ext + E_d + E_m)
 _INDEX = re.compile(r"^\s*variable\s+(\S+)\s+index\s+(\S+)", re.M)
 
 
@@ -137,6 +141,7 @@ def analyse(folder: str, potentials: str) -> Dict[str, object]:
     Ed = np.asarray(thermo.column(table, ED_COLUMN, folder), float)
     Wext = np.asarray(thermo.column(table, WEXT_COLUMN, folder), float)
     Em = np.asarray(thermo.column(table, EM_COLUMN, folder), float)
+    balance = np.asarray(thermo.column(table, BALANCE_COLUMN, folder), float)
     long_beams = np.asarray(thermo.column(table, LONG_BEAMS_COLUMN, folder), float)
     steps = np.asarray(thermo.column(table, "Step", folder), float)
     y, yinst = F / (Ys * W), Finst / (Ys * W)
@@ -157,6 +162,8 @@ def analyse(folder: str, potentials: str) -> Dict[str, object]:
         "F_over_YsW_median_phi_pm10pct": {str(p): window_median(phi, y, p) for p in PHI_POINTS},
         "E_m_over_W_ext_at": {str(p): (lambda e, w: e / w if e is not None and w else None)(
             interp(phi, Em, p), interp(phi, Wext, p)) for p in PHI_POINTS},
+        "balance_over_W_ext_at": {str(p): (lambda e, w: e / w if e is not None and w else None)(
+            interp(phi, balance, p), interp(phi, Wext, p)) for p in PHI_POINTS + (0.7,)},
         "dissipated_fraction_0.02_0.3": dissipated_fraction(phi, Ed, Wext),
         "max_beams_longer_than_sqrt3": float(long_beams.max()) if long_beams.size else None,
         "phi_first_beam_longer_than_sqrt3": (float(phi[np.argmax(long_beams > 0)])
@@ -212,6 +219,28 @@ def save_log(folder: str, out: str, name: str, limit: int = 200_000) -> Optional
     return path
 
 
+def table_md(results: Dict[str, Dict[str, object]]) -> str:
+    """The runs as a Markdown table (the README's), sorted by h, T and rate."""
+    def g(v, fmt="{:.2g}"):
+        return "—" if v is None else fmt.format(v)
+    head = ("| run | γ_t | γ_r | h | T | γ_t·700/T | ended | wall s | F/(Y_s W) at φ 0.05 | 0.1 "
+            "| 0.3 | 0.6 | dissipated 0.02–0.3 | E_m/W_ext at 0.05 | at 0.1 | balance/W_ext at 0.3 "
+            "| at 0.6 | first beam > √3 d at φ |")
+    rows = [head, "|" + "---|" * (head.count("|") - 1)]
+    order = sorted(results.items(), key=lambda kv: (kv[1]["h"], -kv[1]["T"], -kv[1]["rate"]))
+    for name, r in order:
+        at, em, bal = r["F_over_YsW_at"], r["E_m_over_W_ext_at"], r["balance_over_W_ext_at"]
+        ended = "finished" if r["finished"] else (
+            f"error at φ {r['last_phi']:.2f}" if r["errors"] else f"to φ {r['last_phi']:.2f}")
+        rows.append("| " + " | ".join([
+            name, f"{r['gamma_t']:g}", f"{r['gamma_r']:g}", f"{r['h']:g}", f"{r['T']:g}",
+            f"{r['rate']:g}", ended, g(r["wall_s"], "{}"),
+            *(g(at[str(p)]) for p in PHI_POINTS),
+            g(r["dissipated_fraction_0.02_0.3"]), g(em["0.05"]), g(em["0.1"]), g(bal["0.3"]),
+            g(bal["0.6"]), g(r["phi_first_beam_longer_than_sqrt3"], "{:.2f}")]) + " |")
+    return "\n".join(rows) + "\n"
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="python3 -m membrane.ratescan", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -246,6 +275,8 @@ def main(argv: Optional[List[str]] = None) -> int:
             json.dump(to_jsonable(results), handle, indent=1)
             handle.write("\n")
         plot(results, args.out)
+        with open(os.path.join(args.out, "table.md"), "w", encoding="utf-8") as handle:
+            handle.write(table_md(results))
         for name, run in results.items():
             at = " ".join(f"{v:.3g}" if v is not None else "-"
                           for v in run["F_over_YsW_at"].values())
