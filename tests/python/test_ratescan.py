@@ -63,6 +63,9 @@ def test_analyse_reads_the_run(tmp_path, resume):
                                                                           rel=0.02)
     assert run["balance_over_W_ext_at"]["0.3"] == pytest.approx(-0.01)
     assert run["errors"] == []
+    keep = (np.asarray(run["phi"]) >= 0.05) & (np.asarray(run["phi"]) <= 0.3)
+    assert run["F_over_YsW_geomean_0.05_0.3"] == pytest.approx(
+        np.exp(np.mean(np.log(np.asarray(run["F_over_YsW"])[keep]))))
 
 
 def test_main_writes_json_and_plot(tmp_path):

@@ -13,7 +13,8 @@ rate gamma_t * 700 / T (T = nsteps * dt), phi (f_box[11]), F/(Y_s W) with F = f_
 and F_inst (f_box[2] at the row), Y_s = membrane_Ys of ``paper.membrane``, and the dissipated
 fraction (E_d(phi_b) - E_d(phi_a)) / (W_ext(phi_b) - W_ext(phi_a)) over phi 0.02-0.3
 (E_d = f_damp, W_ext = f_box[10], both linearly interpolated in phi), wall_s (the sum of the
-runs' wall times in cmd.txt) and the LAMMPS loop time.
+runs' wall times in cmd.txt), the LAMMPS loop time and cpu_s (loop time times LAMMPS's "% CPU
+use", for the runs that closed).
 
 Outputs in --out: ratescan.json, ratescan.png/.svg, table.md (the README's table), and with
 --logs logs/NAME.log.lammps.gz and logs/NAME.cmd.txt.
@@ -104,6 +105,15 @@ def window_median(phi: np.ndarray, y: np.ndarray, at: float, half: float = 0.1) 
     return float(np.median(y[keep])) if np.any(keep) else None
 
 
+def geomean(phi: np.ndarray, y: np.ndarray, lo: float, hi: float) -> Optional[float]:
+    """Geometric mean of the positive y over the rows with lo <= phi <= hi (the rows are evenly
+    spaced in t, not in phi; None if the run did not cover the window)."""
+    keep = (phi >= lo) & (phi <= hi) & (y > 0)
+    if phi.size == 0 or phi.max() < hi or not np.any(keep):
+        return None
+    return float(np.exp(np.mean(np.log(y[keep]))))
+
+
 def dissipated_fraction(phi: np.ndarray, Ed: np.ndarray, Wext: np.ndarray,
                         window: Sequence[float] = DISSIPATION_WINDOW) -> Optional[float]:
     """Delta E_d / Delta W_ext between phi = window[0] and window[1] (None if not reached)."""
@@ -145,10 +155,14 @@ def analyse(folder: str, potentials: str) -> Dict[str, object]:
     long_beams = np.asarray(thermo.column(table, LONG_BEAMS_COLUMN, folder), float)
     steps = np.asarray(thermo.column(table, "Step", folder), float)
     y, yinst = F / (Ys * W), Finst / (Ys * W)
-    errors = []
+    errors, cpu = [], []
     for log in runs.logs(folder):
         with open(log, encoding="utf-8", errors="replace") as handle:
-            errors += [line.strip() for line in handle if line.startswith("ERROR")]
+            text = handle.read()
+        errors += [line.strip() for line in text.splitlines() if line.startswith("ERROR")]
+        # core seconds of each closed run: loop time times LAMMPS's "% CPU use"
+        cpu += [float(m.group(1)) * float(m.group(2)) / 100 for m in re.finditer(
+            r"Loop time of (\S+) on 1 procs[^\n]*\n\s*\n[^\n]*\n(\S+)% CPU use", text)]
     last = int(steps.max()) if steps.size else 0
     return {
         "gamma_t": gamma_t, "gamma_r": gamma_r, "h": h, "W": W, "nsteps": nsteps, "dt": dt,
@@ -164,12 +178,15 @@ def analyse(folder: str, potentials: str) -> Dict[str, object]:
             interp(phi, Em, p), interp(phi, Wext, p)) for p in PHI_POINTS},
         "balance_over_W_ext_at": {str(p): (lambda e, w: e / w if e is not None and w else None)(
             interp(phi, balance, p), interp(phi, Wext, p)) for p in PHI_POINTS + (0.7,)},
+        "F_over_YsW_geomean_0.05_0.3": geomean(phi, y, 0.05, 0.3),
+        "F_over_YsW_geomean_0.3_0.6": geomean(phi, y, 0.3, 0.6),
         "dissipated_fraction_0.02_0.3": dissipated_fraction(phi, Ed, Wext),
         "max_beams_longer_than_sqrt3": float(long_beams.max()) if long_beams.size else None,
         "phi_first_beam_longer_than_sqrt3": (float(phi[np.argmax(long_beams > 0)])
                                               if np.any(long_beams > 0) else None),
         "wall_s": cmd["wall_s"],
         "loop_s": sum(i.get("loop_time", 0.0) for i in info) or None,
+        "cpu_s": sum(cpu) or None,
     }
 
 
@@ -223,8 +240,8 @@ def table_md(results: Dict[str, Dict[str, object]]) -> str:
     """The runs as a Markdown table (the README's), sorted by h, T and rate."""
     def g(v, fmt="{:.2g}"):
         return "—" if v is None else fmt.format(v)
-    head = ("| run | γ_t | γ_r | h | T | γ_t·700/T | ended | wall s | F/(Y_s W) at φ 0.05 | 0.1 "
-            "| 0.3 | 0.6 | dissipated 0.02–0.3 | E_m/W_ext at 0.05 | at 0.1 | balance/W_ext at 0.3 "
+    head = ("| run | γ_t | γ_r | h | T | γ_t·700/T | ended | wall s | core s | F/(Y_s W) at φ 0.05 | 0.1 "
+            "| 0.3 | 0.6 | geom. mean φ 0.05–0.3 | 0.3–0.6 | dissipated 0.02–0.3 | E_m/W_ext at 0.05 | at 0.1 | balance/W_ext at 0.3 "
             "| at 0.6 | first beam > √3 d at φ |")
     rows = [head, "|" + "---|" * (head.count("|") - 1)]
     order = sorted(results.items(), key=lambda kv: (kv[1]["h"], -kv[1]["T"], -kv[1]["rate"]))
@@ -234,8 +251,9 @@ def table_md(results: Dict[str, Dict[str, object]]) -> str:
             f"error at φ {r['last_phi']:.2f}" if r["errors"] else f"to φ {r['last_phi']:.2f}")
         rows.append("| " + " | ".join([
             name, f"{r['gamma_t']:g}", f"{r['gamma_r']:g}", f"{r['h']:g}", f"{r['T']:g}",
-            f"{r['rate']:g}", ended, g(r["wall_s"], "{}"),
-            *(g(at[str(p)]) for p in PHI_POINTS),
+            f"{r['rate']:g}", ended, g(r["wall_s"], "{}"), g(r["cpu_s"], "{:.0f}"),
+            *(g(at[str(p)]) for p in PHI_POINTS), g(r["F_over_YsW_geomean_0.05_0.3"]),
+            g(r["F_over_YsW_geomean_0.3_0.6"]),
             g(r["dissipated_fraction_0.02_0.3"]), g(em["0.05"]), g(em["0.1"]), g(bal["0.3"]),
             g(bal["0.6"]), g(r["phi_first_beam_longer_than_sqrt3"], "{:.2f}")]) + " |")
     return "\n".join(rows) + "\n"
