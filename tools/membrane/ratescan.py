@@ -196,24 +196,55 @@ def _label(name: str, run: Dict[str, object]) -> str:
 
 
 def plot(results: Dict[str, Dict[str, object]], out: str) -> List[str]:
-    """log F/(Y_s W) against phi, one curve per run (colour: rate; dashed: h = 1; thin: T other
-    than the scan's 175)."""
-    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    """Left, middle: log F/(Y_s W) against phi, one curve per run, one panel per h (colour:
+    rate; dots on the line: a T other than the scan's 175). Right: the geometric mean of
+    F/(Y_s W) over phi 0.05-0.3 and 0.3-0.6 against the rate, with a line of slope 1 (a force
+    in proportion to the rate) for comparison."""
+    hs = sorted({r["h"] for r in results.values()}) or [0.5]
+    fig, axes = plt.subplots(1, len(hs) + 1, figsize=(5.0 * (len(hs) + 1), 4.8))
     rates = sorted({r["rate"] for r in results.values()})
     cmap = plt.get_cmap("plasma")
     colour = {rate: cmap(0.85 * k / max(1, len(rates) - 1)) for k, rate in enumerate(rates)}
-    for name, run in sorted(results.items(), key=lambda kv: (kv[1]["h"], -kv[1]["rate"], kv[0])):
-        phi, y = np.asarray(run["phi"]), np.asarray(run["F_over_YsW"])
-        keep = y > 0
-        ax.semilogy(phi[keep], y[keep], color=colour[run["rate"]],
-                    ls="--" if run["h"] != 0.5 else "-",
-                    lw=1.0 if abs(run["T"] - 175.0) > 1e-9 else 1.8,
-                    marker=None if abs(run["T"] - 175.0) < 1e-9 else ".", ms=3,
-                    label=_label(name, run))
-    ax.set_xlabel(r"$\phi$")
-    ax.set_ylabel(r"$F/(Y_s W)$  ($F$: f_favg, wall force averaged per thermo interval)")
-    ax.set_title(r"fig6 deck, W = 24: rate scan, legend $\gamma_t\cdot 700/T$, h, T")
-    ax.legend(fontsize=7, loc="lower right", title=r"$\gamma_t\cdot700/T$, h, T", title_fontsize=7)
+    for ax, h in zip(axes, hs):
+        for name, run in sorted(results.items(), key=lambda kv: (-kv[1]["rate"], -kv[1]["T"])):
+            if run["h"] != h:
+                continue
+            phi, y = np.asarray(run["phi"]), np.asarray(run["F_over_YsW"])
+            keep = y > 0
+            other_T = abs(run["T"] - 175.0) > 1e-9
+            ax.semilogy(phi[keep], y[keep], color=colour[run["rate"]], lw=1.0 if other_T else 1.6,
+                        ls=":" if other_T else "-", label=_label(name, run))
+        ax.set_xlabel(r"$\phi$")
+        ax.set_ylabel(r"$F/(Y_s W)$, $F$ = f_favg (wall force, thermo-interval mean)")
+        ax.set_title(f"W = 24, h = {h:g} d")
+        ax.legend(fontsize=7, loc="lower right", title=r"$\gamma_t\cdot700/T$, h, T",
+                  title_fontsize=7)
+        ax.grid(True, which="both", alpha=0.3)
+    ax = axes[-1]
+    for h, marker in zip(hs, "os^"):
+        for key, fill in (("F_over_YsW_geomean_0.05_0.3", True), ("F_over_YsW_geomean_0.3_0.6", False)):
+            pts = sorted((r["rate"], r[key], r["T"]) for r in results.values()
+                         if r["h"] == h and r[key] is not None)
+            for T_is_175 in (True, False):
+                sel = [(a, b) for a, b, T in pts if (abs(T - 175.0) < 1e-9) == T_is_175]
+                if not sel:
+                    continue
+                x, v = zip(*sel)
+                window = "0.05–0.3" if fill else "0.3–0.6"
+                ax.loglog(x, v, marker=marker if T_is_175 else "x", ls="-" if T_is_175 else "none",
+                          color="C0" if fill else "C1", mfc=None if fill else "none",
+                          alpha=1.0 if h == hs[0] else 0.6,
+                          label=f"h {h:g}, φ {window}" + ("" if T_is_175 else ", T ≠ 175"))
+    if rates:
+        x = np.array([min(rates), max(rates)])
+        ref = [r["F_over_YsW_geomean_0.05_0.3"] for r in results.values()
+               if r["rate"] == max(rates) and r["F_over_YsW_geomean_0.05_0.3"]]
+        if ref:
+            ax.loglog(x, min(ref) * x / max(rates), "k--", lw=0.8, label="∝ rate")
+    ax.set_xlabel(r"rate $\gamma_t\cdot 700/T$")
+    ax.set_ylabel(r"geometric mean of $F/(Y_s W)$ over the window")
+    ax.set_title("force against rate")
+    ax.legend(fontsize=7)
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     return save_figure(fig, out, "ratescan")
