@@ -51,6 +51,12 @@ TOOL_USES = [
     ("figures/make.py", "(ebond evdwl f_box[{kVecEnergy}] f_damp ke c_rke"),
     ("figures/make.py", "        f_box[{kVecWork}])"),
     ("figures/make.py", "``log.lammps`` (f_box[{kVecPhi}])"),
+    ("workflow/ratescan.py", "phi (f_box[{kVecPhi}])"),
+    ("workflow/ratescan.py", "the wall force f_box[{kVecForce}] over"),
+    ("workflow/ratescan.py", "and F_inst (f_box[{kVecForce}] at the row)"),
+    ("workflow/ratescan.py", "W_ext = f_box[{kVecWork}], both"),
+    ("workflow/ratescan.py", '"f_favg", "f_box[{kVecForce}]", "f_box[{kVecPhi}]"'),
+    ("workflow/ratescan.py", '"f_damp", "f_box[{kVecWork}]", "c_strain[4]"'),
 ]
 
 
