@@ -16,6 +16,7 @@ endfunction()
 
 membrane_example_test(potentials "examples" 600)
 membrane_example_test(thermo_include "examples" 300)
+membrane_example_test(integrator_include "examples" 600)
 membrane_example_test(params_record "examples" 600)
 membrane_example_test(calibration "examples" 900)
 membrane_example_test(quickstart "examples" 1200)
