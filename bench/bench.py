@@ -40,7 +40,8 @@ import sys
 import tempfile
 
 import bench_parallel
-from bench_cases import (CASES, FULL, TINY, case_beam, case_contact, case_crumple, case_relax,
+from bench_cases import (CASES, FULL, TINY, case_beam, case_contact, case_crumple, case_neighbor,
+                         case_relax,
                          case_scaling_parallel, crumple_state, judge)
 from bench_harness import ROOT, HERE, RunError, Runner, git_commit, loadavg, machine_info
 from bench_harness import stats
@@ -86,7 +87,8 @@ def main(argv=None):
     try:
         for name in only:
             run.cpu_use = []
-            if name in ("beam", "contact", "crumple", "relax", "hybrid", "costmodel", "profile"):
+            if name in ("beam", "contact", "crumple", "neighbor", "relax", "hybrid", "costmodel",
+                        "profile"):
                 print("bench: %s ..." % name, flush=True)
             if name == "beam":
                 cases["beam"] = case_beam(run, params["beam"], repeat)
@@ -94,6 +96,9 @@ def main(argv=None):
                 cases["contact"] = case_contact(run, params["contact"], repeat)
             elif name == "crumple":
                 cases["crumple"] = case_crumple(run, params["crumple"], repeat)
+            elif name == "neighbor":
+                cases["neighbor"] = case_neighbor(run, params["crumple"], params["neighbor"],
+                                                  repeat)
             elif name == "relax":
                 cases["relax"] = case_relax(run, params["relax"], repeat)
             elif name == "hybrid":

@@ -8,13 +8,20 @@ import re
 
 from bench_harness import _div, compared, cpu_scaled, measure, stats
 
-CASES = ["beam", "contact", "crumple", "relax", "scaling", "parallel", "hybrid", "costmodel",
-         "profile"]
+CASES = ["beam", "contact", "crumple", "neighbor", "relax", "scaling", "parallel", "hybrid",
+         "costmodel", "profile"]
 
 FULL = {
     "beam": {"W": 80, "steps": 1000},
     "contact": {"natoms": 20000, "steps": 500},
     "crumple": {"W": 80, "nprep": 4000, "steps": 1000, "ratio_X1": 0.6},
+    # the neighbor list at the schedule's rate: the crumple state (X = 49.2 of 82) continued at
+    # the wall speed of the full fig. 4 W = 80 run at that side (quadratic schedule 84 -> 16.9
+    # in 7e6 steps: dX/dstep = 2 (X0 - X1)(1 - s)/nsteps = 1.33e-5 d per step at X = 49.2,
+    # 1/620 of the crumple case's), after `settle` steps in which the prep's own motion decays
+    # (m/gamma_t = 2 tau = 2e4 steps); skins in d
+    "neighbor": {"speed": 1.33e-5, "settle": 20000, "steps": 20000,
+                 "skins": [0.1, 0.2, 0.3, 0.5]},
     # FIRE against damped dynamics on a crumpled W = 40 state (phi 0.14), to 1e-4 of the mean
     # contact force; gamma_t 1.18 = 2 m omega_1, the lowest bending mode of the W = 40 sheet
     # of paper.membrane (omega_1 = 0.59, potentials/calibrated.membrane's header)
@@ -30,6 +37,7 @@ TINY = {
     "beam": {"W": 6, "steps": 20},
     "contact": {"natoms": 200, "steps": 20},
     "crumple": {"W": 6, "nprep": 100, "steps": 20, "ratio_X1": 0.6},
+    "neighbor": {"speed": 1.33e-5, "settle": 20, "steps": 20, "skins": [0.1, 0.3]},
     "relax": {"W": 6, "nprep": 200, "steps": 20, "ratio_X1": 0.6, "tol": 1e-2, "maxsteps": 2000,
               "gamma_critical": 1.18},
     "scaling": {"sizes": [6, 8], "steps": 20},
@@ -42,7 +50,9 @@ TINY = {
 TARGETS = {"beam": 0.3, "contact": 0.8, "crumple": 0.25, "scaling": 0.2, "parallel": 0.9,
            "crumple_ns": 130.0,
            # the second performance issue's: fix membrane/nve, every 1 and every 4
-           "fused": 0.20, "fused_ns": 130.0, "fused_every4": 0.12, "fused_every4_ns": 80.0}
+           "fused": 0.20, "fused_ns": 130.0, "fused_every4": 0.12, "fused_every4_ns": 80.0,
+           # and its sections, ns per atom-step: Modify (the fixes), Neigh (the list builds)
+           "modify_ns": 20.0, "neigh_ns": 15.0}
 
 
 def case_beam(run, p, repeat):
@@ -126,6 +136,36 @@ def case_crumple(run, p, repeat):
             "every4": compared(res, EVERY4, "stock", key),
             "fused": compared(res, FUSED, "stock", key),
             "fused_every4": compared(res, FUSED4, "stock", key)}
+
+
+def skin_name(skin):
+    return "skin %g" % skin
+
+
+def case_neighbor(run, pc, p, repeat):
+    """Neighbor list builds and their cost in a crumple at the schedule's rate (issue 33, item
+    2): the crumple state continued at p["speed"] (d per step) with each skin of p["skins"], the
+    fast set-up (fix membrane/nve, beams every 4) and neigh_modify every 1 delay 0 check yes
+    (potentials/paper.membrane); builds and dangerous builds as LAMMPS counts them."""
+    prep, X0, var = crumple_state(run, pc)
+    Xs = var["X1"] - p["speed"] * p["settle"]
+    base = {**var, "steps": p["steps"], "settle": p["settle"], "Xs": Xs,
+            "X2": Xs - p["speed"] * p["steps"], "integrator": "fused", "membrane_beam_every": 4}
+    setups = [(skin_name(k), "in.crumple.membrane", {**base, "membrane_skin": k})
+              for k in p["skins"]]
+    key = "ns_per_atom_step"
+    builds = {}
+    res, r = measure(run, setups, repeat, loop_ns_per_atom_step, key,
+                     on_run=lambda name, r: builds.setdefault(name, (
+                         r.get("neighbor_builds"), r.get("dangerous_builds"),
+                         r.get("neighbors"))))
+    for name, (n, bad, pairs) in builds.items():
+        res[name].update(builds=n, dangerous_builds=bad, neighbors=pairs,
+                         steps_per_build=p["steps"] / n if n else None)
+    return {"what": "Loop time per atom and step (ns) and neighbor builds at the schedule's rate",
+            "atoms": r["atoms"], "steps": p["steps"], "settle": p["settle"],
+            "speed": p["speed"], "X": var["X1"], "runs": res, "compared": "none",
+            "target": "none", "holds": None}
 
 
 RELAX_SETUPS = ("FIRE", "damped, critical", "damped, gamma_t 500")
@@ -248,7 +288,7 @@ def case_scaling_parallel(run, ps, pp, repeat, do_scaling, do_parallel):
 
 def judge(cases):
     for name, c in cases.items():
-        if name in ("hybrid", "costmodel", "profile", "relax"):    # measured, no target
+        if name in ("hybrid", "costmodel", "profile", "relax", "neighbor"):    # no ratio target
             continue
         r = c["ratio"]["min"]
         if name == "scaling":
@@ -266,6 +306,9 @@ def judge(cases):
                 c["every4"]["holds_ns"] = (c["runs"][EVERY4]["ns_per_atom_step"]["min"]
                                            <= TARGETS["crumple_ns"])
                 for key, setup in (("fused", FUSED), ("fused_every4", FUSED4)):
+                    sec = c["runs"][setup]["sections_ns_per_atom_step_of_fastest"]
+                    c[key]["holds_modify"] = sec["Modify"] <= TARGETS["modify_ns"]
+                    c[key]["holds_neigh"] = sec["Neigh"] <= TARGETS["neigh_ns"]
                     c[key]["holds"] = c[key]["ratio"]["min"] <= TARGETS[key]
                     c[key]["holds_ns"] = (c["runs"][setup]["ns_per_atom_step"]["min"]
                                           <= TARGETS[key + "_ns"])

@@ -118,6 +118,9 @@ def parse_log(text):
     m = re.findall(r"^Neighbor list builds = (\d+)", last, re.M)
     if m:
         out["neighbor_builds"] = int(m[-1])
+    m = re.findall(r"^Dangerous builds = (\d+)", last, re.M)
+    if m:
+        out["dangerous_builds"] = int(m[-1])
     m = re.search(r"^GHOSTS BOX (\S+) (\S+) (\S+) ATOMS (\d+)", text, re.M)
     if m:
         out["ghost_box"] = [float(v) for v in m.groups()]
@@ -147,12 +150,12 @@ def _div(x, y):
     return x / y if y else None
 
 
-def measure(run, setups, repeat, per, key):
+def measure(run, setups, repeat, per, key, on_run=None):
     """Every set-up of `setups` (name, deck, variables[, run() keywords: ranks, threads]) run
     `repeat` times, interleaved; per(r) is the time per unit (ns) of a run's parsed log. Returns
     ({name: {key: stats, "cpu_" + key: stats of the CPU-scaled times,
     "sections_ns_per_atom_step_of_fastest": LAMMPS's timer sections of the fastest repeat}},
-    the last run's parsed log)."""
+    the last run's parsed log); on_run(name, parsed log), if given, sees every run."""
     times = {s[0]: [] for s in setups}
     cpu = {s[0]: [] for s in setups}
     sections = {s[0]: [] for s in setups}
@@ -161,6 +164,8 @@ def measure(run, setups, repeat, per, key):
         for name, deck, variables, *options in setups:
             r = run.run(deck, variables, re.sub(r"\W", "_", name), **(options[0] if options else {}))
             times[name].append(per(r))
+            if on_run:
+                on_run(name, r)
             cpu[name].append(cpu_scaled(times[name][-1], r))
             n = r["atoms"] * max(r["steps"], 1)
             sections[name].append({k: v * 1e9 / n for k, v in r["sections"].items()})

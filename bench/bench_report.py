@@ -51,17 +51,18 @@ def summary_rows(c):
     """The summary table's rows: each case's ratio and verdict, and the time targets."""
     L = []
     for name in CASES:
-        if name not in c or "ratio" not in c[name]:
+        if name not in c or ("ratio" not in c[name] and name != "neighbor"):
             continue
         x = c[name]
-        rr = x["ratio"]
-        med = " (%.3f)" % rr["median"] if "median" in rr else ""
         cpu = fmt(x["cpu_use_percent"]) if "cpu_use_percent" in x else "-"
-        rcv = (x.get("ratio_cpu") or {}).get("min")
-        rc = "%.3f" % rcv if rcv is not None else "-"
-        L.append("| %s | %s | %.3f%s | %s | %s | %s | %s |" % (
-            name, x["compared"].split(";")[0], rr["min"], med, x["target"], yes(x["holds"]),
-            rc, cpu))
+        if "ratio" in x:
+            rr = x["ratio"]
+            med = " (%.3f)" % rr["median"] if "median" in rr else ""
+            rcv = (x.get("ratio_cpu") or {}).get("min")
+            rc = "%.3f" % rcv if rcv is not None else "-"
+            L.append("| %s | %s | %.3f%s | %s | %s | %s | %s |" % (
+                name, x["compared"].split(";")[0], rr["min"], med, x["target"], yes(x["holds"]),
+                rc, cpu))
         if name == "crumple":
             t = x["runs"]["MEMBRANE"]["ns_per_atom_step"]
             L.append("| crumple (time) | MEMBRANE ns per atom-step, 1 rank | %.1f (%.1f) | <= %g "
@@ -86,11 +87,33 @@ def summary_rows(c):
                          "<= %g | %s | - | %s |" % (setup[len("MEMBRANE, "):], setup, t["min"],
                                                     t["median"], TARGETS[key + "_ns"],
                                                     yes(e["holds_ns"]), cpu))
+                sec = x["runs"][setup]["sections_ns_per_atom_step_of_fastest"]
+                short = setup[len("MEMBRANE, "):]
+                if "holds_modify" in e:
+                    for part, tkey, flag in (("Modify", "modify_ns", "holds_modify"),
+                                             ("Neigh", "neigh_ns", "holds_neigh")):
+                        L.append("| crumple (%s), %s | %s ns per atom-step of the fastest repeat "
+                                 "| %.1f | <= %g | %s | - | %s |" % (
+                                     part, short, part, sec[part], TARGETS[tkey],
+                                     yes(e[flag]), cpu))
+                kernels = sec["Pair"] + sec["Bond"]
+                total = sum(sec.values())
+                L.append("| crumple (floor), %s | Pair + Bond ns per atom-step; the step's share "
+                         "outside them | %.1f; %.0f %% | measured (no target) | - | - | %s |" % (
+                             short, kernels, 100.0 * (1.0 - kernels / total), cpu))
         if name == "hybrid":
             t = x["runs"]["1 x 1 omp"]["ns_per_atom_step"]
             L.append("| crumple (time, -sf omp) | MEMBRANE ns per atom-step, 1 rank x 1 thread "
                      "| %.1f (%.1f) | <= %g | %s | - | %s |" % (
                          t["min"], t["median"], TARGETS["crumple_ns"], yes(x["holds_ns"]), cpu))
+        if name == "neighbor" and "skin 0.3" in x["runs"]:
+            r = x["runs"]["skin 0.3"]
+            sec = r["sections_ns_per_atom_step_of_fastest"]
+            L.append("| neighbor (schedule rate) | Neigh ns per atom-step, skin 0.3 (steps per "
+                     "build) | %.2f (%s) | <= %g | %s | - | %s |" % (
+                         sec["Neigh"], "-" if r["steps_per_build"] is None else
+                         "%.0f" % r["steps_per_build"], TARGETS["neigh_ns"],
+                         yes(sec["Neigh"] <= TARGETS["neigh_ns"]), cpu))
         if name == "contact":
             rh = x["ratio_hooke"]
             L.append("| contact (hooke) | membrane/contact hooke / gran/hooke | %.3f (%.3f) | %s "
@@ -135,6 +158,16 @@ def crumple(x, size):
             "X1": pr["X1"], "prep_steps": pr["steps"], "X2": pr["X2"], "steps": x["steps"],
             "sections": section_table("set-up", x["runs"]), "every4": EVERY4,
             "fused_note": FUSED_NOTE % (FUSED, FUSED4) if FUSED in x["runs"] else ""}
+
+
+def neighbor(x, size):
+    rows = ["| %s | %s | %s | %s | %s | %s |" % (
+        name, r["builds"], "-" if r["steps_per_build"] is None else "%.0f" % r["steps_per_build"],
+        r["dangerous_builds"], r["neighbors"], fmt(r["ns_per_atom_step"]))
+        for name, r in x["runs"].items()]
+    return {"X": x["X"], "atoms": x["atoms"], "speed": x["speed"], "settle": x["settle"],
+            "steps": x["steps"], "rows": "\n".join(rows),
+            "sections": section_table("skin", x["runs"])}
 
 
 def relax(x, size):
@@ -223,7 +256,8 @@ def costmodel(x, size):
 
 
 # the template's blocks after the header, in order: case -> its fields
-BLOCKS = [("beam", beam), ("contact", contact), ("crumple", crumple), ("relax", relax),
+BLOCKS = [("beam", beam), ("contact", contact), ("crumple", crumple), ("neighbor", neighbor),
+          ("relax", relax),
           ("scaling", scaling),
           ("parallel", parallel), ("hybrid", hybrid), ("profile", profile),
           ("costmodel", costmodel)]

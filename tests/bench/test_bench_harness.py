@@ -11,9 +11,9 @@ import pathlib
 import subprocess
 
 SOURCE = pathlib.Path(os.environ.get("MEMBRANE_SOURCE_DIR", pathlib.Path(__file__).parents[2]))
-CASES = ["beam", "contact", "crumple", "relax", "scaling", "parallel", "hybrid", "costmodel",
-         "profile"]
-MEASURED_ONLY = {"hybrid", "costmodel", "profile", "relax"}    # no target: holds is None
+CASES = ["beam", "contact", "crumple", "neighbor", "relax", "scaling", "parallel", "hybrid",
+         "costmodel", "profile"]
+MEASURED_ONLY = {"hybrid", "costmodel", "profile", "relax", "neighbor"}  # no target: holds None
 
 
 def numbers(tree):
@@ -46,7 +46,12 @@ def test_tiny_harness_writes_every_case(tmp_path):
                 for shares in case["runs"].values():
                     assert all(v >= 0 for v in shares.values()) and sum(shares.values()) > 0
             continue
-        assert isinstance(case["ratio"]["min"], float) and case["ratio"]["min"] > 0, name
+        if name == "neighbor":    # builds and times per skin, no ratio
+            for skin, r in case["runs"].items():
+                assert r["builds"] > 0 and r["steps_per_build"] > 0, skin
+                assert r["dangerous_builds"] >= 0 and r["neighbors"] > 0, skin
+        else:
+            assert isinstance(case["ratio"]["min"], float) and case["ratio"]["min"] > 0, name
         if name in MEASURED_ONLY:
             assert case["holds"] is None, name
         else:

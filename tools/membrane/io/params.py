@@ -18,7 +18,7 @@ nsteps, dt      the schedule's length in steps and the time step (T = nsteps dt)
 potential       the parameter set included (``paper``, ``calibrated``, ...)
 Ys ... sort     every ``membrane_*`` variable of the set without ``membrane_``
                 (``membrane_beam_theory``: ``theory``): Ys, Yb, nu, w, h, Yw, gamma_t,
-                gamma_r, contact, Es, theory, beam_every, comm_cutoff, sort, integrator,
+                gamma_r, contact, Es, theory, beam_every, comm_cutoff, sort, skin, integrator,
                 rotate, beam_extra
 natoms          count(all)
 schedule        ``linear`` (X0 -> Xend in step), ``quadratic`` (Xend + (X0 - Xend)
