@@ -18,13 +18,18 @@ per atom-step or bond-step, min / median / max over the repeats, and the ratio).
             granular hooke, fix wall/harmonic on six faces, fix viscous + viscous/sphere), both
             from the same moderately crumpled state (written once by the MEMBRANE set-up),
             over the same compression window: loop time per atom-step (target ratio <= 0.5)
+  neighbor  the crumple state continued at the full runs' wall speed with several neighbor
+            skins: builds, steps per build, and the sections per atom-step
+  relax     fix membrane/fire against damped dynamics: steps and time to rest
   scaling   the MEMBRANE step mix on W = 20, 40, 80, 160 sheets: loop time per atom-step
             (flat within 20 %) and peak RSS per atom
   parallel  the MEMBRANE step mix on W = 80, 160 with 1 and 2 MPI ranks: efficiency
             t1 / (2 t2) (target >= 0.85 for W = 160)
 
 Usage: bench/bench.py [--build DIR | --lmp LMP] [--repeat N] [--out DIR] [--tiny]
-                      [--only CASE[,CASE]] [--keep-logs]
+                      [--only CASE[,CASE]] [--keep-logs] [--update]
+--update keeps the other cases of the results.json in --out (bench/run.sh --only crumple
+--update re-measures one case; the report names the earlier runs it kept).
 --tiny runs every case on tiny systems (W = 6 sheets, 200 spheres, 20 steps, 1 repeat) so that
 the test suite can check the harness; it writes to a temporary directory unless --out is given.
 Standard library only (run it with /usr/bin/python3).
@@ -60,6 +65,9 @@ def main(argv=None):
     ap.add_argument("--tiny", action="store_true", help="tiny systems, for the test suite")
     ap.add_argument("--only", default=",".join(CASES), help="comma-separated cases")
     ap.add_argument("--keep-logs", action="store_true", help="keep the LAMMPS logs")
+    ap.add_argument("--update", action="store_true",
+                    help="keep the cases of the results.json already in --out that this run "
+                         "does not measure (each case records the run that measured it)")
     args = ap.parse_args(argv)
 
     lmp = os.path.abspath(args.lmp or os.path.join(args.build, "lmp"))
@@ -134,8 +142,20 @@ def main(argv=None):
         print("bench: %s\nlogs in %s" % (err, workdir), file=sys.stderr)
         return 1
     judge(cases)
-    res.update(cases={k: cases[k] for k in CASES if k in cases}, lammps_version=run.version,
-               load_after=loadavg(), wall_s=(datetime.datetime.now() - start).total_seconds())
+    res.update(lammps_version=run.version, load_after=loadavg(),
+               wall_s=(datetime.datetime.now() - start).total_seconds())
+    stamp = {k: res[k] for k in ("date", "git_commit", "load_before", "load_after", "repeat")}
+    for c in cases.values():
+        c["bench_run"] = stamp
+    old_path = os.path.join(out, "results.json")
+    if args.update and os.path.exists(old_path):
+        with open(old_path) as f:
+            old = json.load(f)
+        for k, c in old.get("cases", {}).items():
+            if k not in cases:
+                c.setdefault("bench_run", {key: old.get(key) for key in stamp})
+                cases[k] = c
+    res.update(cases={k: cases[k] for k in CASES if k in cases})
     with open(os.path.join(out, "results.json"), "w") as f:
         json.dump(res, f, indent=1, default=str)
         f.write("\n")

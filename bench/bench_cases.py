@@ -31,7 +31,8 @@ FULL = {
     "scaling": {"sizes": [20, 40, 80, 160], "steps": 500},
     "parallel": {"sizes": [80, 160], "ranks": 2},
     # hybrid and costmodel use the crumple case's state
-    "costmodel": {"natoms": 20000, "W_sheet": 80, "ranks": [1, 2, 4], "ghost_steps": 200},
+    "costmodel": {"natoms": 20000, "W_sheet": 80, "ranks": [1, 2, 4], "ghost_steps": 200,
+                  "W_large": 320, "large_steps": 2000},
 }
 TINY = {
     "beam": {"W": 6, "steps": 20},
@@ -42,7 +43,8 @@ TINY = {
               "gamma_critical": 1.18},
     "scaling": {"sizes": [6, 8], "steps": 20},
     "parallel": {"sizes": [6, 8], "ranks": 2},
-    "costmodel": {"natoms": 300, "W_sheet": 8, "ranks": [1, 2, 4], "ghost_steps": 10},
+    "costmodel": {"natoms": 300, "W_sheet": 8, "ranks": [1, 2, 4], "ghost_steps": 10,
+                  "W_large": 12, "large_steps": 20},
 }
 # the performance issue's targets: beam <= 0.3 x bpm/rotational, the crumple step <= 0.25 x
 # the stock set-up and <= 130 ns per atom-step on one core, parallel efficiency >= 0.9 at

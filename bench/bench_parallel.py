@@ -31,6 +31,9 @@ TARGET_STEPS = 7.0e6          # t = 700 at dt = 1e-4, as the W = 40 and 80 full 
 TARGET_CORES = [64, 512]
 CUTOFF_POTENTIALS = ["paper", "paper-tethered"]    # their ghost cutoffs (beams to 3 d; tethers)
 CRUMPLED_PHI = [0.5, 0.8]
+# this machine's shared memory, for the large-sheet check of (M1) at 2 ranks here (assumed, stated)
+ALPHA_NS_LOCAL = 500.0
+BETA_BYTES_PER_NS_LOCAL = 5.0
 
 
 def case_hybrid(run, state, repeat):
@@ -56,7 +59,34 @@ def _counts(run, deck, var, ranks, tag):
     return {"ranks": ranks, "grid": r.get("grid"), "nlocal": r.get("nlocal"),
             "nghost": r.get("nghost"), "box": r.get("ghost_box"), "atoms": r["atoms"],
             "loop_ns_per_step": r["loop"] * 1e9 / steps,
-            "comm_ns_per_step": r["sections"].get("Comm", 0.0) * 1e9 / steps, "steps": r["steps"]}
+            "comm_ns_per_step": r["sections"].get("Comm", 0.0) * 1e9 / steps, "steps": r["steps"],
+            "lammps_mb": r.get("lammps_mb"), "maxrss_kb": r.get("maxrss_kb"),
+            "cpu_use": r.get("cpu_use")}
+
+
+# the new profile: the fastest set-up of the crumple case (fix membrane/nve, beams every 4)
+FAST = {"integrator": "fused", "membrane_beam_every": 4}
+
+
+def large_sheet_check(run, p, t_ghost, cutoff):
+    """Issue 33, item 5: a flat W = p["W_large"] sheet (about 1.2e5 spheres at 320) for
+    p["large_steps"] steps at 1 and 2 ranks, the fast set-up; (M1) at 2 ranks from the 1-rank
+    time per atom-step of the same sheet and t_ghost, against the measured step; and the
+    memory per atom (LAMMPS's allocation per rank / local atoms) at both."""
+    var = {"mode": "flat", "W": p["W_large"], "steps": p["large_steps"], **FAST}
+    one = _counts(run, "in.crumple.membrane", var, 1, "large_np1")
+    two = _counts(run, "in.crumple.membrane", var, 2, "large_np2")
+    N, lengths, density = cost_model.sheet_state(p["W_large"])
+    t_atom = one["loop_ns_per_step"] / one["atoms"]
+    model = cost_model.step_ns(2, one["atoms"], lengths, density, cutoff, t_atom, t_ghost,
+                               ALPHA_NS_LOCAL, BETA_BYTES_PER_NS_LOCAL)
+    return {"W": p["W_large"], "atoms": one["atoms"], "steps": one["steps"],
+            "t_atom_ns": t_atom, "np1": one, "np2": two,
+            "model_step_ns": model["step_ns"], "model_ghosts": model["ghosts"],
+            "measured_step_ns": two["loop_ns_per_step"],
+            "measured_ghosts": (two["nghost"] or {}).get("ave"),
+            "bytes_per_atom": {str(r["ranks"]): r["lammps_mb"] * 2.0 ** 20 / (r["atoms"] / r["ranks"])
+                               for r in (one, two) if r["lammps_mb"]}}
 
 
 def case_costmodel(run, state, p, hybrid=None):
@@ -85,8 +115,8 @@ def case_costmodel(run, state, p, hybrid=None):
     # t_atom from the crumple state; t_ghost from the dense packing at 2 ranks (the machine's
     # 2 cores), whose ~1e4 ghosts per rank make its Comm time the ghosts' (per-message
     # latencies and waiting for the other rank are what the sheet's few hundred measure)
-    one = _counts(run, "in.crumple.membrane", var, 1, "cost_np1")
-    two = _counts(run, "in.crumple.membrane", var, 2, "cost_np2")
+    one = _counts(run, "in.crumple.membrane", {**var, **FAST}, 1, "cost_np1")
+    two = _counts(run, "in.crumple.membrane", {**var, **FAST}, 2, "cost_np2")
     dense = _counts(run, "in.ghosts", {"natoms": p["natoms"], "cutoff": cutoff,
                                        "steps": p["ghost_steps"]}, 2, "ghost_time_np2")
     t_atom = one["loop_ns_per_step"] / one["atoms"]
@@ -112,7 +142,9 @@ def case_costmodel(run, state, p, hybrid=None):
                          "states": [dict(s, state=name) for s, (name, _, _) in
                                     zip(per_state, states)],
                          "hours": mean_step * TARGET_STEPS * 1e-9 / 3600.0})
+    large = large_sheet_check(run, p, t_ghost, cutoff)
     return {"what": "cost model of a %.0e-DOF crumple" % TARGET_N_DOF, "checks": checks,
+            "large": large,
             "t_atom_ns": t_atom, "t_ghost_ns": t_ghost, "imbalance": imbalance,
             "measured": {"np1": one, "np2": two, "dense_np2": dense},
             "prediction": {"W": W, "spheres": N_t, "steps": TARGET_STEPS, "alpha_ns": ALPHA_NS,

@@ -8,6 +8,7 @@ import os
 
 import cost_model
 from bench_cases import CASES, EVERY4, FULL, FUSED, FUSED4, TARGETS, TINY
+import bench_parallel
 from bench_parallel import CUTOFF_POTENTIALS, SECTIONS, TARGET_N_DOF, ghost_cutoff
 
 TEMPLATE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results.md.in")
@@ -134,7 +135,24 @@ def header(res):
             "memory_gb": m.get("memory_gb", "?"), "lammps_version": res["lammps_version"],
             "date": res["date"], "git_commit": res["git_commit"],
             "load_before": res["load_before"], "load_after": res["load_after"],
-            "wall_s": res["wall_s"], "summary": summary_rows(res["cases"])}
+            "wall_s": res["wall_s"], "summary": summary_rows(res["cases"]),
+            "older": older_cases(res)}
+
+
+def older_cases(res):
+    """The cases an --update run kept from earlier runs: one line per earlier run."""
+    runs = {}
+    for name, c in res["cases"].items():
+        m = c.get("bench_run")
+        if m and m.get("date") != res["date"]:
+            runs.setdefault((m.get("date"), m.get("git_commit"), str(m.get("load_before")),
+                             str(m.get("load_after"))), []).append(name)
+    if not runs:
+        return ""
+    lines = ["| earlier run (bench/run.sh --update kept its cases) | %s on %s, commit %s, load "
+             "%s / %s |" % (", ".join(names), date, commit, lb, la)
+             for (date, commit, lb, la), names in sorted(runs.items(), key=str)]
+    return "\n" + "\n".join(lines)
 
 
 def beam(x, size):
@@ -245,7 +263,25 @@ def costmodel(x, size):
                            s["atoms_ns"] / 1e3, s["ghosts_ns"] / 1e3, s["network_ns"] / 1e3,
                            s["step_ns"] / 1e3, s["efficiency"],
                            "%.1f" % row["hours"] if i == 0 else ""))
-    return {"bytes_per_ghost": cost_model.BYTES_PER_GHOST, "t_atom_ns": x["t_atom_ns"],
+    g = x.get("large")
+    if g:
+        bpa = g["bytes_per_atom"]
+        large = ("Check at scale (issue 33, item 5): a flat W = %d sheet, %d spheres, %d steps "
+                 "with the same set-up: %.1f ns per atom-step at 1 rank; at 2 ranks a step took "
+                 "%.0f us against %.0f us from (M1) with that time, t_ghost and this machine's "
+                 "assumed latency %.1f us and %.0f GB/s (model / measured %.2f); ghosts per rank "
+                 "%s measured, %.0f from (M3). LAMMPS's allocation per local atom: %s."
+                 % (g["W"], g["atoms"], g["steps"], g["t_atom_ns"], g["measured_step_ns"] / 1e3,
+                    g["model_step_ns"] / 1e3, bench_parallel.ALPHA_NS_LOCAL / 1e3,
+                    bench_parallel.BETA_BYTES_PER_NS_LOCAL,
+                    g["model_step_ns"] / g["measured_step_ns"],
+                    "%.0f" % g["measured_ghosts"] if g["measured_ghosts"] else "-",
+                    g["model_ghosts"],
+                    ", ".join("%s rank(s) %.0f bytes" % kv for kv in bpa.items()) or "-"))
+    else:
+        large = ""
+    return {"large": large,
+            "bytes_per_ghost": cost_model.BYTES_PER_GHOST, "t_atom_ns": x["t_atom_ns"],
             "t_ghost_ns": x["t_ghost_ns"],
             "imbalance": ", ".join("%s ranks %.2f" % kv for kv in x["imbalance"].items()),
             "checks": "\n".join(checks), "n_dof": TARGET_N_DOF, "W": t["W"],

@@ -129,3 +129,26 @@ def test_perf_report_lines_go_to_their_part():
     assert samples["memory (memset, memmove, page faults)"] == 159
     assert samples["other"] == 33
     assert sum(samples.values()) == 4731 + 864 + 294 + 136 + 159 + 33
+
+
+def test_update_keeps_the_other_cases_and_names_their_run(tmp_path):
+    """bench/run.sh --only CASE --update re-measures one case into an existing results.json:
+    the other cases stay as they were, and the report says which earlier run they come from."""
+    committed = json.loads((SOURCE / "bench" / "results.json").read_text())
+    (tmp_path / "results.json").write_text(json.dumps(committed))
+    env = dict(os.environ, REPEAT="1")
+    proc = subprocess.run([str(SOURCE / "bench" / "run.sh"), "--tiny", "--only", "neighbor",
+                           "--update", "--out", str(tmp_path)],
+                          cwd=tmp_path, env=env, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
+    res = json.loads((tmp_path / "results.json").read_text())
+    assert res["cases"]["neighbor"]["bench_run"]["date"] == res["date"]
+    for name, case in committed["cases"].items():
+        if name == "neighbor":
+            continue
+        kept = dict(res["cases"][name])
+        run = kept.pop("bench_run")
+        assert kept == case, name                       # unchanged, only stamped
+        assert run["date"] != res["date"], name
+    text = (tmp_path / "results.md").read_text()
+    assert "earlier run (bench/run.sh --update kept its cases) | beam, contact" in text
