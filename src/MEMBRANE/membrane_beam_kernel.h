@@ -698,10 +698,13 @@ struct BeamLanes {
   MEMBRANE_INLINE BeamResult get(int l) const { return detail::take_lane<BeamResult>(result, l); }
 };
 
-// beam_compute on every lane of b: result(l) is beam_compute of the inputs set(l, ...), with
-// the stiffness beam_stiffness(section, L0, theory, Lmax) and the twist of the history row as
-// twist_prev. Same preconditions per lane (and Lmax > L0 where there is a tether).
-MEMBRANE_INLINE void beam_compute_lanes(BeamLanes &b, BeamTheory theory)
+// The loop over the lanes of beam_compute_lanes and beam_compute_plastic_lanes
+// (membrane_plastic_kernel.h): lane l's inputs taken from their columns, its stiffness
+// beam_stiffness(section, L0, theory, Lmax) (B5)-(B9), kernel(b, l, dx, q1, q2, history,
+// stiffness, result) (a functor whose operator() is MEMBRANE_INLINE, so that the loop stays one
+// vectorised loop in every clone of its caller), and the result put back in its column.
+template <class Lanes, class LaneKernel>
+MEMBRANE_INLINE void beam_lanes_loop(Lanes &b, BeamTheory theory, const LaneKernel &kernel)
 {
   for (int l = 0; l < kBeamLanes; ++l) {
     const BeamLanes::Vec3 dx = detail::take_lane<BeamLanes::Vec3>(b.dx, l);
@@ -711,9 +714,30 @@ MEMBRANE_INLINE void beam_compute_lanes(BeamLanes &b, BeamTheory theory)
     const BeamCoefficients c = detail::take_lane<BeamCoefficients>(b.coefficients, l);
     const BeamStiffness k = beam_stiffness(c.section, h.ref.L0, theory, c.Lmax);
     BeamResult r;
-    beam_compute(dx.data(), q1.data(), q2.data(), h.ref, k, r, h.twist);
+    kernel(b, l, dx, q1, q2, h, k, r);
     detail::put_lane(r, b.result, l);
   }
+}
+
+namespace detail {
+  // one elastic lane: beam_compute with the history row's twist as twist_prev
+  struct ElasticLaneKernel {
+    MEMBRANE_INLINE void operator()(BeamLanes &, int, const BeamLanes::Vec3 &dx,
+                                    const BeamLanes::Quat &q1, const BeamLanes::Quat &q2,
+                                    const BeamHistory &h, const BeamStiffness &k,
+                                    BeamResult &r) const
+    {
+      beam_compute(dx.data(), q1.data(), q2.data(), h.ref, k, r, h.twist);
+    }
+  };
+}    // namespace detail
+
+// beam_compute on every lane of b: result(l) is beam_compute of the inputs set(l, ...), with
+// the stiffness beam_stiffness(section, L0, theory, Lmax) and the twist of the history row as
+// twist_prev. Same preconditions per lane (and Lmax > L0 where there is a tether).
+MEMBRANE_INLINE void beam_compute_lanes(BeamLanes &b, BeamTheory theory)
+{
+  beam_lanes_loop(b, theory, detail::ElasticLaneKernel{});
 }
 
 }    // namespace membrane

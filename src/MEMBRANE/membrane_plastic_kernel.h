@@ -313,24 +313,28 @@ struct BeamPlasticLanes : BeamLanes {
   }
 };
 
+namespace detail {
+  // one elasto-plastic lane: beam_compute_plastic with the lane's yield, its plastic state
+  // updated in its column (P4), (P5)
+  struct PlasticLaneKernel {
+    MEMBRANE_INLINE void operator()(BeamPlasticLanes &b, int l, const BeamLanes::Vec3 &dx,
+                                    const BeamLanes::Quat &q1, const BeamLanes::Quat &q2,
+                                    const BeamHistory &h, const BeamStiffness &k,
+                                    BeamResult &r) const
+    {
+      const BeamYield y = take_lane<BeamYield>(b.yield, l);
+      BeamPlasticState st = take_lane<BeamPlasticState>(b.state, l);
+      beam_compute_plastic(dx.data(), q1.data(), q2.data(), h.ref, k, y, st, r, h.twist);
+      put_lane(st, b.state, l);
+    }
+  };
+}    // namespace detail
+
 // beam_compute_plastic on every lane of b (its state column updated), with the stiffness of
-// beam_stiffness(section, L0, theory, Lmax), as beam_compute_lanes.
+// beam_stiffness(section, L0, theory, Lmax): the lane loop of beam_compute_lanes.
 MEMBRANE_INLINE void beam_compute_plastic_lanes(BeamPlasticLanes &b, BeamTheory theory)
 {
-  for (int l = 0; l < kBeamLanes; ++l) {
-    const BeamLanes::Vec3 dx = detail::take_lane<BeamLanes::Vec3>(b.dx, l);
-    const BeamLanes::Quat q1 = detail::take_lane<BeamLanes::Quat>(b.q1, l);
-    const BeamLanes::Quat q2 = detail::take_lane<BeamLanes::Quat>(b.q2, l);
-    const BeamHistory h = detail::take_lane<BeamHistory>(b.history, l);
-    const BeamCoefficients c = detail::take_lane<BeamCoefficients>(b.coefficients, l);
-    const BeamYield y = detail::take_lane<BeamYield>(b.yield, l);
-    BeamPlasticState st = detail::take_lane<BeamPlasticState>(b.state, l);
-    const BeamStiffness k = beam_stiffness(c.section, h.ref.L0, theory, c.Lmax);
-    BeamResult r;
-    beam_compute_plastic(dx.data(), q1.data(), q2.data(), h.ref, k, y, st, r, h.twist);
-    detail::put_lane(r, b.result, l);
-    detail::put_lane(st, b.state, l);
-  }
+  beam_lanes_loop(b, theory, detail::PlasticLaneKernel{});
 }
 
 }    // namespace membrane

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 using membrane_test::LammpsTest;
 using membrane_test::rel_diff;
@@ -255,37 +256,52 @@ TEST_F(LammpsTest, BoxPressureControlHoldsTarget)
    `run 2000 upto` gives the identical X(t), W_ext and trajectory
 ------------------------------------------------------------------------- */
 
-TEST_F(LammpsTest, BoxRestartMidRampContinuesIdentically)
-{
-  const std::string base = ::testing::TempDir() + "membrane_box.restart.";
-  const std::string fix = "fix box all membrane/box " + num(kYw) + " size 1.1 0.97 wall hertz";
-  commands(box_deck() + rattling_spheres());
-  command(fix);
-  command("restart 1000 " + base + "*");
-  run(2000);
-  const double X_full = equal(fbox(kX));
-  const double W_full = equal(fbox(kWext));
-  const auto x_full = gather("x", 3);
-  EXPECT_DOUBLE_EQ(X_full, 0.97);
-  ASSERT_GT(W_full, 0.0);
+// The restart test of both shapes: a run of 2000 steps ramping the container from X0 to X1
+// writes restart files at steps 1000 and 2000; continuing the first with `run N upto` (at
+// every stop in `stops`, X(t) on the ramp) ends at the full run's X, W_ext and positions, bit
+// for bit.
+class BoxRestartTest : public LammpsTest {
+ protected:
+  void restart_mid_ramp_continues(const std::string &name, double X0, double X1,
+                                  const std::string &shape, const std::vector<int> &stops)
+  {
+    const std::string base = ::testing::TempDir() + name + ".restart.";
+    const std::string fix = "fix box all membrane/box " + num(kYw) + " size " + num(X0) + " " +
+        num(X1) + " wall hertz" + shape;
+    commands(box_deck() + rattling_spheres());
+    command(fix);
+    command("restart 1000 " + base + "*");
+    run(2000);
+    const double X_full = equal(fbox(kX));
+    const double W_full = equal(fbox(kWext));
+    const auto x_full = gather("x", 3);
+    EXPECT_DOUBLE_EQ(X_full, X1);
+    ASSERT_GT(W_full, 0.0);
 
-  reopen();
-  command("read_restart " + base + "1000");
-  commands("fix nve all nve/bpm/sphere\n"
-           "compute ke all ke\n"
-           "compute rke all erotate/sphere\n" +
-           fix);
-  run(0);
-  EXPECT_DOUBLE_EQ(equal(fbox(kX)), 1.1 + (0.97 - 1.1) * 0.5);    // mid-ramp, not X0
-  run(1500, "upto");
-  EXPECT_DOUBLE_EQ(equal(fbox(kX)), 1.1 + (0.97 - 1.1) * 0.75);
-  run(2000, "upto");
-  EXPECT_DOUBLE_EQ(equal(fbox(kX)), X_full);
-  EXPECT_DOUBLE_EQ(equal(fbox(kWext)), W_full);
-  const auto x = gather("x", 3);
-  for (size_t n = 0; n < x.size(); n++) EXPECT_DOUBLE_EQ(x[n], x_full[n]) << n;
-  std::remove((base + "1000").c_str());
-  std::remove((base + "2000").c_str());
+    reopen();
+    command("read_restart " + base + "1000");
+    commands("fix nve all nve/bpm/sphere\n"
+             "compute ke all ke\n"
+             "compute rke all erotate/sphere\n" +
+             fix);
+    run(0);
+    EXPECT_DOUBLE_EQ(equal(fbox(kX)), X0 + (X1 - X0) * 0.5);    // mid-ramp, not X0
+    for (int stop : stops) {
+      run(stop, "upto");
+      EXPECT_DOUBLE_EQ(equal(fbox(kX)), X0 + (X1 - X0) * (stop / 2000.0)) << stop;
+    }
+    EXPECT_DOUBLE_EQ(equal(fbox(kX)), X_full);
+    EXPECT_DOUBLE_EQ(equal(fbox(kWext)), W_full);
+    const auto x = gather("x", 3);
+    for (size_t n = 0; n < x.size(); n++) EXPECT_DOUBLE_EQ(x[n], x_full[n]) << n;
+    std::remove((base + "1000").c_str());
+    std::remove((base + "2000").c_str());
+  }
+};
+
+TEST_F(BoxRestartTest, BoxRestartMidRampContinuesIdentically)
+{
+  restart_mid_ramp_continues("membrane_box", 1.1, 0.97, "", {1500, 2000});
 }
 
 /* ----------------------------------------------------------------------
@@ -554,36 +570,9 @@ TEST_F(LammpsTest, BoxShellPressureControlHoldsTarget)
               equal(fbox(kPressure)), P, fpair, equal(fbox(kF)));
 }
 
-TEST_F(LammpsTest, BoxShellRestartMidRampContinuesIdentically)
+TEST_F(BoxRestartTest, BoxShellRestartMidRampContinuesIdentically)
 {
-  const std::string base = ::testing::TempDir() + "membrane_shell.restart.";
-  const std::string fix =
-      "fix box all membrane/box " + num(kYw) + " size 1.2 1.1 wall hertz shape sphere";
-  commands(box_deck() + rattling_spheres());
-  command(fix);
-  command("restart 1000 " + base + "*");
-  run(2000);
-  const double X_full = equal(fbox(kX));
-  const double W_full = equal(fbox(kWext));
-  const auto x_full = gather("x", 3);
-  EXPECT_DOUBLE_EQ(X_full, 1.1);
-  ASSERT_GT(W_full, 0.0);
-
-  reopen();
-  command("read_restart " + base + "1000");
-  commands("fix nve all nve/bpm/sphere\n"
-           "compute ke all ke\n"
-           "compute rke all erotate/sphere\n" +
-           fix);
-  run(0);
-  EXPECT_DOUBLE_EQ(equal(fbox(kX)), 1.2 + (1.1 - 1.2) * 0.5);    // mid-ramp, not X0
-  run(2000, "upto");
-  EXPECT_DOUBLE_EQ(equal(fbox(kX)), X_full);
-  EXPECT_DOUBLE_EQ(equal(fbox(kWext)), W_full);
-  const auto x = gather("x", 3);
-  for (size_t n = 0; n < x.size(); n++) EXPECT_DOUBLE_EQ(x[n], x_full[n]) << n;
-  std::remove((base + "1000").c_str());
-  std::remove((base + "2000").c_str());
+  restart_mid_ramp_continues("membrane_shell", 1.2, 1.1, " shape sphere", {2000});
 }
 
 // shape cube is the default: the same run, bit for bit

@@ -218,33 +218,50 @@ TEST(WallKernel, WorkIntegralMatchesEnergyForQuasiStaticCompression)
   }
 }
 
-// cube_interior() is the fast path of the fix: a sphere it calls interior gets nothing from
-// cube_walls(); one that overlaps a wall, touches it or is outside is not interior.
-TEST(WallKernel, InteriorSpheresTouchNoWall)
+// The fast path of the fix, for a container (cube or shell) of centre c: over a grid through
+// it and a little beyond, through every wall region, a sphere interior(x) calls interior gets
+// nothing from result(law, x); one that overlaps a wall, touches it or is outside is not
+// interior. Both kinds must occur.
+template <class Result, class Interior>
+void check_interior_touches_nothing(const double c[3], Result result, Interior interior)
 {
-  const double c[3] = {0.3, -0.2, 0.1};
-  const double X = 2.0, r = 0.25;
-  int interior = 0, near = 0;
+  int inside = 0, near = 0;
   for (ContactLaw law : kLaws)
     for (int i = 0; i <= 40; ++i)
       for (int j = 0; j <= 40; ++j) {
-        // a grid over the cube and a little beyond, through every wall region
         const double u = -1.1 + 2.2 * i / 40.0, v = -1.1 + 2.2 * j / 40.0;
         const double x[3] = {c[0] + u, c[1] + v * 0.5, c[2] + v};
-        const WallResult res = walls(law, c, X, x, r);
-        if (membrane::cube_interior(c, X, x, r)) {
-          ++interior;
+        const WallResult res = result(law, x);
+        if (interior(x)) {
+          ++inside;
           EXPECT_EQ(res.ncontact, 0);
           EXPECT_FALSE(res.escaped);
           EXPECT_EQ(res.energy, 0.0);
+          EXPECT_EQ(res.wall_force[0], 0.0);
           for (int k = 0; k < 3; ++k) EXPECT_EQ(res.f[k], 0.0);
         } else {
           ++near;
           EXPECT_TRUE(res.ncontact > 0 || res.escaped) << u << " " << v;
         }
       }
-  EXPECT_GT(interior, 0);
+  EXPECT_GT(inside, 0);
   EXPECT_GT(near, 0);
+}
+
+// cube_interior() is the fast path of the fix: a sphere it calls interior gets nothing from
+// cube_walls(); one that overlaps a wall, touches it or is outside is not interior.
+TEST(WallKernel, InteriorSpheresTouchNoWall)
+{
+  const double c[3] = {0.3, -0.2, 0.1};
+  const double X = 2.0, r = 0.25;
+  check_interior_touches_nothing(
+      c,
+      [&](ContactLaw law, const double *x) {
+        return walls(law, c, X, x, r);
+      },
+      [&](const double *x) {
+        return membrane::cube_interior(c, X, x, r);
+      });
   // touching a wall exactly (d = r): no force, but not interior either
   const double touch[3] = {c[0] + 0.5 * X - r, c[1], c[2]};
   EXPECT_FALSE(membrane::cube_interior(c, X, touch, r));
@@ -498,28 +515,14 @@ TEST(WallKernel, ShellInteriorAgreesWithZeroForce)
 {
   const double c[3] = {0.3, -0.2, 0.1};
   const double D = 2.0, r = 0.25;
-  int interior = 0, near = 0;
-  for (ContactLaw law : kLaws)
-    for (int i = 0; i <= 40; ++i)
-      for (int j = 0; j <= 40; ++j) {
-        // a grid over the shell and a little beyond
-        const double u = -1.1 + 2.2 * i / 40.0, v = -1.1 + 2.2 * j / 40.0;
-        const double x[3] = {c[0] + u, c[1] + v * 0.5, c[2] + v};
-        const WallResult res = shell(law, c, D, x, r);
-        if (membrane::sphere_interior(c, D, x, r)) {
-          ++interior;
-          EXPECT_EQ(res.ncontact, 0);
-          EXPECT_FALSE(res.escaped);
-          EXPECT_EQ(res.energy, 0.0);
-          EXPECT_EQ(res.wall_force[0], 0.0);
-          for (int k = 0; k < 3; ++k) EXPECT_EQ(res.f[k], 0.0);
-        } else {
-          ++near;
-          EXPECT_TRUE(res.ncontact > 0 || res.escaped) << u << " " << v;
-        }
-      }
-  EXPECT_GT(interior, 0);
-  EXPECT_GT(near, 0);
+  check_interior_touches_nothing(
+      c,
+      [&](ContactLaw law, const double *x) {
+        return shell(law, c, D, x, r);
+      },
+      [&](const double *x) {
+        return membrane::sphere_interior(c, D, x, r);
+      });
   // touching the shell exactly (rho + r = R_s): no force, but not interior either
   const double touch[3] = {c[0], c[1] + 0.5 * D - r, c[2]};
   EXPECT_FALSE(membrane::sphere_interior(c, D, touch, r));
