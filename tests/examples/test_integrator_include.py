@@ -19,7 +19,7 @@ import re
 import numpy as np
 import pytest
 
-from conftest import SOURCE, lmp, run_lmp  # noqa: F401 (lmp: a fixture)
+from conftest import SOURCE, run_lmp
 
 INCLUDE = SOURCE / "potentials" / "integrator.membrane"
 DECKS = sorted((SOURCE / "examples").glob("*/in.*"))
