@@ -14,6 +14,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 
 from membrane.io.thermo import parse_thermo  # noqa: E402  (the package's one log reader)
+from membrane.io.runlog import run_summaries  # noqa: E402  (its run summaries)
 
 
 class RunError(RuntimeError):
@@ -70,7 +71,8 @@ class Runner:
 
 def parse_log(text):
     """Loop time, steps, atoms, procs (of the last run, from its ``Loop time`` line as
-    membrane.io.thermo reads it), the avg column of the timing breakdown that follows it."""
+    membrane.io.thermo reads it); the avg column of the timing breakdown that follows it, CPU
+    use, neighbor counts and builds, atoms per rank (membrane.io.runlog: its run summary)."""
     out = {}
     m = re.search(r"^LAMMPS \((.*?)\)", text, re.M)
     if m:
@@ -84,12 +86,8 @@ def parse_log(text):
     out.update(loop=last["loop_time"], procs=last["procs"], steps=last["steps"],
                atoms=last["atoms"])
     out["loops"] = [(run["loop_time"], run["steps"]) for run in loops]    # every run: time, steps
-    last = text[text.rfind("Loop time of"):]
-    sections = {}
-    for name, avg in re.findall(r"^(\w+)\s+\|\s*\S+\s*\|\s*(\S+)\s*\|", last, re.M):
-        if name != "Section":
-            sections[name] = float(avg)
-    out["sections"] = sections
+    summary = run_summaries(text)[-1]    # the last run's summary (membrane.io.runlog)
+    out["sections"] = dict(summary.get("sections", {}))
     m = re.findall(r"^Added (\d+) bonds", text, re.M)
     if m:
         out["bonds"] = int(m[-1])
@@ -102,25 +100,13 @@ def parse_log(text):
     m = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \|", text)
     if m:
         out["lammps_mb"] = float(m[-1])
-    m = re.findall(r"^(\S+)% CPU use with", last, re.M)
-    if m:
-        out["cpu_use"] = float(m[-1])
-    m = re.findall(r"^Total # of neighbors = (\d+)", last, re.M)
-    if m:
-        out["neighbors"] = int(m[-1])
-    for name in ("Nlocal", "Nghost"):    # per-rank counts of the last run: ave, max, min
-        m = re.findall(r"^%s:\s+(\S+) ave\s+(\S+) max\s+(\S+) min" % name, last, re.M)
-        if m:
-            out[name.lower()] = {k: float(v) for k, v in zip(("ave", "max", "min"), m[-1])}
     m = re.findall(r"(\d+) by (\d+) by (\d+) MPI processor grid", text)
     if m:
         out["grid"] = [int(v) for v in m[-1]]
-    m = re.findall(r"^Neighbor list builds = (\d+)", last, re.M)
-    if m:
-        out["neighbor_builds"] = int(m[-1])
-    m = re.findall(r"^Dangerous builds = (\d+)", last, re.M)
-    if m:
-        out["dangerous_builds"] = int(m[-1])
+    for key in ("cpu_use", "neighbors", "nlocal", "nghost", "neighbor_builds",
+                "dangerous_builds"):
+        if key in summary:
+            out[key] = summary[key]
     m = re.search(r"^GHOSTS BOX (\S+) (\S+) (\S+) ATOMS (\d+)", text, re.M)
     if m:
         out["ghost_box"] = [float(v) for v in m.groups()]

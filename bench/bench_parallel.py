@@ -144,7 +144,8 @@ def case_costmodel(run, state, p, hybrid=None):
                          "hours": mean_step * TARGET_STEPS * 1e-9 / 3600.0})
     large = large_sheet_check(run, p, t_ghost, cutoff)
     return {"what": "cost model of a %.0e-DOF crumple" % TARGET_N_DOF, "checks": checks,
-            "large": large,
+            "large": large, "t_atom_setup": "fix membrane/nve and beams every 4: the fastest "
+                                            "set-up of the crumple case",
             "t_atom_ns": t_atom, "t_ghost_ns": t_ghost, "imbalance": imbalance,
             "measured": {"np1": one, "np2": two, "dense_np2": dense},
             "prediction": {"W": W, "spheres": N_t, "steps": TARGET_STEPS, "alpha_ns": ALPHA_NS,

@@ -266,7 +266,7 @@ def costmodel(x, size):
     g = x.get("large")
     if g:
         bpa = g["bytes_per_atom"]
-        large = ("Check at scale (issue 33, item 5): a flat W = %d sheet, %d spheres, %d steps "
+        large = ("\n\nCheck at scale (issue 33, item 5): a flat W = %d sheet, %d spheres, %d steps "
                  "with the same set-up: %.1f ns per atom-step at 1 rank; at 2 ranks a step took "
                  "%.0f us against %.0f us from (M1) with that time, t_ghost and this machine's "
                  "assumed latency %.1f us and %.0f GB/s (model / measured %.2f); ghosts per rank "
@@ -281,6 +281,8 @@ def costmodel(x, size):
     else:
         large = ""
     return {"large": large,
+            "t_atom_setup": x.get("t_atom_setup", "fix nve/bpm/sphere + fix membrane/damping, "
+                                                  "beams every step"),
             "bytes_per_ghost": cost_model.BYTES_PER_GHOST, "t_atom_ns": x["t_atom_ns"],
             "t_ghost_ns": x["t_ghost_ns"],
             "imbalance": ", ".join("%s ranks %.2f" % kv for kv in x["imbalance"].items()),

@@ -49,6 +49,8 @@ COMMANDS: Dict[str, str] = {
     "report": "membrane.workflow.report",
     "calibration": "membrane.workflow.calibration",
     "ratescan": "membrane.workflow.ratescan",
+    "runlog": "membrane.io.runlog",
+    "run-cost": "membrane.workflow.runcost",
 }
 
 
