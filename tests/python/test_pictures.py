@@ -318,7 +318,7 @@ def test_fig5_membrane_stage_visible_on_log_energy_axes(tmp_path, monkeypatch):
                                                    rke, W]), atoms=1800))
     assert energy.main([str(log), "--dt", "0.01", "--out", str(tmp_path / "out")]) == 0
     fig = kept[0]
-    a, b, c, d = fig.axes
+    a, b, c, d, _ = fig.axes
     for ax in (a, b, c):
         assert ax.get_yscale() == "log"
     # W_ext in the middle of the membrane stage (t = 0.4, 1/300 of its end value) sits well
@@ -327,3 +327,74 @@ def test_fig5_membrane_stage_visible_on_log_energy_axes(tmp_path, monkeypatch):
     lo, hi = a.get_ylim()
     y = float(np.interp(0.4 * w.get_xdata().max(), w.get_xdata(), w.get_ydata()))
     assert (np.log10(y) - np.log10(lo)) / (np.log10(hi) - np.log10(lo)) > 1 / 3
+
+
+# ---- fig. 5: panel (E), the split of the walls' work per phi window (issue 28, item 3)
+
+def _split_log(tmp_path):
+    """A crumple whose work goes 90 % into E_d below phi 0.3 and 30 % above (E_b the rest)."""
+    from synthetic import log_text
+    phi = np.round(np.arange(1, 81) * 0.01, 10)
+    Ed = 0.9 * np.clip(phi, 0.01, 0.3) + 0.3 * (np.clip(phi, 0.3, 0.8) - 0.3)
+    Eb = 0.1 * np.clip(phi, 0.01, 0.3) + 0.7 * (np.clip(phi, 0.3, 0.8) - 0.3)
+    Ed, Eb = Ed - Ed[0], Eb - Eb[0]
+    z = np.zeros_like(phi)
+    cols = ["Step", "f_box[11]", "v_Eb", "v_Es", "f_box[9]", "f_damp", "v_Em", "f_box[10]"]
+    log = tmp_path / "log.lammps"
+    log.write_text(log_text(cols, np.column_stack([np.arange(phi.size) * 100, phi, Eb, z, z, Ed,
+                                                   z, Ed + Eb]), atoms=1800))
+    return log
+
+
+def test_fig5_panel_e_stacks_the_split_per_window(tmp_path, monkeypatch):
+    from membrane.measures import energy, work_split
+    kept = _capture(monkeypatch, energy)
+    log = _split_log(tmp_path)
+    out = tmp_path / "out"
+    assert energy.main([str(log), "--dt", "0.01", "--Eb", "v_Eb", "--Es", "v_Es", "--Em", "v_Em",
+                        "--out", str(out)]) == 0
+    e = kept[0].axes[4]
+    assert e.get_title().startswith("(E)")
+    bars = {p.get_gid(): p for p in e.patches if (p.get_gid() or "").startswith("split-")}
+    windows = list(zip(work_split.EDGES, work_split.EDGES[1:]))
+    # one E_d and one E_b segment per window and for the headline window, nothing else drawn
+    assert len(bars) == 2 * (len(windows) + 1)
+    for lo, hi in windows:
+        want = 0.9 if hi <= 0.3 else 0.3
+        d, b = bars[f"split-E_d-{lo:g}-{hi:g}"], bars[f"split-E_b-{lo:g}-{hi:g}"]
+        assert d.get_height() == pytest.approx(want, abs=1e-9)
+        assert b.get_y() == pytest.approx(want, abs=1e-9)           # stacked on E_d
+        assert b.get_height() == pytest.approx(1 - want, abs=1e-9)
+    assert bars["split-E_d-0.02-0.3"].get_height() == pytest.approx(0.9, abs=1e-9)
+    assert "f_d$ = 0.90" in e.get_xticklabels()[-1].get_text()
+    # the SVG holds the same segments as groups of their ids
+    svg = (out / "fig5.svg").read_text()
+    assert len(re.findall(r'<g id="split-E_d-', svg)) == len(windows) + 1
+    data = json.loads((out / "fig5.json").read_text())
+    head = data["numbers"][work_split.headline_label()]
+    assert head["value"] == pytest.approx(0.9, abs=1e-9)
+    assert len(data["work_split"]["windows"]) == len(windows)
+
+
+def test_fig5_panel_e_colours_the_drag_in_the_png(tmp_path):
+    """The PNG: the bottom third (panel E) holds the drag's colour, the rest of the figure does
+    not (panels A-D draw no line in it ... but E_d's line in panel C has the same colour: the
+    count is compared with and without the split)."""
+    from PIL import Image
+    from membrane.measures import energy, work_split
+    log = _split_log(tmp_path)
+    args = ["--dt", "0.01", "--Eb", "v_Eb", "--Es", "v_Es", "--Em", "v_Em"]
+    assert energy.main([str(log), "--out", str(tmp_path / "a")] + args) == 0
+    assert energy.main([str(log), "--out", str(tmp_path / "b"), "--phi", "no_such"] + args) == 0
+    rgb = tuple(int(work_split.COLOURS["E_d"][k:k + 2], 16) for k in (1, 3, 5))
+
+    def drag_pixels(path):
+        im = np.asarray(Image.open(path).convert("RGB")).astype(int)
+        low = im[int(0.66 * im.shape[0]):]
+        return int(np.sum(np.all(np.abs(low - rgb) <= 8, axis=-1)))
+
+    with_split = drag_pixels(tmp_path / "a" / "fig5.png")
+    without = drag_pixels(tmp_path / "b" / "fig5.png")
+    assert without == 0 and with_split > 20000          # bars of 0.9 and 0.3 of the panel
+    b = json.loads((tmp_path / "b" / "fig5.json").read_text())
+    assert b["work_split"] is None and any("no no_such column" in n for n in b["notes"])

@@ -187,3 +187,41 @@ def test_committed_full_run_w40():
     assert len(low) == 4 and 0.75 < min(low) and max(low) < 0.95
     for w in res["windows"]:
         assert abs(w["residual_fraction"]) < 0.01
+
+
+def test_balance_takes_plastic_work_when_the_log_prints_it():
+    from membrane.measures import energy
+    t = _table(drop=("E_p",))
+    keyed = {"Step": t["Step"], "ebond": t["v_Eb"], "evdwl": t["v_Es"], "f_box[9]": t["f_box[9]"],
+             "f_damp": t["f_damp"], "ke": t["v_Em"], "c_rke": 0 * t["v_Em"],
+             "f_box[10]": t["f_box[10]"] + 2.0 * t["f_box[11]"]}
+    assert "E_p" not in energy.balance(keyed).terms
+    bal = energy.balance(dict(keyed, v_Ep=2.0 * t["f_box[11]"]))
+    assert "E_p" in bal.terms and np.max(np.abs(bal.residual)) < 1e-12
+
+
+def test_fig4_gains_the_dissipated_fraction_per_width(tmp_path, monkeypatch):
+    """fig4.json: the number per width whose log has the energies, the split in per_log, a note
+    for a log without them (the fits are stubbed out: they are test_fig4's and cost a minute)."""
+    from membrane.measures import stiffness
+    monkeypatch.setattr(stiffness, "analyse", lambda *a, **k: {"notes": []})
+    from synthetic import stiffness_rows
+    X, F, _ = stiffness_rows(n=80)
+    t = _table()
+    cols = ["Step", "f_box[1]", "f_box[2]"] + [c for c in t if c != "Step"]
+    rows = np.column_stack([t["Step"], X, F] + [t[c] for c in cols[3:]])
+    with_energies = tmp_path / "log.W40.lammps"
+    with_energies.write_text(log_text(cols, rows, runs=2))
+    bare = tmp_path / "log.W80.lammps"
+    bare.write_text(log_text(cols[:3] + ["f_box[11]"], rows[:, [0, 1, 2, cols.index("f_box[11]")]]))
+    out = tmp_path / "out"
+    assert stiffness.main(["--log", str(with_energies), "40", "--log", str(bare), "80",
+                           "--out", str(out)]) == 0
+    import json
+    data = json.loads((out / "fig4.json").read_text())
+    head = work_split.headline_label()
+    assert data["numbers"][f"W=40: {head}"]["value"] == pytest.approx(1.92 / 2.8, abs=1e-9)
+    assert f"W=80: {head}" not in data["numbers"]
+    assert data["per_log"][0]["work_split"]["windows"][0]["phi"] == [0.02, 0.05]
+    assert data["per_log"][1]["work_split"] is None
+    assert any(n.startswith("W=80: no work split") for n in data["notes"])

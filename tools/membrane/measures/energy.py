@@ -1,26 +1,33 @@
 # SPDX-License-Identifier: GPL-2.0-only
 """Energy balance of a crumpling run (Fig. 5 of the paper).
 
-    W_ext(t) = E_b + E_s + E_ext + E_d + E_m
+    W_ext(t) = E_b + E_s + E_ext + E_d + E_m (+ E_p)
 
 with W_ext the cumulative work of the walls on the atoms, E_b the beam (bond) energy, E_s the
 sphere-contact energy, E_ext the wall elastic energy, E_d the energy dissipated by the viscous
-fluid and E_m the kinetic energy (translational + rotational). Energy units of the deck
+fluid, E_m the kinetic energy (translational + rotational) and E_p the work of yielding beams
+(potentials/thermo.membrane's v_Ep; a term of the balance only if the log prints it: the
+committed runs of the elastic sets do not, E_p = 0 for them). Energy units of the deck
 (``units lj``: Y_s d^3 ... as set there); time in the deck's time units (Step * dt, or the
 ``Time`` column if the log has it). The residual is R = W_ext - sum, reported also relative to
 W_ext (only where |W_ext| > 1e-3 max|W_ext|, to avoid dividing by ~0 at the start).
 
 Thermo columns (defaults; each term may be a sum of columns): E_b ``ebond``, E_s ``evdwl``,
 E_ext ``f_box[9]``, E_d ``f_damp``, E_m ``ke`` + ``c_rke`` (``compute erotate/sphere``),
-W_ext ``f_box[10]``. All must be extensive and on the same normalisation
+W_ext ``f_box[10]``, E_p ``v_Ep`` (if present). All must be extensive and on the same normalisation
 (``thermo_modify norm no`` recommended; LAMMPS's lj default ``norm yes`` divides them all by N,
 which leaves the balance intact).
+
+Panel (E) and the JSON's ``work_split``: the split of W_ext's increments over phi windows
+(``f_box[11]``; :mod:`membrane.measures.work_split`, the same series as the balance), and the
+number "dissipated fraction dE_d/dW_ext over phi 0.02-0.3"; a log without the phi column has no
+split (a note says so).
 
 Command line::
 
     python3 -m membrane.measures.energy log.lammps --out DIR [--dt 1e-4] [--name fig5]
         [--Eb ebond] [--Es evdwl] [--Eext f_box[9]] [--Ed f_damp] [--Em ke c_rke]
-        [--Wext f_box[10]]
+        [--Wext f_box[10]] [--Ep v_Ep] [--phi f_box[11]] [--edges 0.02 0.05 ...]
 """
 
 from __future__ import annotations
@@ -34,6 +41,7 @@ import numpy as np
 
 from ..io import thermo
 from ..io.output import number, plt, run_cli, save_figure, write_json
+from . import work_split
 
 DEFAULT_TERMS: Dict[str, List[str]] = {
     "E_b": ["ebond"],
@@ -43,6 +51,8 @@ DEFAULT_TERMS: Dict[str, List[str]] = {
     "E_m": ["ke", "c_rke"],
 }
 DEFAULT_WEXT = ["f_box[10]"]
+OPTIONAL_TERMS: Dict[str, List[str]] = {"E_p": ["v_Ep"]}   # in the balance if the log has them
+DEFAULT_PHI = "f_box[11]"
 
 
 @dataclass
@@ -77,9 +87,14 @@ def _sum(table: thermo.Table, cols: Sequence[str], source: str) -> np.ndarray:
 
 def balance(table: thermo.Table, terms: Optional[Dict[str, List[str]]] = None,
             wext: Optional[Sequence[str]] = None, dt: Optional[float] = None,
-            source: str = "<log>") -> Balance:
-    """The energy balance from a thermo series (see the module docstring for the columns)."""
-    terms = terms or DEFAULT_TERMS
+            source: str = "<log>", optional: Optional[Dict[str, List[str]]] = None) -> Balance:
+    """The energy balance from a thermo series (see the module docstring for the columns);
+    ``optional`` (default :data:`OPTIONAL_TERMS`): terms taken only if all their columns are in
+    the table."""
+    terms = dict(terms or DEFAULT_TERMS)
+    optional = OPTIONAL_TERMS if optional is None else optional
+    terms.update({k: cols for k, cols in optional.items()
+                  if k not in terms and all(c in table for c in cols)})
     wext = wext or DEFAULT_WEXT
     if "Time" in table and dt is None:
         time = np.asarray(table["Time"], float)
@@ -96,15 +111,34 @@ def balance(table: thermo.Table, terms: Optional[Dict[str, List[str]]] = None,
                    relative=rel, time_is_step=not ("Time" in table and dt is None) and not dt)
 
 
+def split_of(table: thermo.Table, bal: Balance, phi: str = DEFAULT_PHI,
+             edges: Sequence[float] = work_split.EDGES):
+    """(the work split of the balance's series over phi windows, None) or (None, why not)."""
+    if phi not in table:
+        return None, f"no {phi} column in the log: no split of the work over φ windows"
+    try:
+        return work_split.split(table[phi], bal.W_ext, bal.terms, edges), None
+    except ValueError as err:
+        return None, str(err)
+
+
 def figure(bal: Balance, out: str, name: str = "fig5", inputs: Optional[dict] = None,
-           time_unit: str = "LJ time τ", energy_unit: str = "LJ energy ε") -> dict:
-    """Write Fig. 5 (A: W_ext and the sum, B: E_s and E_ext, C: E_d, E_b, E_m, D: residual)."""
-    fig, ax = plt.subplots(2, 2, figsize=(10, 7.5))
+           time_unit: str = "LJ time τ", energy_unit: str = "LJ energy ε",
+           split: Optional[dict] = None, split_note: Optional[str] = None) -> dict:
+    """Write Fig. 5 (A: W_ext and the sum, B: E_s and E_ext, C: E_d, E_b, E_m, D: residual,
+    E: the split of W_ext's increments over phi windows, ``split`` of
+    :func:`membrane.measures.work_split.split`)."""
+    fig = plt.figure(figsize=(10, 11))
+    grid = fig.add_gridspec(3, 2, height_ratios=(1, 1, 1.1))
+    ax = np.array([[fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[0, 1])],
+                   [fig.add_subplot(grid[1, 0]), fig.add_subplot(grid[1, 1])]])
+    work_split.panel(fig.add_subplot(grid[2, :]), split, split_note or "no split", energy_unit)
     xlabel = "step (no --dt given)" if bal.time_is_step else f"time t [{time_unit}]"
     t = bal.time
     a = ax[0, 0]
     a.plot(t, bal.W_ext, label=r"$W_{ext}$ (external work)", lw=2)
-    a.plot(t, bal.total, "--", label=r"$E_b+E_s+E_{ext}+E_d+E_m$")
+    a.plot(t, bal.total, "--", label=r"$E_b+E_s+E_{ext}+E_d+E_m$"
+           + (r"$+E_p$" if "E_p" in bal.terms else ""))
     a.set_title("(A) external vs internal energy")
     b = ax[0, 1]
     for key, lab in (("E_s", r"$E_s$ (contacts)"), ("E_ext", r"$E_{ext}$ (walls)")):
@@ -140,6 +174,9 @@ def figure(bal: Balance, out: str, name: str = "fig5", inputs: Optional[dict] = 
     fig.tight_layout()
     paths = save_figure(fig, out, name)
     s = bal.summary()
+    head = work_split.headline_label()
+    split_numbers = {head: number(split["dissipated_fraction"], unit="",
+                                  note=work_split.HEADLINE_NOTE)} if split else {}
     data = {
         "figure": name,
         "inputs": inputs or {},
@@ -150,11 +187,14 @@ def figure(bal: Balance, out: str, name: str = "fig5", inputs: Optional[dict] = 
             "final residual/W_ext": number(s["final_relative_residual"], paper=0.0),
             "final W_ext": number(s["final_W_ext"], unit=energy_unit),
             **{f"final {k}": number(v, unit=energy_unit) for k, v in s["final_terms"].items()},
+            **split_numbers,
         },
         "fits": {},
         "summary": s,
+        "work_split": split,
         "files": paths,
-        "notes": ["the paper's diverging terms are E_s and E_ext"],
+        "notes": ["the paper's diverging terms are E_s and E_ext"]
+                 + ([split_note] if split_note else []),
     }
     write_json(data, out, name)
     return data
@@ -170,14 +210,22 @@ def main(argv: List[str] | None = None) -> int:
         parser.add_argument(f"--{key.replace('_', '')}", nargs="+", default=cols,
                             metavar="COLUMN", help=f"thermo column(s) summed into {key}")
     parser.add_argument("--Wext", nargs="+", default=DEFAULT_WEXT, metavar="COLUMN")
+    parser.add_argument("--Ep", nargs="+", default=OPTIONAL_TERMS["E_p"], metavar="COLUMN",
+                        help="column(s) of E_p, in the balance if the log has them")
+    parser.add_argument("--phi", default=DEFAULT_PHI, help="column of phi (the work split)")
+    parser.add_argument("--edges", nargs="+", type=float, default=list(work_split.EDGES),
+                        help="phi edges of the work split's windows")
     parser.add_argument("--allow-incomplete", action="store_true")
     args = parser.parse_args(argv)
 
     def body():
         table = thermo.read_series(args.log, allow_incomplete=args.allow_incomplete)
         terms = {k: getattr(args, k.replace("_", "")) for k in DEFAULT_TERMS}
-        bal = balance(table, terms, args.Wext, args.dt, source=args.log)
-        data = figure(bal, args.out, args.name, inputs=thermo.log_inputs(args.log))
+        bal = balance(table, terms, args.Wext, args.dt, source=args.log,
+                      optional={"E_p": args.Ep})
+        split, why = split_of(table, bal, args.phi, args.edges)
+        data = figure(bal, args.out, args.name, inputs=thermo.log_inputs(args.log),
+                      split=split, split_note=why)
         print(f"{args.name}: max |residual|/W_ext = "
               f"{data['summary']['max_abs_relative_residual']}")
 

@@ -17,6 +17,10 @@ cube side (length, d), Y_s the contact stiffness (force/length for Hooke), so F/
 dimensionless. Thermo columns (defaults): X ``f_box[1]``, F ``f_box[2]``, phi ``f_box[11]``.
 F is extensive: use ``thermo_modify norm no`` in the deck (or pass ``--norm-atoms``).
 
+Per log, where it prints the energies (potentials/thermo.membrane): the split of the walls' work
+over phi windows and the dissipated fraction dE_d/dW_ext over phi 0.02-0.3
+(:mod:`membrane.measures.work_split`): how much of the work behind F went into the fluid's drag.
+
 Fit windows (arguments, in phi): (A) phi in [0.04, 0.70] (the paper's range (X-X_c)/X_c from
 ~1.6 to ~0.03); (B) membrane phi in [0.30, 0.72], granular phi >= 0.72 (the crossover). The
 crossover is where the law of (A) saturates: when (A) finds a saturation onset below phi = 0.72,
@@ -41,6 +45,7 @@ import numpy as np
 
 from .. import paper
 from ..stats import fits, identify, slopes
+from . import work_split
 
 from ..io import thermo
 from ..io.output import number, plt, run_cli, save_figure, write_json
@@ -60,12 +65,18 @@ JOINT = {"membrane": tuple(np.round(np.arange(-6.0, -0.95, 0.1), 2)),
 def load(path: str, W: float, Ys: float, cols: Sequence[str] = ("f_box[1]", "f_box[2]",
                                                                  "f_box[11]"),
          norm_atoms: Optional[float] = None, allow_incomplete: bool = False) -> Dict:
-    """X, F, phi and y = F/(Y_s W) of one log (runs joined)."""
+    """X, F, phi and y = F/(Y_s W) of one log (runs joined); ``split``: its work split
+    (:func:`membrane.measures.work_split.from_table`), or None and ``split_note`` why not."""
     table = thermo.read_series(path, allow_incomplete=allow_incomplete)
     X, F, phi = (np.asarray(thermo.column(table, c, path), float) for c in cols)
     if norm_atoms:
         F = F * norm_atoms
-    return {"path": path, "W": W, "X": X, "F": F, "phi": phi, "y": F / (Ys * W)}
+    try:
+        split, why = work_split.from_table(table, source=path), None
+    except (KeyError, ValueError) as err:
+        split, why = None, f"no work split: {str(err).strip(chr(39))}"
+    return {"path": path, "W": W, "X": X, "F": F, "phi": phi, "y": F / (Ys * W),
+            "split": split, "split_note": why}
 
 
 def _window(phi, y, lo, hi):
@@ -317,7 +328,12 @@ def figure(runs: List[Dict], results: List[Dict], out: str, name: str = "fig4",
         col = colors[k % len(colors)]
         tag = f"W={run['W']:g}"
         numbers.update(_numbers(run, res, tag))
+        if run.get("split"):
+            numbers[f"{tag}: {work_split.headline_label()}"] = number(
+                run["split"]["dissipated_fraction"], unit="",
+                note=work_split.HEADLINE_NOTE)
         notes += res["notes"] + _joint_notes(res, tag)
+        notes += [f"{tag}: {run['split_note']}"] if run.get("split_note") else []
         if "A" in res:
             eps = (run["X"] - res["X_c"]) / res["X_c"]
             ok = (eps > 0) & (run["y"] > 0)
@@ -393,7 +409,9 @@ def figure(runs: List[Dict], results: List[Dict], out: str, name: str = "fig4",
     fig.tight_layout()
     paths = save_figure(fig, out, name)
     data = {"figure": name, "inputs": inputs or {}, "numbers": numbers, "fits": fits_out,
-            "notes": notes, "files": paths, "per_log": [_per_log(r) for r in results]}
+            "notes": notes, "files": paths,
+            "per_log": [dict(_per_log(r), work_split=run.get("split"))
+                        for run, r in zip(runs, results)]}
     write_json(data, out, name)
     return data
 

@@ -172,6 +172,77 @@ def from_table(table: thermo.Table, edges: Sequence[float] = EDGES,
     return split(need["phi"], need["W_ext"], terms, edges, headline)
 
 
+# the note of the headline number: the same for every run, so that the report's one note column
+# fits each of its columns (the run's own window, dW_ext and shares: the JSON's work_split)
+HEADLINE_NOTE = ("the drag's share of the walls' work: ΔE_d/ΔW_ext between the times φ first "
+                 "reaches the edges (rows interpolated; an edge below the run's first φ moved up "
+                 "to it); the split per φ window in the JSON's work_split (fig. 5: panel E); "
+                 "E_p = 0 where the log has no v_Ep")
+
+
+DRAWN = 1e-4     # shares smaller than this (of dW_ext) are not drawn: below a pixel of panel E
+COLOURS = {"E_d": "#1f77b4", "E_b": "#2ca02c", "E_s": "#d62728", "E_ext": "#ff7f0e",
+           "E_m": "#9467bd", "E_p": "#8c564b", "residual": "#7f7f7f"}
+LABELS = {"E_d": r"$\Delta E_d$ (drag)", "E_b": r"$\Delta E_b$ (beams)",
+          "E_s": r"$\Delta E_s$ (contacts)", "E_ext": r"$\Delta E_{ext}$ (walls)",
+          "E_m": r"$\Delta E_m$ (kinetic)", "E_p": r"$\Delta E_p$ (plastic)",
+          "residual": "residual"}
+
+
+def panel(ax, res: Optional[dict], why: str = "", energy_unit: str = "") -> None:
+    """Stacked bars of the fractions dE_k/dW_ext per phi window (positive shares up from 0,
+    negative ones down), the headline window last and apart; above each bar dW_ext. One bar
+    segment per share of at least DRAWN (1e-4: below a pixel) in size, a Rectangle whose gid (the SVG group's id) is
+    ``split-<key>-<lo>-<hi>``."""
+    ax.set_title(r"(E) where the walls' work goes: $\Delta E_k/\Delta W_{ext}$ per φ window")
+    if res is None or not res["windows"]:
+        ax.text(0.5, 0.5, why or "no φ window in the run", ha="center", va="center",
+                transform=ax.transAxes)
+        ax.set_axis_off()
+        return
+    bars = list(res["windows"]) + ([res["headline"]] if res["headline"] else [])
+    xs = list(range(len(res["windows"]))) + ([len(res["windows"]) + 0.6] if res["headline"]
+                                             else [])
+    shown = set()
+    for x, w in zip(xs, bars):
+        if w["residual_fraction"] is None:
+            ax.text(x, 0.02, "no work", ha="center", va="bottom", fontsize=7, rotation=90)
+            continue
+        shares = {**w["fraction"], "residual": w["residual_fraction"]}
+        up = down = 0.0
+        for key in ("E_d", "E_b", "E_s", "E_ext", "E_m", "E_p", "residual"):
+            v = shares[key]
+            if key in res["absent"] or abs(v) < DRAWN:
+                continue
+            base = up if v > 0 else down
+            label = LABELS[key] if key not in shown else None
+            gid = f"split-{key}-{w['phi'][0]:g}-{w['phi'][1]:g}"
+            ax.bar(x, v, bottom=base, width=0.8, color=COLOURS[key], label=label,
+                   edgecolor="white", lw=0.3, gid=gid)
+            shown.add(key)
+            if v > 0:
+                up += v
+            else:
+                down += v
+        ax.text(x, max(up, 1.0) + 0.02, f"{w['dW_ext']:.2g}", ha="center", va="bottom",
+                fontsize=7)
+    names = [f"{w['phi'][0]:g}–{w['phi'][1]:g}" for w in res["windows"]]
+    if res["headline"]:
+        names.append(f"{res['headline']['phi'][0]:g}–{res['headline']['phi'][1]:g}\n"
+                     f"$f_d$ = {res['dissipated_fraction']:.2f}"
+                     if res["dissipated_fraction"] is not None else "headline")
+        ax.axvline(len(res["windows"]) - 0.2, color="0.5", lw=0.8, ls=":")
+    ax.set_xticks(xs)
+    ax.set_xticklabels(names, fontsize=8)
+    ax.set_xlabel("φ window (the last: the headline window); above each bar "
+                  + (f"ΔW_ext [{energy_unit}]" if energy_unit else "ΔW_ext"))
+    ax.set_ylabel(r"$\Delta E_k/\Delta W_{ext}$ (dimensionless)")
+    ax.axhline(0, color="k", lw=0.6)
+    ax.axhline(1, color="0.6", lw=0.6, ls="--")
+    ax.set_ylim(min(-0.05, ax.get_ylim()[0]), 1.25)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+
+
 def table_text(res: dict) -> str:
     """The split as a text table: one line per window, fractions in %."""
     head = "phi window      dW_ext       " + " ".join(f"{k:>7}" for k in KEYS) + "   resid"
