@@ -43,6 +43,7 @@ COMMANDS: Dict[str, str] = {
     "wrinkles": "membrane.measures.wrinkles",
     "stiffness": "membrane.measures.stiffness",
     "energy": "membrane.measures.energy",
+    "work-split": "membrane.measures.work_split",
     "figures": "membrane.figures.make",
     "snapshots": "membrane.figures.snapshots",
     "runs": "membrane.workflow.runs",

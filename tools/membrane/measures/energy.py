@@ -14,9 +14,9 @@ W_ext (only where |W_ext| > 1e-3 max|W_ext|, to avoid dividing by ~0 at the star
 
 Thermo columns (defaults; each term may be a sum of columns): E_b ``ebond``, E_s ``evdwl``,
 E_ext ``f_box[9]``, E_d ``f_damp``, E_m ``ke`` + ``c_rke`` (``compute erotate/sphere``),
-W_ext ``f_box[10]``, E_p ``v_Ep`` (if present). All must be extensive and on the same normalisation
-(``thermo_modify norm no`` recommended; LAMMPS's lj default ``norm yes`` divides them all by N,
-which leaves the balance intact).
+W_ext ``f_box[10]``, E_p ``v_Ep`` (if present). All must be extensive and on the same
+normalisation (``thermo_modify norm no`` recommended; LAMMPS's lj default ``norm yes`` divides
+them all by N, which leaves the balance intact).
 
 Panel (E) and the JSON's ``work_split``: the split of W_ext's increments over phi windows
 (``f_box[11]``; :mod:`membrane.measures.work_split`, the same series as the balance), and the

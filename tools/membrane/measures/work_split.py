@@ -26,8 +26,8 @@ largest phi (a compression followed by a release keeps the compression); a phi t
 inside them is an error. An edge below the run's first phi is moved up to it (the run starts
 there, every term at its initial value; the window's ``phi_used`` says so), a window whose upper
 edge lies above the run's last phi (by more than 1e-9), or at or below its first, is left out
-(``left_out``, with the reason). Windows (EDGES) are a
-parameter; the default has the edges 0.02, 0.05, 0.1, 0.2, 0.3, ..., 0.8.
+(``left_out``, with the reason). Windows (EDGES) are a parameter; the default has the edges
+0.02, 0.05, 0.1, 0.2, 0.3, ..., 0.8. :func:`panel` draws them as fig. 5's panel (E), stacked.
 
 A term whose columns the log does not print is absent: its increments are 0 and it is named in
 ``absent`` (the committed runs of the elastic sets print no v_Ep: E_p = 0 for elastic beams; a
@@ -35,8 +35,8 @@ plastic run without v_Ep shows its E_p in the residual).
 
 Columns (:data:`COLUMNS`; for each term the first alternative whose columns are all in the log,
 summed): thermo.membrane's named variables (v_Eb, v_Es, v_Eext, v_Ed, v_Em, v_Ep, v_Wext, v_phi),
-else LAMMPS's keywords and fix membrane/box's vector (ebond, evdwl, f_box[9], f_damp, ke + c_rke,
-f_box[10], f_box[11]).
+else LAMMPS's keywords (ebond, evdwl, f_damp, ke + c_rke) and fix membrane/box's vector
+(E_ext f_box[9], W_ext f_box[10], phi f_box[11]).
 
 Command line (prints the table; ``--json`` writes it)::
 
@@ -192,8 +192,8 @@ LABELS = {"E_d": r"$\Delta E_d$ (drag)", "E_b": r"$\Delta E_b$ (beams)",
 def panel(ax, res: Optional[dict], why: str = "", energy_unit: str = "") -> None:
     """Stacked bars of the fractions dE_k/dW_ext per phi window (positive shares up from 0,
     negative ones down), the headline window last and apart; above each bar dW_ext. One bar
-    segment per share of at least DRAWN (1e-4: below a pixel) in size, a Rectangle whose gid (the SVG group's id) is
-    ``split-<key>-<lo>-<hi>``."""
+    segment per share of at least DRAWN (1e-4, below a pixel) in size: a Rectangle whose gid
+    (the SVG group's id) is ``split-<key>-<lo>-<hi>``."""
     ax.set_title(r"(E) where the walls' work goes: $\Delta E_k/\Delta W_{ext}$ per φ window")
     if res is None or not res["windows"]:
         ax.text(0.5, 0.5, why or "no φ window in the run", ha="center", va="center",
