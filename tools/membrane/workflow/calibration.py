@@ -37,6 +37,7 @@ Command line::
 
     python3 -m membrane.workflow.calibration RUN_DIR [RUN_DIR ...] [--out DIR] [--shape [RUN ...]]
     python3 -m membrane.workflow.calibration --table doc/calibration/calibration.json
+    python3 -m membrane.workflow.calibration --scales calibrated   # a parameter file's scales line
 
 prints the table (markdown) and writes ``DIR/calibration.json`` and ``DIR/calibration.png/.svg``
 (stage X/W against rate_damping, the paper's X/W at t = 200 and t = 500 marked) and
@@ -274,6 +275,84 @@ def sheet_scales(W: float, Yb: Optional[float] = None, nu: Optional[float] = Non
             "first_wavelength": 2.0 * np.pi * np.sqrt(2.0 * D / sigma)}
 
 
+SCALES_W = 40.0   # the paper's width: the W of the scales line of every parameter file
+SCALES_TAG = "# scales (membrane.workflow.calibration.set_scales, W = "
+_SCALES_LINE = re.compile(r"^# scales \(membrane\.workflow\.calibration\.set_scales, "
+                          r"W = ([0-9.]+)\): (.+)$", re.M)
+
+
+def set_scales(potentials: str, name: str, W: float = SCALES_W) -> Dict[str, object]:
+    """The scales that the header of ``potentials/<name>.membrane`` quotes (its ``# scales``
+    line), from the file's own values (:func:`membrane.io.params.set_values`, the files it
+    includes after its own): of :func:`sheet_scales` at width ``W`` the lowest bending mode's
+    ``omega_W`` (1/τ), whether it is under- or overdamped (γ_t < 2 ω_W) and its relaxation time
+    ``relax_W`` (τ; 2 m/γ_t underdamped, γ_t/ω_W² overdamped) and the plate's effective thickness
+    ``h_eff`` (d); the damping times of one sphere, m/γ_t and I/γ_r (τ; m = 1, I = m d²/10 of a
+    sphere of diameter d = 1)."""
+    v = io_params.set_values(potentials, name)
+    num = {k: float(v[f"membrane_{k}"]) for k in ("Yb", "nu", "w", "h", "gamma_t", "gamma_r")}
+    s = sheet_scales(W, Yb=num["Yb"], nu=num["nu"], w=num["w"], h=num["h"],
+                     gamma_t=num["gamma_t"])
+    return {"omega_W": s["omega_W"],
+            "mode": "underdamped" if s["underdamped_W"] else "overdamped",
+            "relax_W": s["relax_W"], "m/gamma_t": 1.0 / num["gamma_t"],
+            "I/gamma_r": 0.1 / num["gamma_r"], "h_eff": s["h_eff"]}
+
+
+def _short(value: float, digits: int) -> str:
+    """``value`` to ``digits`` significant digits, exponents without + and leading zeros."""
+    return re.sub(r"e\+?(-?)0*(\d)", r"e\1\2", f"{value:.{digits}g}")
+
+
+def scales_line(potentials: str, name: str, W: float = SCALES_W, digits: int = 3) -> str:
+    """The ``# scales`` line of a parameter file's header (:func:`set_scales`, ``digits``
+    significant digits)."""
+    sc = set_scales(potentials, name, W)
+    items = [f"omega_W = {_short(sc['omega_W'], digits)}", str(sc["mode"])] + \
+        [f"{k} = {_short(sc[k], digits)}" for k in ("relax_W", "m/gamma_t", "I/gamma_r", "h_eff")]
+    return f"{SCALES_TAG}{W:g}): " + ", ".join(items)
+
+
+def _significant(text: str) -> int:
+    """The significant digits of a quoted number (``0.219``: 3, ``1.04e4``: 3, ``2e-3``: 1)."""
+    mantissa = re.split(r"[eE]", text.strip().lstrip("+-"))[0].replace(".", "").lstrip("0")
+    return max(len(mantissa), 1)
+
+
+def check_scales(potentials: str, name: str, text: Optional[str] = None) -> List[str]:
+    """What is wrong with the ``# scales`` line of ``potentials/<name>.membrane`` (``text``: its
+    header, by default the file's): none or more than one line, a missing or unknown name, a
+    quoted number that is not :func:`set_scales`'s rounded to the digits it is quoted with, the
+    wrong damping regime. Empty if the line is right."""
+    if text is None:
+        with open(os.path.join(potentials, f"{name}.membrane"), encoding="utf-8") as handle:
+            text = handle.read()
+    lines = _SCALES_LINE.findall(text)
+    if len(lines) != 1:
+        return [f"{name}.membrane: {len(lines)} lines '{SCALES_TAG}...' (one expected)"]
+    W, body = float(lines[0][0]), lines[0][1]
+    want = set_scales(potentials, name, W)
+    problems, seen = [], set()
+    for item in (i.strip() for i in body.split(",")):
+        key, _, quoted = (p.strip() for p in item.partition("="))
+        if not quoted:
+            seen.add("mode")
+            if key != want["mode"]:
+                problems.append(f"{name}.membrane: '{key}', but the mode is {want['mode']}")
+            continue
+        seen.add(key)
+        if key not in want or key == "mode":
+            problems.append(f"{name}.membrane: unknown scale '{key}'")
+            continue
+        n = _significant(quoted)
+        exact = float(want[key])
+        if float(f"{exact:.{n - 1}e}") != float(quoted):
+            problems.append(f"{name}.membrane: {key} = {quoted}, but set_scales gives "
+                            f"{exact:.{n + 1}g} ({_short(exact, n)} to {n} digits)")
+    problems += [f"{name}.membrane: no {k} in its scales line" for k in want if k not in seen]
+    return problems
+
+
 COLUMNS = [("run", "run", "{}"), ("W", "W", "{:g}"), ("gamma_t", "γ_t", "{:g}"),
            ("gamma_r", "γ_r", "{:g}"), ("h", "h", "{:g}"), ("theory", "beam", "{}"),
            ("potential", "set", "{}"), ("contact", "contact", "{}"), ("noise", "noise", "{:g}"),
@@ -430,6 +509,8 @@ def main(argv: List[str] | None = None) -> int:
     parser.add_argument("--table", default=None, metavar="JSON",
                         help="print the table of a calibration.json's rows (doc/CALIBRATION.md's)")
     parser.add_argument("--out", default=None, help="folder for calibration.json/.png/.svg")
+    parser.add_argument("--scales", default=None, metavar="NAME",
+                        help="print the '# scales' header line of potentials/NAME.membrane")
     parser.add_argument("--shape", nargs="*", default=None, metavar="RUN",
                         help="also the dump.shape series (of the named runs only, if any)")
 
@@ -437,6 +518,9 @@ def main(argv: List[str] | None = None) -> int:
         if args.table:
             with open(args.table, encoding="utf-8") as handle:
                 print(markdown(json.load(handle)["rows"]))
+            return
+        if args.scales:
+            print(scales_line(io_params.POTENTIALS, args.scales))
             return
         if not args.runs:
             raise ValueError("give run folders (or --table calibration.json)")
