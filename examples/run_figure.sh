@@ -19,7 +19,9 @@
 #   --seeds "S1 S2.." an ensemble: one run per seed (-var seed S, each in its own folder, no
 #                     checkpoints), each member's figure in OUT/seeds/seed-S/<fig>/, and the
 #                     ensemble's numbers (mean, 95% CI; python3 -m membrane.stats.ensemble) in OUT/
-#                     (OUT = --out DIR/<fig>, default examples/<fig>/results/ensemble)
+#                     (OUT = --out DIR/<fig>, default examples/<fig>/results/ensemble); fig4
+#                     also the runs' curves on one grid, OUT/curves.json, drawn in OUT/fig4.png
+#                     (python3 -m membrane.workflow.runs curves)
 #   -var NAME VALUE   passed to lmp (part of the run folder's name)
 #   LAMMPS switches   passed to lmp as they are (not part of the run folder's name): -sf/-suffix
 #                     STYLE, -pk/-package STYLE ARGS... (up to the next argument that starts
@@ -135,18 +137,28 @@ if [ -n "$seeds" ]; then
   ens=${outroot:+$outroot/$fig}
   ens=${ens:-$here/results/ensemble}
   members=
+  folders= # seed-S=RUN_FOLDER of each member (the run folder that the call below makes)
   again=
   [ "$resume" = 1 ] && again=--resume
+  runs=${MEMBRANE_RUNS:-${XDG_CACHE_HOME:-$HOME/.cache}/membrane/runs}
   for s in $seeds; do
     # shellcheck disable=SC2086 # vars and switches are lists of words
     sh "$examples/run_figure.sh" "$fig" "$mode" "$np" --checkpoint 0 \
       --out "$ens/seeds/seed-$s" $vars $switches -var seed "$s" $again
     rm -f "$ens/seeds/seed-$s/$fig/$fig.png" "$ens/seeds/seed-$s/$fig/$fig.svg"
     members="$members $ens/seeds/seed-$s/$fig/$fig.json"
+    folders="$folders seed-$s=$runs/$fig-$mode$tag-seed-$(echo "$s" | tr -c 'A-Za-z0-9.\n' '_')"
   done
   say "the ensemble of $(echo "$seeds" | wc -w) runs: $ens"
-  # shellcheck disable=SC2086 # members is a list of paths
-  py -m membrane.stats.ensemble "$fig" $members --out "$ens"
+  # the members' curves on one grid (fig4: F/(Y_s W) against phi per W; membrane.stats.curves),
+  # drawn with the numbers; a figure without curves writes none
+  rm -f "$ens/curves.json"
+  # shellcheck disable=SC2086 # folders is a list of NAME=FOLDER words
+  py -m membrane.workflow.runs curves "$fig" "$here" "$ens" $folders --variant "$mode"
+  curves=
+  [ -f "$ens/curves.json" ] && curves="--curves $ens/curves.json"
+  # shellcheck disable=SC2086 # members is a list of paths, curves one option or none
+  py -m membrane.stats.ensemble "$fig" $members --out "$ens" $curves
   exit 0
 fi
 

@@ -18,7 +18,8 @@ included):
    (the PNG + SVG + JSON files every figure command writes, command-line errors).
 2. ``membrane.stats`` -- numbers from numbers, nothing of LAMMPS: :mod:`~membrane.stats.fits`,
    :mod:`~membrane.stats.distributions`, :mod:`~membrane.stats.ensemble` (mean and interval
-   over seeds), :mod:`~membrane.stats.ensemble_compare`.
+   over seeds), :mod:`~membrane.stats.curves` (the seeds' curves on one grid and their band),
+   :mod:`~membrane.stats.ensemble_compare`.
 3. ``membrane.measures`` -- the paper's quantities from run outputs, each with its panel:
    the MDAnalysis analyses (:mod:`~membrane.measures.analysis` their base,
    :mod:`~membrane.measures.bending`, :mod:`~membrane.measures.heightfield`,

@@ -398,7 +398,7 @@ def figure(runs: List[Dict], results: List[Dict], out: str, name: str = "fig4",
     return data
 
 
-def main(argv: List[str] | None = None) -> int:
+def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--log", nargs=2, action="append", metavar=("LOG", "W"), required=True,
                         help="a LAMMPS log and the membrane width W (repeat per size)")
@@ -418,13 +418,31 @@ def main(argv: List[str] | None = None) -> int:
     parser.add_argument("--out", default=".")
     parser.add_argument("--name", default="fig4")
     parser.add_argument("--allow-incomplete", action="store_true")
-    args = parser.parse_args(argv)
+    return parser
+
+
+def _runs(args: argparse.Namespace) -> List[Dict]:
+    """The logs of the command line's ``--log`` arguments (:func:`load`)."""
+    return [load(path, float(W), args.Ys, (args.X, args.F, args.phi), args.norm_atoms,
+                 args.allow_incomplete) for path, W in args.log]
+
+
+CURVES = {"x": "solid volume fraction φ", "y": "F/(Y_s W)", "step": 0.005, "digits": 3}
+
+
+def curves(argv: List[str]) -> Dict[str, Tuple[np.ndarray, np.ndarray]]:
+    """The curves of panel (B) for an ensemble's picture (:mod:`membrane.stats.curves`): per
+    log of the command line ``argv`` (this module's arguments), ``W=<W>`` -> (phi, F/(Y_s W))
+    at its thermo rows; the axes and the grid in ``CURVES``."""
+    return {f"W={run['W']:g}": (run["phi"], run["y"]) for run in _runs(_parser().parse_args(argv))}
+
+
+def main(argv: List[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
 
     def body():
         runs, results, inputs = [], [], {"logs": []}
-        for path, W in args.log:
-            run = load(path, float(W), args.Ys, (args.X, args.F, args.phi), args.norm_atoms,
-                       args.allow_incomplete)
+        for run, (path, W) in zip(_runs(args), args.log):
             runs.append(run)
             split = args.membrane_phi is None and args.granular_phi is None
             results.append(analyse(run, tuple(args.fit_phi),

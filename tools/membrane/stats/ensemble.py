@@ -16,11 +16,16 @@ and writes the ensemble's:
   matched by the target: the label becomes ``<x²> at φ ≈ 0.04``.
 
 The plot shows each number in its own panel: the members (dots), the mean and its 95% CI (a
-band), and the paper's value (a dashed line).
+band), and the paper's value (a dashed line). With ``--curves`` (the members' curves on one grid,
+:mod:`membrane.stats.curves`; ``python3 -m membrane.workflow.runs curves`` writes them from the
+runs, examples/run_figure.sh --seeds does so for fig4: F/(Y_s W) against φ per W) a first row
+shows, per curve, every member's curve, their median and their 16–84 % band; the JSON then
+names the curves file (``curves``).
 
 Command line::
 
-    python3 -m membrane.stats.ensemble fig4 seeds/*/fig4/fig4.json --out results/ensemble
+    python3 -m membrane.stats.ensemble fig4 seeds/*/fig4/fig4.json --out results/ensemble \
+        [--curves results/ensemble/curves.json]
 """
 
 from __future__ import annotations
@@ -37,6 +42,7 @@ import numpy as np
 from scipy import stats
 
 from ..io.output import plt, run_cli, save_figure, write_json
+from . import curves as ensemble_curves
 
 _TARGET = re.compile(r" = [-+0-9.eE]+ \(target ([-+0-9.eE]+)\)")
 
@@ -84,13 +90,32 @@ def aggregate(members: Sequence[dict], names: Optional[Sequence[str]] = None) ->
             "notes": ["ensemble over seeds: see membrane.stats.ensemble"]}
 
 
-def figure(data: dict, out: str, name: str) -> List[str]:
-    """One panel per number: members, mean with its 95% CI band, the paper's value."""
+def figure(data: dict, out: str, name: str, curves: Optional[dict] = None) -> List[str]:
+    """One panel per number: members, mean with its 95% CI band, the paper's value; with
+    ``curves`` (a curves file of :mod:`membrane.stats.curves`) a first row with one panel per
+    curve: every member's curve, their median and 16–84 % band."""
     nums = data["numbers"]
     k = max(len(nums), 1)
     cols = min(4, k)
     rows = (k + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.4 * rows), squeeze=False)
+    labels = list(curves["curves"]) if curves else []
+    top = 1 if labels else 0
+    cols = max(cols, len(labels))
+    fig = plt.figure(figsize=(3.2 * cols, 2.4 * rows + 3.6 * top))
+    grid = fig.add_gridspec(rows + top, cols, height_ratios=[1.5] * top + [1.0] * rows)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    span = cols // max(len(labels), 1)
+    for j, lab in enumerate(labels):
+        ax = fig.add_subplot(grid[0, j * span:(j + 1) * span])
+        entry = curves["curves"][lab]
+        ensemble_curves.draw(ax, entry, colors[j % len(colors)], curves.get("y", ""))
+        ax.set_title(f"{lab}: {curves.get('y', 'y')} of every run, "
+                     f"{ensemble_curves.BAND_TEXT} (grid {curves.get('step', '')})", fontsize=8)
+        ax.set_xlabel(curves.get("x", "x"), fontsize=7)
+        ax.tick_params(labelsize=7)
+        ax.legend(fontsize=6, loc="upper left")
+    axes = np.array([[fig.add_subplot(grid[top + r, c]) for c in range(cols)]
+                     for r in range(rows)])
     for ax, (key, n) in zip(axes.flat, nums.items()):
         vals = np.asarray(n["values"], float)
         ax.plot(np.arange(vals.size), vals, "o", color="0.3", ms=4, label="runs")
@@ -117,6 +142,9 @@ def main(argv: List[str] | None = None) -> int:
     parser.add_argument("fig", help="the figure, e.g. fig4 (the output's name)")
     parser.add_argument("json", nargs="+", help="the members' figure JSONs")
     parser.add_argument("--out", required=True)
+    parser.add_argument("--curves", default=None,
+                        help="the members' curves (membrane.stats.curves; e.g. curves.json of "
+                             "python3 -m membrane.workflow.runs curves): drawn in a first row")
     args = parser.parse_args(argv)
 
     def body():
@@ -127,7 +155,18 @@ def main(argv: List[str] | None = None) -> int:
         names = [os.path.basename(os.path.dirname(os.path.dirname(os.path.abspath(p))))
                  for p in args.json]
         data = aggregate(members, names)
-        data["files"] = [os.path.basename(f) for f in figure(data, args.out, args.fig)]
+        curves = None
+        if args.curves:
+            with open(args.curves, encoding="utf-8") as handle:
+                curves = json.load(handle)
+            if curves.get("members") != names:
+                raise ValueError(f"{args.curves}: its members {curves.get('members')} are not "
+                                 f"the ensemble's {names}")
+        data["files"] = [os.path.basename(f) for f in figure(data, args.out, args.fig, curves)]
+        if curves:
+            data["curves"] = {"file": os.path.relpath(os.path.abspath(args.curves),
+                                                      os.path.abspath(args.out)),
+                              "band": ensemble_curves.BAND_TEXT}
         write_json(data, args.out, args.fig)
         for k, n in data["numbers"].items():
             ci = n["ci"]

@@ -31,11 +31,14 @@ Command line::
                                                  # fig5 from FOLDER/stitched into OUT
     python3 -m membrane.workflow.runs figure fig4 FOLDER examples/fig4 OUT --also FOLDER2
                                                  # fig4 of two widths run apart
+    python3 -m membrane.workflow.runs curves fig4 examples/fig4 OUT seed-11=FOLDER ...
+                                                 # an ensemble's curves: OUT/curves.json
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import glob
 import json
 import os
@@ -328,6 +331,59 @@ def _results(stitched: str, others: Sequence[str], results: str) -> None:
         os.symlink(log, alias)
 
 
+@contextlib.contextmanager
+def _figure_root(fig: str, stitched: str, others: Sequence[str], deck_folder: str):
+    """(tmp, root): a temporary folder and in it the figure folder ``root`` that
+    :mod:`membrane.figures.make` reads: ``deck_folder``'s analysis files and ``results/``, the
+    links of :func:`_results` to the stitched outputs ``stitched`` and the other widths'
+    ``others``."""
+    from ..figures import make as figures          # figures imports the measures
+
+    if fig not in figures.REGISTRY:
+        raise ValueError(f"unknown figure {fig!r}")
+    with tempfile.TemporaryDirectory(prefix=f"membrane-{fig}-") as tmp:
+        fig_root = os.path.join(tmp, "root", fig)
+        os.makedirs(fig_root)
+        for name in os.listdir(deck_folder):
+            if name.startswith("analysis") and name.endswith(".json"):
+                shutil.copy(os.path.join(deck_folder, name), fig_root)
+        _results(stitched, others, os.path.join(fig_root, "results"))
+        yield tmp, fig_root
+
+
+def curves(fig: str, members: Sequence[Tuple[str, str]], deck_folder: str, out: str,
+           variant: Optional[str] = None) -> Optional[str]:
+    """The curves of an ensemble's runs (``members``: (name, run folder) pairs, in the
+    ensemble's order) as the figure's command reads them from each run folder's stitched
+    outputs (its plan, :mod:`membrane.figures.make`, and the module's ``curves``, e.g.
+    :func:`membrane.measures.stiffness.curves`), on one grid (:func:`membrane.stats.curves.collect`,
+    the module's ``CURVES`` settings), written to ``out/curves.json``; None (nothing written)
+    for a figure whose module has no curves."""
+    from ..figures import make as figures          # figures imports the measures
+    from ..stats import curves as ensemble_curves
+
+    got, settings = {}, None
+    for name, folder in members:
+        with _figure_root(fig, _stitched(folder), [], deck_folder) as (tmp, fig_root):
+            module, argv, why = figures.plan(fig, fig_root, os.path.join(tmp, "out"),
+                                             figures.config(fig_root, variant))
+            if module is None:
+                raise RuntimeError(f"{fig} from {folder}: skipped: {why}")
+            if not hasattr(module, "curves"):
+                return None
+            settings = module.CURVES
+            got[name] = module.curves(argv)
+    data = {"figure": fig, "x": settings["x"], "y": settings["y"], "step": settings["step"],
+            "digits": settings["digits"], "band": ensemble_curves.BAND_TEXT,
+            "members": [name for name, _ in members],
+            "curves": ensemble_curves.collect(got, settings["step"], settings["digits"])}
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, "curves.json")
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write(ensemble_curves.dumps(data))
+    return path
+
+
 def figure(fig: str, folder: str, deck_folder: str, out: str,
            variant: Optional[str] = None, also: Sequence[str] = ()) -> str:
     """Make figure ``fig`` from the stitched outputs of the run folder (``folder/stitched``,
@@ -339,15 +395,7 @@ def figure(fig: str, folder: str, deck_folder: str, out: str,
 
     stitched = _stitched(folder)
     others = [_stitched(f) for f in also]
-    with tempfile.TemporaryDirectory(prefix=f"membrane-{fig}-") as tmp:
-        fig_root = os.path.join(tmp, "root", fig)
-        os.makedirs(fig_root)
-        for name in os.listdir(deck_folder):
-            if name.startswith("analysis") and name.endswith(".json"):
-                shutil.copy(os.path.join(deck_folder, name), fig_root)
-        _results(stitched, others, os.path.join(fig_root, "results"))
-        if fig not in figures.REGISTRY:
-            raise ValueError(f"unknown figure {fig!r}")
+    with _figure_root(fig, stitched, others, deck_folder) as (tmp, fig_root):
         try:
             figures.REGISTRY[fig].make(fig_root, os.path.join(tmp, "out", fig), variant=variant)
         except figures.FigureSkipped as why:
@@ -413,6 +461,13 @@ def main(argv: List[str] | None = None) -> int:
     f.add_argument("--variant", default=None)
     f.add_argument("--also", action="append", default=[], metavar="FOLDER",
                    help="another run folder whose stitched log is a further width (fig4)")
+    v = sub.add_parser("curves", help="an ensemble's curves: OUT/curves.json from its runs")
+    v.add_argument("fig")
+    v.add_argument("deck_folder", help="examples/figN (its analysis*.json name the inputs)")
+    v.add_argument("out", help="the ensemble's folder")
+    v.add_argument("members", nargs="+", metavar="NAME=FOLDER",
+                   help="each run of the ensemble: its name (seed-S) and its run folder")
+    v.add_argument("--variant", default=None)
     args = parser.parse_args(argv)
     try:
         if args.task == "prepare":
@@ -425,6 +480,13 @@ def main(argv: List[str] | None = None) -> int:
             print(stitch(args.folder, args.out))
         elif args.task == "checkpoint":
             print(checkpoint_interval(args.W, args.ranks))
+        elif args.task == "curves":
+            pairs = [m.split("=", 1) for m in args.members]
+            if any(len(p) != 2 for p in pairs):
+                raise ValueError("members are NAME=FOLDER")
+            path = curves(args.fig, [tuple(p) for p in pairs], args.deck_folder, args.out,
+                          args.variant)
+            print(path or f"{args.fig}: no curves for an ensemble")
         elif args.task == "figure":
             print(figure(args.fig, args.folder, args.deck_folder, args.out, args.variant,
                          args.also))
