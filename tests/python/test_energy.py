@@ -52,3 +52,15 @@ def test_command_writes_png_svg_json(tmp_path):
 def test_command_missing_log(tmp_path, capsys):
     assert energy.main([str(tmp_path / "nothing.log"), "--out", str(tmp_path)]) == 2
     assert "not found" in capsys.readouterr().err
+
+
+def test_a_time_column_that_starts_again_is_refused_without_dt():
+    """A stitched log of a continued run (membrane.workflow.runs): LAMMPS's Time starts at 0
+    again after read_restart, so it is no time axis; with the time step t = Step × dt."""
+    table = {"Step": np.array([0, 100, 200, 300]), "Time": np.array([0.0, 0.01, 0.0, 0.01]),
+             "ebond": np.zeros(4), "evdwl": np.zeros(4), "f_box[9]": np.zeros(4),
+             "f_damp": np.zeros(4), "ke": np.zeros(4), "c_rke": np.zeros(4),
+             "f_box[10]": np.ones(4)}
+    with pytest.raises(ValueError, match="starts again at 0"):
+        energy.balance(table)
+    assert energy.balance(table, dt=1e-4).time == pytest.approx([0.0, 0.01, 0.02, 0.03])

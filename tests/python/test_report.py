@@ -66,3 +66,20 @@ def test_report_references_figures_and_numbers(tmp_path):
     assert "*Unreadable results*" in text  # fig6
     assert text.count("**Remarks:**") == 2
     assert "Figures produced: fig2, fig5." in text
+
+
+def test_a_paper_value_that_depends_on_the_run_is_given_per_run():
+    """fig. 2's paper slope 1/(π√W) and its Δ scaled to W differ between the full and the quick
+    run's W: the paper cell and the note give each run's (issue 29: the column was the quick
+    run's alone); values the runs share stay one cell."""
+    full = {"s": {"paper": 0.0506, "note": "1/(π√W)", "unit": "d^-1/2"},
+            "Δ": {"paper": 6.0, "note": "scaled to this W: 10.13", "unit": "d"}}
+    quick = {"s": {"paper": 0.0939, "note": "1/(π√W)", "unit": "d^-1/2"},
+             "Δ": {"paper": 6.0, "note": "scaled to this W: 2.95", "unit": "d"}}
+    runs = [("full", full), ("quick", quick)]
+    assert report._paper_and_note("s", quick["s"], runs) == \
+        ("0.0506 (full) · 0.0939 (quick)", "d^-1/2 1/(π√W)")
+    assert report._paper_and_note("Δ", quick["Δ"], runs) == \
+        ("6", "d full: scaled to this W: 10.13 · quick: scaled to this W: 2.95")
+    assert report._paper_and_note("s", quick["s"], [("quick", quick)]) == ("0.0939",
+                                                                          "d^-1/2 1/(π√W)")

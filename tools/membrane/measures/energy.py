@@ -83,6 +83,12 @@ def balance(table: thermo.Table, terms: Optional[Dict[str, List[str]]] = None,
     wext = wext or DEFAULT_WEXT
     if "Time" in table and dt is None:
         time = np.asarray(table["Time"], float)
+        if np.any(np.diff(time) < 0):
+            # a continuation's rows (read_restart) start LAMMPS's time at 0 again: a stitched
+            # log (membrane.workflow.runs) has no time axis of its own, only its steps
+            raise ValueError(f"{source}: its Time column starts again at 0 (a run continued "
+                             "from a restart file, its logs stitched): give the time step "
+                             "(--dt), t = Step × dt")
     else:
         time = np.asarray(thermo.column(table, "Step", source), float) * (dt or 1.0)
     W = _sum(table, wext, source)

@@ -21,7 +21,7 @@ import json
 import math
 import os
 import sys
-from typing import List, Optional
+from typing import List, Optional, Sequence, Tuple
 
 from ..figures.make import REGISTRY
 
@@ -128,6 +128,22 @@ def _heading(sub: str) -> str:
     return "full" if sub == "full" else f"full ({sub[len('full-'):]})"
 
 
+def _paper_and_note(name: str, first: dict, runs: Sequence[Tuple[str, dict]]) -> Tuple[str, str]:
+    """The paper cell and the note of one row. A paper value that depends on the run (fig. 2's
+    1/(π√W) and its Δ scaled to W: each run's own W) is given per run, ``value (column)``, when
+    the runs' values differ, and so is the note; else the first run's (``first``). ``runs``: the
+    (heading, numbers) of the full runs and of the quick one (the ensemble's members are quick
+    runs: their paper values are the quick run's)."""
+    have = [(h, c[name]) for h, c in runs if name in c]
+    papers = [(h, _fmt(n.get("paper"))) for h, n in have]
+    notes = [(h, n.get("note", "")) for h, n in have]
+    paper = " · ".join(f"{p} ({h})" for h, p in papers) if len({p for _, p in papers}) > 1 \
+        else _fmt(first.get("paper"))
+    note = " · ".join(f"{h}: {t}" for h, t in notes if t) if len({t for _, t in notes}) > 1 \
+        else first.get("note", "")
+    return paper, " ".join(x for x in (first.get("unit", ""), note) if x)
+
+
 def section(fig: str, folder: str, output_dir: str,
             remarks: Optional[str] = None) -> List[str]:
     """One figure: the paper's numbers beside the full-size runs' (``folder/full/figN.json`` and
@@ -166,11 +182,12 @@ def section(fig: str, folder: str, output_dir: str,
         lines += ["| quantity | paper | " + " | ".join(heads) + " | quick ensemble (mean "
                   "[95% CI]) | quick, one run (fit's 95% CI) | unit / note |",
                   "|---|---|" + "---|" * len(heads) + "---|---|---|"]
+        runs = [(_heading(sub), d.get("numbers") or {}) for sub, d in fulls] + [("quick", quick)]
         for name in names:
             n = next(c[name] for c in [quick] + columns if name in c)
-            note = " ".join(x for x in (n.get("unit", ""), n.get("note", "")) if x)
+            paper_cell, note = _paper_and_note(name, n, runs)
             cells = " | ".join(_ours(c.get(name)) for c in columns)
-            lines.append(f"| {_fmt(name)} | {_fmt(n.get('paper'))} | {cells} | {_fmt(note)} |")
+            lines.append(f"| {_fmt(name)} | {paper_cell} | {cells} | {_fmt(note)} |")
         lines.append("")
     for note in data.get("notes") or []:
         lines.append(f"- {note}")

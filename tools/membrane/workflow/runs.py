@@ -17,8 +17,11 @@ written again by the continuation (the first one at the checkpoint's step itself
 
 Stitching (:func:`stitch_logs`): each log is cut before the first thermo row of the next log
 (the continuation's rows from its restart step on replace the earlier log's), so the stitched
-log reads as one run's log; the rows are found by :func:`membrane.io.thermo.row_steps`, the rule
-every reader of the logs uses. :func:`stitch` writes a folder with the
+log reads as one run's log in its steps; the rows are found by :func:`membrane.io.thermo.row_steps`,
+the rule every reader of the logs uses. Its thermo ``Time`` is not one run's: LAMMPS starts it
+at 0 again after ``read_restart`` (the fig6 full run's log: 269.5 at step 2695000, 0 at the
+continuation's 2730000), so a reader takes t = Step × dt (membrane.measures.energy refuses the
+Time column of such a log; fig5 takes dt from the run's parameter record). :func:`stitch` writes a folder with the
 stitched ``log.lammps`` and links to every other output, for :mod:`membrane.figures.make`.
 
 Command line::
@@ -222,7 +225,8 @@ def stitch_logs(paths: Sequence[str]) -> str:
         step = rows[0][1]
         out.append(_cut_before_step(text, step, paths[k]))
         out.append(f"# membrane.workflow.runs: {os.path.basename(paths[k])} cut before step {step}, "
-                   f"where {os.path.basename(paths[k + 1])} goes on from a checkpoint\n")
+                   f"where {os.path.basename(paths[k + 1])} goes on from a checkpoint (its thermo "
+                   "Time starts again at 0: t = Step x dt)\n")
     return "".join(out)
 
 
