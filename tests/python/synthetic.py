@@ -188,3 +188,18 @@ Bonds
 2 1 2 3
 3 1 2 4
 """
+
+
+def capture_figures(monkeypatch, module):
+    """The figures that ``module``'s save_figure writes, drawn and kept (a list that fills as
+    they are saved), for the picture tests that read the drawn objects."""
+    kept = []
+    original = module.save_figure
+
+    def save(fig, out, name):
+        fig.canvas.draw()
+        kept.append(fig)
+        return original(fig, out, name)
+
+    monkeypatch.setattr(module, "save_figure", save)
+    return kept

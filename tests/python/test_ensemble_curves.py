@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from membrane.stats import curves, ensemble
+from synthetic import capture_figures
 
 SOURCE = pathlib.Path(__file__).resolve().parents[2]
 ENSEMBLE = SOURCE / "examples" / "fig4" / "results" / "ensemble"
@@ -65,26 +66,13 @@ def _synthetic(tmp_path, n=5):
     return paths, path, data
 
 
-def _capture(monkeypatch):
-    kept = []
-    original = ensemble.save_figure
-
-    def save(fig, out, name):
-        fig.canvas.draw()
-        kept.append(fig)
-        return original(fig, out, name)
-
-    monkeypatch.setattr(ensemble, "save_figure", save)
-    return kept
-
-
 def test_dumps_reads_back(tmp_path):
     _, path, data = _synthetic(tmp_path)
     assert json.loads(path.read_text()) == json.loads(json.dumps(data))
 
 
 def test_picture_draws_each_seeds_curve_and_the_band(tmp_path, monkeypatch):
-    kept = _capture(monkeypatch)
+    kept = capture_figures(monkeypatch, ensemble)
     paths, path, data = _synthetic(tmp_path)
     out = tmp_path / "out"
     assert ensemble.main(["fig4", *paths, "--out", str(out), "--curves", str(path)]) == 0

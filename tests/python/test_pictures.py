@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from membrane.measures import bending, ridges, stiffness
-from synthetic import ridge_dump, stiffness_log
+from synthetic import capture_figures, ridge_dump, stiffness_log
 
 
 @pytest.mark.parametrize("xyz, side, center, expected", [
@@ -78,17 +78,7 @@ def test_fig3_svg_has_contour_maps_colour_bars_and_the_wall_band(tmp_path):
     assert "<pattern" not in (plain / "fig3.svg").read_text()   # no walls given: no band
 
 
-def _capture(monkeypatch, module):
-    kept = []
-    original = module.save_figure
-
-    def save(fig, out, name):
-        fig.canvas.draw()
-        kept.append(fig)
-        return original(fig, out, name)
-
-    monkeypatch.setattr(module, "save_figure", save)
-    return kept
+_capture = capture_figures
 
 
 def test_fig4_has_local_slope_panels_and_legends_beside_the_data(tmp_path, monkeypatch):
