@@ -67,16 +67,35 @@ def test_stiffness_figure(run):
 
 
 @pytest.fixture(scope="module")
-def ensemble(lmp, tmp_path_factory):
+def ensemble_folder(lmp, tmp_path_factory):
     out = tmp_path_factory.mktemp("fig4_ensemble")
     env = dict(os.environ, LMP=lmp, MEMBRANE_RUNS=str(out / "runs"), PYTHON="/usr/bin/python3")
     proc = subprocess.run(["sh", str(RUNNER), "fig4", "--seeds", " ".join(ENSEMBLE_SEEDS),
                            "--out", str(out / "out")], env=env, capture_output=True, text=True,
                           timeout=900)
     assert proc.returncode == 0, proc.stderr[-4000:]
-    data = json.loads((out / "out" / "fig4" / "fig4.json").read_text())
+    return out / "out" / "fig4"
+
+
+@pytest.fixture(scope="module")
+def ensemble(ensemble_folder):
+    data = json.loads((ensemble_folder / "fig4.json").read_text())
     assert data["ensemble"]["n"] == len(ENSEMBLE_SEEDS)
     return data["numbers"]
+
+
+def test_ensemble_has_every_seeds_curve(ensemble_folder):
+    """run_figure.sh --seeds also writes the runs' F/(Y_s W) against phi on one grid
+    (curves.json, membrane.workflow.runs curves), which the ensemble's figure draws."""
+    data = json.loads((ensemble_folder / "fig4.json").read_text())
+    assert data["curves"]["file"] == "curves.json"
+    cur = json.loads((ensemble_folder / "curves.json").read_text())
+    assert cur["members"] == [f"seed-{s}" for s in ENSEMBLE_SEEDS] == data["ensemble"]["members"]
+    assert list(cur["curves"]) == [f"W={W}" for W in WIDTHS]
+    for entry in cur["curves"].values():
+        assert list(entry["y"]) == cur["members"]
+        assert all(len(y) == len(entry["x"]) for y in entry["y"].values())
+        assert entry["x"][-1] == pytest.approx(0.80) and entry["x"][0] < 0.1
 
 
 @pytest.mark.parametrize("W", WIDTHS)

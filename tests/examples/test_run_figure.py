@@ -177,6 +177,8 @@ def test_seeds_make_an_ensemble_of_the_members_figures(lmp, tmp_path):
     members = [json.loads((tmp_path / "out" / "fig5" / "seeds" / f"seed-{s}" / "fig5" /
                            "fig5.json").read_text()) for s in seeds]
     assert ens["ensemble"] == {"n": 3, "members": [f"seed-{s}" for s in seeds]}
+    # fig5's module draws no curves: no curves file, none named
+    assert not (tmp_path / "out" / "fig5" / "curves.json").exists() and "curves" not in ens
     for name, n in ens["numbers"].items():
         values = [m["numbers"][name]["value"] for m in members]
         assert n["values"] == values
