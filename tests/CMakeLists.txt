@@ -4,6 +4,9 @@
 #   styles/  styles through the LAMMPS C++ library API with the plugin loaded: the physics
 #   reference/  one reference file per style (<style>.yaml) and the driver that checks it:
 #            newton on/off, restart, data file, single(), extract() (label styles)
+#   lammps/  LAMMPS's own test_bond_style and test_pair_style (unittest/force-styles of the
+#            pinned source, unmodified) on YAML files of theirs for membrane/beam and
+#            membrane/contact (label lammps)
 #   mpi/     the same physics on 1, 2 and 4 MPI ranks compared with a serial run
 #   python/  pytest for tools/
 #   examples/  the example decks and figure commands run in quick variants (pytest)
@@ -14,6 +17,9 @@
 #   bench/   the benchmark harness (bench/run.sh --tiny), no timing asserted
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# libyaml: the reference files of reference/ and LAMMPS's force-style drivers of lammps/
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MEMBRANE_YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 
 set(MEMBRANE_PYTHON "/usr/bin/python3" CACHE FILEPATH
     "Python interpreter with Debian's numpy/scipy/MDAnalysis/pytest")
@@ -50,6 +56,7 @@ set_tests_properties(build.plugin_headers_only PROPERTIES LABELS "styles")
 add_subdirectory(unit)
 add_subdirectory(styles)
 add_subdirectory(reference)
+add_subdirectory(lammps)
 add_subdirectory(mpi)
 add_subdirectory(python)
 add_subdirectory(examples)

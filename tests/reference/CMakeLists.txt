@@ -4,9 +4,6 @@
 # no edit here), run by one driver. `cmake --build build --target reference_generate`
 # rewrites every file's results from the code (reference_generate_<style>: one file); no
 # ctest runs it. The keys of a file: README.md.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(MEMBRANE_YAML REQUIRED IMPORTED_TARGET yaml-0.1)
-
 add_executable(membrane_reference_tests test_reference_styles.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/../common/reference_file.cpp)
 target_link_libraries(membrane_reference_tests PRIVATE membrane_test_fixture
