@@ -455,8 +455,8 @@ TEST(WallKernel, ShellForceAndEnergyOfOneSphereMatchTheClosedForms)
       // the pressure on the shell and the force of the work (W6)
       EXPECT_NEAR(membrane::mean_shell_pressure(res.wall_force[0], D),
                   res.wall_force[0] / (kPi * D * D), 1e-15 * res.wall_force[0]);
-      if (law == ContactLaw::hooke) EXPECT_EQ(res.shell_conjugate, res.wall_force[0]);
-      if (law == ContactLaw::hertz) EXPECT_GT(res.shell_conjugate, res.wall_force[0]);
+      if (law == ContactLaw::hooke) { EXPECT_EQ(res.shell_conjugate, res.wall_force[0]); }
+      if (law == ContactLaw::hertz) { EXPECT_GT(res.shell_conjugate, res.wall_force[0]); }
     }
   }
 }
@@ -609,7 +609,7 @@ TEST(WallKernel, ShellWorkIntegralMatchesEnergyForQuasiStaticCompression)
     }
     const double E = prev.energy;
     EXPECT_NEAR(W, E, 1e-6 * E);
-    if (law == ContactLaw::hertz) EXPECT_GT(std::fabs(Wf - E), 1e-4 * E);
+    if (law == ContactLaw::hertz) { EXPECT_GT(std::fabs(Wf - E), 1e-4 * E); }
   }
 }
 
