@@ -25,6 +25,8 @@ imbalance are assumptions, stated where the model is printed.
 
 import math
 
+from membrane.io.params import ROW_HEIGHT, sheet_grid    # bench_harness puts tools/ on sys.path
+
 BYTES_PER_GHOST = (13 + 6) * 8    # (M4) forward x v omega quat, reverse f torque
 MESSAGES_PER_SPLIT_DIMENSION = 4  # (M4) two neighbours, forward and reverse
 ALLREDUCES_PER_STEP = 2           # (M4)
@@ -93,10 +95,11 @@ def step_ns(P, N, lengths, density, cutoff, t_atom, t_ghost, alpha_ns, beta_byte
 
 
 def sheet_state(W, d=1.0):
-    """A flat W sheet (triangular lattice of spacing d): atoms, box lengths, density per area."""
-    rows = round(W / (math.sqrt(3.0) / 2.0))
-    N = W * rows
-    lengths = (W * d, rows * d * math.sqrt(3.0) / 2.0, 0.0)
+    """A flat W sheet (triangular lattice of spacing d, membrane/sheet's grid: membrane.io.params
+    sheet_grid): atoms, box lengths, density per area."""
+    columns, rows = sheet_grid(W, d)
+    N = columns * rows
+    lengths = (columns * d, rows * d * ROW_HEIGHT, 0.0)
     return N, lengths, N / (lengths[0] * lengths[1])
 
 

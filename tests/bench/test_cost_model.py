@@ -11,6 +11,7 @@ import pytest
 
 SOURCE = pathlib.Path(os.environ.get("MEMBRANE_SOURCE_DIR", pathlib.Path(__file__).parents[2]))
 sys.path.insert(0, str(SOURCE / "bench"))
+sys.path.insert(0, str(SOURCE / "tools"))
 import cost_model  # noqa: E402
 
 
