@@ -18,10 +18,13 @@ FULL = {
     # the neighbor list at the schedule's rate: the crumple state (X = 49.2 of 82) continued at
     # the wall speed of the full fig. 4 W = 80 run at that side (quadratic schedule 84 -> 16.9
     # in 7e6 steps: dX/dstep = 2 (X0 - X1)(1 - s)/nsteps = 1.33e-5 d per step at X = 49.2,
-    # 1/620 of the crumple case's), after `settle` steps in which the prep's own motion decays
-    # (m/gamma_t = 2 tau = 2e4 steps); skins in d
+    # 1/620 of the crumple case's), with the full runs' damping and beams (potentials/
+    # calibrated.membrane: gamma_t 500, gamma_r 50, h 0.5; the prep's own motion then decays in
+    # m/gamma_t = 2e-3 tau = 20 steps), after `settle` untimed steps; skins in d
     "neighbor": {"speed": 1.33e-5, "settle": 20000, "steps": 20000,
-                 "skins": [0.1, 0.2, 0.3, 0.5]},
+                 "skins": [0.1, 0.2, 0.3, 0.5],
+                 "set": {"membrane_gamma_t": 500.0, "membrane_gamma_r": 50.0,
+                         "membrane_h": 0.5}},
     # FIRE against damped dynamics on a crumpled W = 40 state (phi 0.14), to 1e-4 of the mean
     # contact force; gamma_t 1.18 = 2 m omega_1, the lowest bending mode of the W = 40 sheet
     # of paper.membrane (omega_1 = 0.59, potentials/calibrated.membrane's header)
@@ -38,7 +41,9 @@ TINY = {
     "beam": {"W": 6, "steps": 20},
     "contact": {"natoms": 200, "steps": 20},
     "crumple": {"W": 6, "nprep": 100, "steps": 20, "ratio_X1": 0.6},
-    "neighbor": {"speed": 1.33e-5, "settle": 20, "steps": 20, "skins": [0.1, 0.3]},
+    "neighbor": {"speed": 1.33e-5, "settle": 20, "steps": 20, "skins": [0.1, 0.3],
+                 "set": {"membrane_gamma_t": 500.0, "membrane_gamma_r": 50.0,
+                         "membrane_h": 0.5}},
     "relax": {"W": 6, "nprep": 200, "steps": 20, "ratio_X1": 0.6, "tol": 1e-2, "maxsteps": 2000,
               "gamma_critical": 1.18},
     "scaling": {"sizes": [6, 8], "steps": 20},
@@ -152,7 +157,8 @@ def case_neighbor(run, pc, p, repeat):
     prep, X0, var = crumple_state(run, pc)
     Xs = var["X1"] - p["speed"] * p["settle"]
     base = {**var, "steps": p["steps"], "settle": p["settle"], "Xs": Xs,
-            "X2": Xs - p["speed"] * p["steps"], "integrator": "fused", "membrane_beam_every": 4}
+            "X2": Xs - p["speed"] * p["steps"], "integrator": "fused", "membrane_beam_every": 4,
+            **p["set"]}
     setups = [(skin_name(k), "in.crumple.membrane", {**base, "membrane_skin": k})
               for k in p["skins"]]
     key = "ns_per_atom_step"
@@ -166,7 +172,8 @@ def case_neighbor(run, pc, p, repeat):
                          steps_per_build=p["steps"] / n if n else None)
     return {"what": "Loop time per atom and step (ns) and neighbor builds at the schedule's rate",
             "atoms": r["atoms"], "steps": p["steps"], "settle": p["settle"],
-            "speed": p["speed"], "X": var["X1"], "runs": res, "compared": "none",
+            "speed": p["speed"], "X": var["X1"], "set": p["set"], "runs": res,
+            "compared": "none",
             "target": "none", "holds": None}
 
 

@@ -11,7 +11,8 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-sys.path.insert(0, os.path.join(ROOT, "tools"))
+TOOLS = os.path.join(ROOT, "tools")    # the membrane package the bench reads logs with
+sys.path.insert(0, TOOLS)
 
 from membrane.io.thermo import parse_thermo  # noqa: E402  (the package's one log reader)
 from membrane.io.runlog import run_summaries  # noqa: E402  (its run summaries)

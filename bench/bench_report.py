@@ -183,7 +183,9 @@ def neighbor(x, size):
         name, r["builds"], "-" if r["steps_per_build"] is None else "%.0f" % r["steps_per_build"],
         r["dangerous_builds"], r["neighbors"], fmt(r["ns_per_atom_step"]))
         for name, r in x["runs"].items()]
+    damping = ", ".join("%s %g" % (k[len("membrane_"):], v) for k, v in x.get("set", {}).items())
     return {"X": x["X"], "atoms": x["atoms"], "speed": x["speed"], "settle": x["settle"],
+            "set": damping or "paper.membrane's",
             "steps": x["steps"], "rows": "\n".join(rows),
             "sections": section_table("skin", x["runs"])}
 

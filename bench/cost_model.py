@@ -25,7 +25,10 @@ imbalance are assumptions, stated where the model is printed.
 
 import math
 
-from membrane.io.params import ROW_HEIGHT, sheet_grid    # bench_harness puts tools/ on sys.path
+import bench_harness
+from membrane.io.params import ROW_HEIGHT, sheet_grid  # noqa: E402  (from bench_harness.TOOLS)
+
+TOOLS = bench_harness.TOOLS
 
 BYTES_PER_GHOST = (13 + 6) * 8    # (M4) forward x v omega quat, reverse f torque
 MESSAGES_PER_SPLIT_DIMENSION = 4  # (M4) two neighbours, forward and reverse
