@@ -7,6 +7,8 @@ tenfold (qs_ftol 1 -> 0.1 force units, far below the wall force) F at each stage
 than 3% where F > 1e3 and 0.5% where F > 1e4 (measured: 2.4% at phi = 0.074, F = 1.9e3, then
 0.01-0.2%; the stages start from slightly different states, the residual of the looser run)."""
 
+import re
+
 import numpy as np
 import pytest
 from conftest import SOURCE, run_lmp
@@ -16,11 +18,11 @@ COLUMNS = ("stage step X phi F Eb Es Eext Ed Wext Em fmax tmax relax_steps conve
            "Erelax").split()
 
 
-def crumple(lmp, cwd, ftol):
+def crumple(lmp, cwd, ftol, *extra):
     run_lmp([lmp, "-in", str(DECK), "-var", "membrane_dir", str(SOURCE / "potentials"),
              "-var", "protocol", "quasistatic", "-var", "phi_end", "0.3", "-var", "qs_step",
              "0.1", "-var", "qs_speed", "1.0", "-var", "qs_ftol", str(ftol), "-log",
-             "log.lammps"], cwd=cwd, timeout=600)
+             "log.lammps", *extra], cwd=cwd, timeout=600)
     lines = (cwd / "qs.txt").read_text().splitlines()
     assert lines[0].split()[1:] == COLUMNS
     table = np.loadtxt(lines[1:], ndmin=2)
@@ -60,3 +62,15 @@ def test_relaxation_energy_closes_the_balance(runs):
     moving = qs["Wext"] > 0
     assert np.all(qs["Erelax"][moving] > 0)
     assert np.all(qs["Em"] < 1e-3 * qs["Wext"][-1])
+
+
+def test_the_fused_integrator_runs_the_same_protocol(lmp, runs, tmp_path):
+    """-var membrane_integrator fused (potentials/integrator.membrane): the protocol swaps fix
+    membrane/nve's damping off for the relaxation and back, and every stage converges at the
+    same sides X as the stock run's."""
+    qs = crumple(lmp, tmp_path, 1.0, "-var", "membrane_integrator", "fused")
+    log = (tmp_path / "log.lammps").read_text()
+    assert "fix          damp all membrane/nve damp 0.0 0.0 rotate cayley" in log
+    assert not re.search(r"^fix\s+\S+\s+\S+\s+membrane/damping", log, re.M)
+    assert np.all(qs["converged"] == 1) and np.all(qs["fmax"] <= 1.0)
+    np.testing.assert_allclose(qs["X"], runs[1.0]["X"], rtol=1e-12)
