@@ -38,7 +38,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=".", help="folder for log.lammps and box.txt")
     parser.add_argument("--chunks", type=int, default=10, help="run commands (divide nsteps)")
-    parser.add_argument("--nsteps", type=int, default=300000, help="the quick schedule's steps")
+    parser.add_argument("--nsteps", type=int, default=600000, help="the quick schedule's steps")
     parser.add_argument("--plugin", default=os.environ.get("MEMBRANE_PLUGIN"),
                         help="membraneplugin.so (default $MEMBRANE_PLUGIN)")
     parser.add_argument("--potentials", default=os.environ.get(

@@ -12,6 +12,11 @@ log="$out/log.lammps"
 export PYTHONPATH="$here/../../tools${PYTHONPATH:+:$PYTHONPATH}"
 W=$(/usr/bin/python3 -m membrane.io.params "$out" W)
 Ys=$(/usr/bin/python3 -m membrane.io.params "$out" Ys)
+dt=$(/usr/bin/python3 -m membrane.io.params "$out" dt)
 /usr/bin/python3 -m membrane.measures.stiffness --log "$log" "$W" --Ys "$Ys" --F f_favg \
   --out "$out" --name stiffness
-/usr/bin/python3 -m membrane.measures.energy "$log" --Eb v_Eb --Es v_Es --Em v_Em --out "$out" --name energy
+# the balance with all six energies (E_p: 0 for elastic beams), its residual relative to W_ext
+# at every row with work (W_ext > 1 energy unit, as v_balance_rel of potentials/thermo.membrane);
+# it prints "energy: max |W_ext - sum E|/W_ext = ... % at step ..." and energy.png's panel D says it
+/usr/bin/python3 -m membrane.measures.energy "$log" --Eb v_Eb --Es v_Es --Em v_Em --Ep v_Ep \
+  --floor 1 --dt "$dt" --out "$out" --name energy

@@ -93,6 +93,26 @@ def assert_energy_balance(t, tol=0.02):
     assert np.abs(t["v_balance"]).max() < tol * wext[-1]
 
 
+def assert_balance_at_every_row(t, tol=0.01, floor=1.0):
+    """The energy balance closes at every thermo row: |W_ext - sum E| <= tol max(W_ext, floor),
+    the criterion of the quickstart (issue 31, item 11), and the deck's printed relative
+    residual v_balance_rel (potentials/thermo.membrane: v_balance / W_ext with W_ext floored at
+    1 energy unit) is that ratio. The floor only covers the rows before the walls first touch
+    the sheet, where W_ext = 0 and v_balance is round-off (|v_balance| < 1e-21 in the quick
+    quickstart; its first row with a contact has W_ext ~ 4e2). Returns the largest |ratio|."""
+    import numpy as np
+    assert_energy_balance(t, tol=tol)    # v_balance is W_ext minus the printed energies
+    wext, bal = t["f_box[10]"], t["v_balance"]
+    scale = np.maximum(wext, floor)
+    np.testing.assert_allclose(t["v_balance_rel"], bal / scale, rtol=1e-6, atol=1e-300)
+    assert np.count_nonzero(wext > floor) > len(wext) // 2, "the walls did work on few rows"
+    rel = np.abs(bal) / scale
+    worst = int(np.argmax(rel))
+    assert rel[worst] <= tol, (f"|W_ext - sum E|/W_ext = {rel[worst]:.3%} > {tol:.0%} at step "
+                               f"{t['Step'][worst]:.0f} (W_ext {wext[worst]:.4g})")
+    return float(rel[worst])
+
+
 def assert_frames_the_sheet(png, min_span=0.6, margin=0.02):
     """A picture of write_dump image (white background) shows the whole sheet, large: the
     non-background pixels span at least min_span of the picture along its longer side, and

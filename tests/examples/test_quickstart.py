@@ -1,14 +1,15 @@
 # SPDX-License-Identifier: GPL-2.0-only
 """The quick quickstart crumple shows the paper's sequence and closes its energy balance.
 
-Runs examples/quickstart/in.quickstart with -var quick 1 (a W = 10 sheet) at half the time step
-(6e5 steps of 5e-5, see HALF_STEP) and
-checks, from its thermo table: wrinkles before ridges, ridges later, the force on the box
-rising by more than 100x, phi from the fix equal to sum (pi/6) d^3 / X^3, the balance
-W_ext = E_b + E_s + E_ext + E_d + E_m within 2% of W_ext, no atom or bond lost; then that
-the plot script writes its figures.
+Runs examples/quickstart/in.quickstart with -var quick 1 (a W = 10 sheet, 6e5 steps of the
+deck's 5e-5, the beams every 2 steps) and checks, from its thermo table: wrinkles before
+ridges, ridges later, the force on the box rising by more than 100x, phi from the fix equal to
+sum (pi/6) d^3 / X^3, the balance W_ext = E_b + E_s + E_ext + E_d + E_m + E_p within 1 % of
+W_ext at every row on two seeds (the criterion of issue 31, item 11), no atom or bond lost;
+then that the plot script writes its figures and says the residual.
 """
 
+import json
 import math
 import os
 import subprocess
@@ -16,8 +17,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import (SOURCE, assert_energy_balance, assert_force_rises, assert_frames_the_sheet,
-                      run_lmp)
+from conftest import (SOURCE, assert_balance_at_every_row, assert_energy_balance,
+                      assert_force_rises, assert_frames_the_sheet, run_lmp)
 from membrane.io.params import sheet_grid
 from membrane.io.thermo import read_thermo
 
@@ -50,18 +51,31 @@ def quick_run(lmp, out, *extra):
     return out, read_thermo(str(out / "log.lammps"))[-1]
 
 
-# The quick variant at half the paper set's time step, with twice the steps (the same
-# compression rate): its fast squeeze has violent events (kinetic energy up to 4e5 near
-# phi = 0.65) whose integration error at dt = 1e-4 decides the energy balance, by seed and for
-# either beam: measured over 6 seeds, max |residual|/W_ext 0.4-3.7% with the old sine beam and
-# 0.3-3.6% with the exact-angle beam (2.7% for this deck's seed); at 5e-5 this seed closes to
-# 0.02%. The test checks the balance of the model, not the error of a coarse time step.
-HALF_STEP = ["-var", "membrane_dt", "5e-5", "-var", "nsteps", "600000", "-var", "ndump", "60000"]
+# The deck runs at half the paper set's time step (5e-5, with twice the steps: the same
+# compression rate), the beams every 2 steps (at 1e-4, as before): its fast squeeze has violent
+# events (kinetic energy up to 6e4 near phi = 0.6) whose integration error at dt = 1e-4 decided
+# the energy balance, by seed: at 1e-4 this seed's |W_ext - sum E|/W_ext reached 1.08 % (step
+# 237000 of 3e5, phi 0.53; 1.37 % with the fused integrator), with the deck's steps 0.18 %
+# (examples/quickstart/results/balance.md).
+SEEDS = [4928459, 1111]    # the deck's and one more
 
 
 @pytest.fixture(scope="module")
 def run(lmp, tmp_path_factory):
-    return quick_run(lmp, tmp_path_factory.mktemp("quickstart"), *HALF_STEP)
+    return quick_run(lmp, tmp_path_factory.mktemp("quickstart"))
+
+
+@pytest.fixture(scope="module")
+def other_seed(lmp, tmp_path_factory):
+    """The quick variant on the second seed, through examples/quickstart/balance.sh (1 rank):
+    the run folder, its thermo table and the script's table."""
+    out = tmp_path_factory.mktemp("quickstart_seed")
+    env = {**os.environ, "SEEDS": str(SEEDS[1]), "MEMBRANE_NP": "1", "MEMBRANE_LMP": lmp}
+    proc = subprocess.run([str(QUICKSTART / "balance.sh"), str(out), "-var", "quick", "1"],
+                          env=env, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-3000:]
+    run_dir = out / f"s{SEEDS[1]}"
+    return run_dir, read_thermo(str(run_dir / "log.lammps"))[-1], (out / "balance.txt")
 
 
 # An elasto-plastic sheet: the paper's beams with sigma_y = 50 = 0.01 E (the yield stress over
@@ -71,17 +85,16 @@ PLASTIC = ["-var", "membrane_beam_extra", "plastic 50"]
 
 @pytest.fixture(scope="module")
 def plastic(lmp, tmp_path_factory):
-    return quick_run(lmp, tmp_path_factory.mktemp("quickstart_plastic"), *PLASTIC, *HALF_STEP)
+    return quick_run(lmp, tmp_path_factory.mktemp("quickstart_plastic"), *PLASTIC)
 
 
 @pytest.fixture(scope="module")
 def tethered(lmp, tmp_path_factory):
-    # potentials/paper-tethered.membrane halves the time step, so the steps double for the
-    # quick quickstart's compression rate; measured over 6 seeds at dt = 1e-4: 4 stopped with a
-    # bond at its tether length at phi = 0.60-0.67, 1 with a contact overlap beyond a radius;
-    # at 5e-5 all 6 reached phi = 0.70
+    # potentials/paper-tethered.membrane needs dt = 5e-5 (the deck's): measured over 6 seeds at
+    # dt = 1e-4: 4 stopped with a bond at its tether length at phi = 0.60-0.67, 1 with a
+    # contact overlap beyond a radius; at 5e-5 all 6 reached phi = 0.70
     return quick_run(lmp, tmp_path_factory.mktemp("quickstart_tethered"),
-                     "-var", "membrane_potential", "paper-tethered", *HALF_STEP)
+                     "-var", "membrane_potential", "paper-tethered")
 
 
 def test_no_atom_or_bond_lost(run):
@@ -133,9 +146,28 @@ def test_longest_beam_within_the_ghost_cutoff(run):
     assert SPACING + stretch.max() + SKIN < cutoff
 
 
-def test_energy_balance_closes(run):
-    _, t = run
-    assert_energy_balance(t)
+def test_the_deck_runs_at_half_the_parameter_sets_step(run):
+    """dt 5e-5 for the contacts, the beams every 2 steps (so at 1e-4), 6e5 steps: the quick
+    schedule's t = 30; the record says so (potentials/params.record)."""
+    out, t = run
+    text = (out / "log.lammps").read_text()
+    assert "timestep        5.0e-5" in text
+    assert "bond_style      membrane/beam theory euler every 2" in text
+    assert t["Step"][-1] == 600000
+    assert " dt=5.0e-5 " in text and " beam_every=2 " in text
+
+
+@pytest.mark.parametrize("which", ["run", "other_seed"])
+def test_energy_balance_closes_to_one_percent_at_every_row(which, request):
+    """|W_ext - sum E| <= 1 % of W_ext at every thermo row (W_ext floored at 1: the rows before
+    the first contact have W_ext = 0 and a round-off residual), on the deck's seed and one more;
+    the progress line's v_balance_rel is that ratio (measured: 0.18 % for the deck's seed, 0.10 %
+    for seed 1111; at the former dt = 1e-4 the deck's seed reached 1.08 %, which fails it)."""
+    t = request.getfixturevalue(which)[1]
+    before = t["f_box[10]"] == 0.0
+    assert before.any()    # the run starts with the walls off the sheet
+    assert np.abs(t["v_balance"][before]).max() < 1e-15
+    assert_balance_at_every_row(t, tol=0.01)
 
 
 def test_strain_report_agrees_with_the_longest_beam(run):
@@ -183,17 +215,37 @@ def test_plastic_sheet_closes_its_balance_with_the_work_of_yielding(plastic, run
     assert np.abs(t["v_balance"] + t["v_Ep"]).max() > 0.01 * wext[-1]
 
 
+def test_the_balance_script_tabulates_the_seeds(other_seed):
+    """examples/quickstart/balance.sh's row for its seed: the largest |W_ext - sum E|/W_ext is
+    the progress line's largest |v_balance_rel|, at its step, and the run's Loop time."""
+    run_dir, t, table = other_seed
+    rows = [line for line in table.read_text().splitlines() if line.startswith(f"| {SEEDS[1]} |")]
+    assert len(rows) == 1, table.read_text()
+    cells = [c.strip() for c in rows[0].strip("|").split("|")]
+    worst = np.abs(t["v_balance_rel"])
+    assert cells[1] == f"{100 * worst.max():.3g} %"
+    assert float(cells[2]) == t["Step"][np.argmax(worst)]
+    assert cells[4] == ("yes" if worst.max() <= 0.01 else "no")
+    assert "(1 ranks, 600000 steps)" in cells[5]
+
+
 def test_outputs_and_plots(run):
-    out, _ = run
+    out, t = run
     for name in ["top.png", "side.png"]:
         assert (out / name).stat().st_size > 1000, name
         assert_frames_the_sheet(out / name)    # the whole crumpled sheet, large (issue 17)
     assert list(out.glob("dump.quickstart.*")), "no dump written"
     env = dict(os.environ)
-    subprocess.run([str(QUICKSTART / "plot.sh"), str(out)], check=True, env=env,
-                   capture_output=True, timeout=300)
+    proc = subprocess.run([str(QUICKSTART / "plot.sh"), str(out)], check=True, env=env,
+                          capture_output=True, text=True, timeout=300)
     for name in ["stiffness.png", "stiffness.svg", "stiffness.json", "energy.png", "energy.json"]:
         assert (out / name).exists(), name
+    # the plot says the residual: the same ratio as the progress line's v_balance_rel
+    data = json.loads((out / "energy.json").read_text())
+    worst = np.abs(t["v_balance_rel"]).max()
+    assert data["summary"]["max_abs_relative_residual"] == pytest.approx(worst, rel=1e-5)
+    assert data["summary"]["rows_below_floor"] == np.count_nonzero(t["f_box[10]"] <= 1.0)
+    assert f"max |W_ext - sum E|/W_ext = {100 * worst:.3g} %" in proc.stdout
 
 
 def test_mdanalysis_script_from_a_copy(run, tmp_path):

@@ -18,7 +18,7 @@ from membrane.io.thermo import read_thermo
 
 SOURCE = pathlib.Path(__file__).resolve().parents[2]
 BUILD = pathlib.Path(os.environ.get("MEMBRANE_BUILD_DIR", SOURCE / "build"))
-CHUNKS, NSTEPS, W, PHI_END = 10, 300000, 10, 0.70    # the quick variant of in.quickstart
+CHUNKS, NSTEPS, W, PHI_END = 10, 600000, 10, 0.70    # the quick variant of in.quickstart
 
 
 def membrane_env():

@@ -10,7 +10,13 @@ fluid, E_m the kinetic energy (translational + rotational) and E_p the work of y
 committed runs of the elastic sets do not, E_p = 0 for them). Energy units of the deck
 (``units lj``: Y_s d^3 ... as set there); time in the deck's time units (Step * dt, or the
 ``Time`` column if the log has it). The residual is R = W_ext - sum, reported also relative to
-W_ext (only where |W_ext| > 1e-3 max|W_ext|, to avoid dividing by ~0 at the start).
+W_ext, R/|W_ext|, only where |W_ext| is above a floor, to avoid dividing by ~0 at the start:
+by default 1e-3 max|W_ext|; with ``floor`` (``--floor E``, in the deck's energy units) where
+|W_ext| > E. The quickstart (plot.sh) uses ``--floor 1``, as its thermo column
+``v_balance_rel`` (potentials/thermo.membrane): before the walls first touch the sheet W_ext is
+exactly 0 and R is round-off (|R| < 1e-21), and the first thermo row after the first contact has
+W_ext ~ 4e2, so every row with work counts (the default would leave out the membrane stage, the
+rows with W_ext < 1e-3 of the end's).
 
 Thermo columns (defaults; each term may be a sum of columns): E_b ``ebond``, E_s ``evdwl``,
 E_ext ``f_box[9]``, E_d ``f_damp``, E_m ``ke`` + ``c_rke`` (``compute erotate/sphere``),
@@ -27,7 +33,10 @@ Command line::
 
     python3 -m membrane.measures.energy log.lammps --out DIR [--dt 1e-4] [--name fig5]
         [--Eb ebond] [--Es evdwl] [--Eext f_box[9]] [--Ed f_damp] [--Em ke c_rke]
-        [--Wext f_box[10]] [--Ep v_Ep] [--phi f_box[11]] [--edges 0.02 0.05 ...]
+        [--Wext f_box[10]] [--Ep v_Ep] [--phi f_box[11]] [--edges 0.02 0.05 ...] [--floor 1]
+
+It prints ``NAME: max |W_ext - sum E|/W_ext = ... % at step S (final ... %)``; the figure's
+panel D says the same in its title (with the +-1 % lines of the quickstart's criterion).
 """
 
 from __future__ import annotations
@@ -58,7 +67,8 @@ DEFAULT_PHI = "f_box[11]"
 @dataclass
 class Balance:
     """Time series of the balance: ``time``, ``W_ext``, ``terms`` (name -> series), ``total``,
-    ``residual`` = W_ext - total, ``relative`` = residual / |W_ext| (NaN where W_ext ~ 0)."""
+    ``residual`` = W_ext - total, ``relative`` = residual / |W_ext| (NaN where |W_ext| is at or
+    below ``floor``), ``step``: the log's Step column."""
 
     time: np.ndarray
     W_ext: np.ndarray
@@ -67,11 +77,19 @@ class Balance:
     residual: np.ndarray
     relative: np.ndarray
     time_is_step: bool = False
+    step: Optional[np.ndarray] = None
+    floor: float = 0.0
 
     def summary(self) -> dict:
-        rel = self.relative[np.isfinite(self.relative)]
+        finite = np.isfinite(self.relative)
+        rel = self.relative[finite]
+        worst = int(np.flatnonzero(finite)[np.argmax(np.abs(rel))]) if rel.size else None
+        steps = self.step if self.step is not None else self.time
         return {
             "max_abs_relative_residual": float(np.max(np.abs(rel))) if rel.size else None,
+            "step_of_max": float(steps[worst]) if worst is not None else None,
+            "relative_floor": float(self.floor),
+            "rows_below_floor": int(np.count_nonzero(~finite)),
             "final_relative_residual": float(self.relative[-1])
             if self.relative.size and np.isfinite(self.relative[-1]) else None,
             "final_residual": float(self.residual[-1]) if self.residual.size else None,
@@ -87,10 +105,11 @@ def _sum(table: thermo.Table, cols: Sequence[str], source: str) -> np.ndarray:
 
 def balance(table: thermo.Table, terms: Optional[Dict[str, List[str]]] = None,
             wext: Optional[Sequence[str]] = None, dt: Optional[float] = None,
-            source: str = "<log>", optional: Optional[Dict[str, List[str]]] = None) -> Balance:
-    """The energy balance from a thermo series (see the module docstring for the columns);
-    ``optional`` (default :data:`OPTIONAL_TERMS`): terms taken only if all their columns are in
-    the table."""
+            source: str = "<log>", optional: Optional[Dict[str, List[str]]] = None,
+            floor: Optional[float] = None) -> Balance:
+    """The energy balance from a thermo series (see the module docstring for the columns and
+    the floor of |W_ext| below which no relative residual is given); ``optional`` (default
+    :data:`OPTIONAL_TERMS`): terms taken only if all their columns are in the table."""
     terms = dict(terms or DEFAULT_TERMS)
     optional = OPTIONAL_TERMS if optional is None else optional
     terms.update({k: cols for k, cols in optional.items()
@@ -110,11 +129,25 @@ def balance(table: thermo.Table, terms: Optional[Dict[str, List[str]]] = None,
     series = {name: _sum(table, cols, source) for name, cols in terms.items()}
     total = np.sum(list(series.values()), axis=0)
     residual = W - total
-    scale = np.max(np.abs(W)) if W.size else 0.0
+    if floor is None:
+        floor = 1e-3 * (np.max(np.abs(W)) if W.size else 0.0)
     with np.errstate(divide="ignore", invalid="ignore"):
-        rel = np.where(np.abs(W) > 1e-3 * scale, residual / np.abs(W), np.nan)
+        rel = np.where(np.abs(W) > floor, residual / np.abs(W), np.nan)
+    step = np.asarray(thermo.column(table, "Step", source), float)
     return Balance(time=time, W_ext=W, terms=series, total=total, residual=residual,
-                   relative=rel, time_is_step=not ("Time" in table and dt is None) and not dt)
+                   relative=rel, time_is_step=not ("Time" in table and dt is None) and not dt,
+                   step=step, floor=float(floor))
+
+
+def verdict(bal: Balance) -> str:
+    """One line on the relative residual: its largest |value|, the step there, the final one."""
+    s = bal.summary()
+    if s["max_abs_relative_residual"] is None:
+        return f"no row with |W_ext| > {s['relative_floor']:.3g}"
+    final = s["final_relative_residual"]
+    return (f"max |W_ext - sum E|/W_ext = {100 * s['max_abs_relative_residual']:.3g} % at step "
+            f"{s['step_of_max']:.0f}" + (f" (final {100 * final:.3g} %)" if final is not None
+                                         else ""))
 
 
 def split_of(table: thermo.Table, bal: Balance, phi: str = DEFAULT_PHI,
@@ -174,9 +207,15 @@ def figure(bal: Balance, out: str, name: str = "fig5", inputs: Optional[dict] = 
     d = ax[1, 1]
     d.plot(t, bal.relative, color="k")
     d.axhline(0, color="0.6", lw=0.8)
+    for sign in (1, -1):
+        d.axhline(sign * 0.01, color="tab:red", ls=":", lw=0.8,
+                  label=r"$\pm 1\,\%$" if sign > 0 else None)
+    d.legend(fontsize=8)
     d.set_xlabel(xlabel)
     d.set_ylabel(r"$(W_{ext}-\Sigma E)/|W_{ext}|$ (dimensionless)")
-    d.set_title("(D) relative residual of the balance")
+    d.set_title("(D) relative residual, " + verdict(bal).replace(
+        "max |W_ext - sum E|/W_ext = ", "max |.| ").replace(" (final", ",\nfinal").rstrip(")"),
+        fontsize=9)
     fig.tight_layout()
     paths = save_figure(fig, out, name)
     s = bal.summary()
@@ -221,6 +260,8 @@ def main(argv: List[str] | None = None) -> int:
     parser.add_argument("--phi", default=DEFAULT_PHI, help="column of phi (the work split)")
     parser.add_argument("--edges", nargs="+", type=float, default=list(work_split.EDGES),
                         help="phi edges of the work split's windows")
+    parser.add_argument("--floor", type=float, default=None, metavar="E",
+                        help="relative residual only where |W_ext| > E (default 1e-3 max|W_ext|)")
     parser.add_argument("--allow-incomplete", action="store_true")
     args = parser.parse_args(argv)
 
@@ -228,12 +269,11 @@ def main(argv: List[str] | None = None) -> int:
         table = thermo.read_series(args.log, allow_incomplete=args.allow_incomplete)
         terms = {k: getattr(args, k.replace("_", "")) for k in DEFAULT_TERMS}
         bal = balance(table, terms, args.Wext, args.dt, source=args.log,
-                      optional={"E_p": args.Ep})
+                      optional={"E_p": args.Ep}, floor=args.floor)
         split, why = split_of(table, bal, args.phi, args.edges)
-        data = figure(bal, args.out, args.name, inputs=thermo.log_inputs(args.log),
-                      split=split, split_note=why)
-        print(f"{args.name}: max |residual|/W_ext = "
-              f"{data['summary']['max_abs_relative_residual']}")
+        figure(bal, args.out, args.name, inputs=thermo.log_inputs(args.log), split=split,
+               split_note=why)
+        print(f"{args.name}: {verdict(bal)}")
 
     return run_cli(body)
 
