@@ -9,7 +9,7 @@ fix box, with membrane_integrator stock (fix nve/bpm/sphere + fix membrane/dampi
 - the parameter record names the integrator;
 - fused with rotate richardson is the stock run: the thermo of the quickstart's quick variant
   through its first contacts agrees in every printed digit (the fused fix adds the damping
-  force in another order: round-off, which 80000 steps do not amplify to a printed digit);
+  force in another order: round-off, which 162000 steps do not amplify to a printed digit);
 - fused with its default cayley update closes the energy balance as the stock run does;
 - an unknown value stops the deck with a message that names the choices.
 """
@@ -25,8 +25,9 @@ INCLUDE = SOURCE / "potentials" / "integrator.membrane"
 DECKS = sorted((SOURCE / "examples").glob("*/in.*"))
 INCLUDE_LINE = re.compile(r"^include\s+\$\{membrane_dir\}/integrator\.membrane\b", re.M)
 QUICKSTART = SOURCE / "examples" / "quickstart" / "in.quickstart"
-# the quick quickstart's walls first touch the sheet near step 61500
-NRUN = 81000
+# the quick quickstart's walls first touch the sheet between steps 120000 and 123000 (dt 5e-5:
+# W_ext is 0 on the thermo row of step 120000, > 0 on that of 123000, 4 seeds)
+NRUN = 162000
 
 
 @pytest.mark.parametrize("deck", DECKS, ids=lambda p: p.parent.name)

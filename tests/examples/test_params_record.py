@@ -11,6 +11,7 @@ membrane.workflow.calibration's fig1 defaults (FIG1_X0_MARGIN, FIG1_X3_RATIO) dr
 deck."""
 
 import math
+import re
 
 import pytest
 
@@ -51,8 +52,15 @@ def test_every_deck_writes_its_record(lmp, tmp_path, deck, args, W, schedule, ma
     assert rec["deck"] == deck and rec["mode"] == "quick" and rec["W"] == W
     assert rec["schedule"] == schedule
     paper = params.set_values(str(POTENTIALS), "paper")
-    for key in ("Ys", "Yb", "nu", "w", "h", "gamma_t", "gamma_r", "dt", "contact"):
-        assert rec[key] == params.as_value(paper[f"membrane_{key}"]), key
+    # a deck may set a parameter before the potentials include (the quickstart: dt 5e-5, the
+    # beams every 2 steps): the record holds the deck's value
+    text = (SOURCE / "examples" / deck / f"in.{deck}").read_text()
+    own = dict(re.findall(r"^variable\s+(membrane_\w+)\s+index\s+(\S+)", text, re.M))
+    expected = {**paper, **own}
+    for key in ("Ys", "Yb", "nu", "w", "h", "gamma_t", "gamma_r", "dt", "contact", "beam_every"):
+        assert rec[key] == params.as_value(expected[f"membrane_{key}"]), key
+    if deck == "quickstart":
+        assert (rec["dt"], rec["beam_every"]) == (5e-5, 2)
     assert rec["theory"] == paper["membrane_beam_theory"] and rec["beam_extra"] == ""
     nx, ny = params.sheet_grid(W)
     assert rec["natoms"] == nx * ny
