@@ -85,7 +85,11 @@ PLASTIC = ["-var", "membrane_beam_extra", "plastic 50"]
 
 @pytest.fixture(scope="module")
 def plastic(lmp, tmp_path_factory):
-    return quick_run(lmp, tmp_path_factory.mktemp("quickstart_plastic"), *PLASTIC)
+    # with the beams every step, as the test was made (dt 5e-5): E_p 5.5 % of W_ext at the end;
+    # with the deck's every 2 this seed's E_p ended at 3.5 % (one run each, the crumple being
+    # chaotic; whether the impulses change how much the beams yield is not measured)
+    return quick_run(lmp, tmp_path_factory.mktemp("quickstart_plastic"), *PLASTIC,
+                     "-var", "membrane_beam_every", "1")
 
 
 @pytest.fixture(scope="module")
@@ -223,7 +227,9 @@ def test_the_balance_script_tabulates_the_seeds(other_seed):
     assert len(rows) == 1, table.read_text()
     cells = [c.strip() for c in rows[0].strip("|").split("|")]
     worst = np.abs(t["v_balance_rel"])
-    assert cells[1] == f"{100 * worst.max():.3g} %"
+    summary = json.loads((run_dir / "energy.json").read_text())["summary"]
+    assert summary["max_abs_relative_residual"] == pytest.approx(worst.max(), abs=1e-6)
+    assert cells[1] == f"{100 * summary['max_abs_relative_residual']:.3g} %"
     assert float(cells[2]) == t["Step"][np.argmax(worst)]
     assert cells[4] == ("yes" if worst.max() <= 0.01 else "no")
     assert "(1 ranks, 600000 steps)" in cells[5]
@@ -241,9 +247,11 @@ def test_outputs_and_plots(run):
     for name in ["stiffness.png", "stiffness.svg", "stiffness.json", "energy.png", "energy.json"]:
         assert (out / name).exists(), name
     # the plot says the residual: the same ratio as the progress line's v_balance_rel
+    # (energy.py sums the printed energies, 8 digits each: 2e-8 off in the ratio, measured)
     data = json.loads((out / "energy.json").read_text())
-    worst = np.abs(t["v_balance_rel"]).max()
-    assert data["summary"]["max_abs_relative_residual"] == pytest.approx(worst, rel=1e-5)
+    worst = data["summary"]["max_abs_relative_residual"]
+    assert worst == pytest.approx(np.abs(t["v_balance_rel"]).max(), abs=1e-6)
+    assert data["summary"]["step_of_max"] == t["Step"][np.argmax(np.abs(t["v_balance_rel"]))]
     assert data["summary"]["rows_below_floor"] == np.count_nonzero(t["f_box[10]"] <= 1.0)
     assert f"max |W_ext - sum E|/W_ext = {100 * worst:.3g} %" in proc.stdout
 

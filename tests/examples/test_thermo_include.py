@@ -79,7 +79,7 @@ compute         nnear all reduce sum v_near
 variable        Fwalls equal f_box[3]+f_box[4]+f_box[5]+f_box[6]+f_box[7]+f_box[8]
 variable        natoms equal count(all)
 thermo_style    custom step pe v_X v_phi v_natoms v_F v_Fwalls v_contacts c_nnear v_Em ke c_rot &
-                v_Eb v_Es v_Eext v_Ed v_Wext v_balance
+                v_Eb v_Es v_Eext v_Ed v_Wext v_balance v_balance_rel
 thermo_modify   norm no format float %.17g
 thermo          1000
 run             20000
@@ -107,3 +107,8 @@ def test_its_quantities_are_what_they_are_named(lmp, tmp_path):
     parts = last["v_Eb"] + last["v_Es"] + last["v_Eext"] + last["v_Ed"] + last["v_Em"]
     assert last["v_balance"] == pytest.approx(last["v_Wext"] - parts, rel=1e-9, abs=1e-9)
     assert abs(last["v_balance"]) < 0.01 * last["v_Wext"], last
+    # v_balance_rel: the residual over W_ext, W_ext floored at 1 (the rows before the walls
+    # touch the sheet have W_ext = 0: there it is v_balance itself)
+    np.testing.assert_allclose(t["v_balance_rel"],
+                               t["v_balance"] / np.maximum(t["v_Wext"], 1.0), rtol=1e-12)
+    assert (t["v_Wext"] == 0).any() and (t["v_Wext"] > 1).any()
