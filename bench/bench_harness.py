@@ -187,6 +187,12 @@ def machine_info():
         for line in open("/proc/cpuinfo"):
             if line.startswith("model name"):
                 info["cpu"] = line.split(":", 1)[1].strip()
+            elif line.startswith("flags"):
+                # the widest vector unit: the beam lanes run in the x86-64-v4 clone (8 doubles,
+                # AVX-512) or the v3 one (4, AVX2); the same CPU name can come with either
+                flags = set(line.split(":", 1)[1].split())
+                info["simd"] = next((f for f in ("avx512f", "avx2", "sse2") if f in flags), "-")
+            if "cpu" in info and "simd" in info:
                 break
         for line in open("/proc/meminfo"):
             if line.startswith("MemTotal"):

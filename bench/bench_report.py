@@ -132,6 +132,7 @@ def header(res):
     m = res["machine"]
     return {"tiny": " --tiny" if res["tiny"] else "", "repeat": res["repeat"],
             "cpu": m.get("cpu", "?"), "nproc": m.get("nproc"),
+            "simd": m.get("simd", "not recorded"),
             "memory_gb": m.get("memory_gb", "?"), "lammps_version": res["lammps_version"],
             "date": res["date"], "git_commit": res["git_commit"],
             "load_before": res["load_before"], "load_after": res["load_after"],

@@ -146,8 +146,9 @@ def test_update_keeps_the_other_cases_and_names_their_run(tmp_path):
     for name, case in committed["cases"].items():
         if name == "neighbor":
             continue
-        kept = dict(res["cases"][name])
+        kept, case = dict(res["cases"][name]), dict(case)
         run = kept.pop("bench_run")
+        case.pop("bench_run", None)
         assert kept == case, name                       # unchanged, only stamped
         assert run["date"] != res["date"], name
     text = (tmp_path / "results.md").read_text()
