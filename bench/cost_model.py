@@ -26,7 +26,7 @@ imbalance are assumptions, stated where the model is printed.
 import math
 
 import bench_harness
-from membrane.io.params import ROW_HEIGHT, sheet_grid  # noqa: E402  (from bench_harness.TOOLS)
+from membrane.io.params import ROW_HEIGHT  # noqa: E402  (from bench_harness.TOOLS)
 
 TOOLS = bench_harness.TOOLS
 
@@ -98,11 +98,12 @@ def step_ns(P, N, lengths, density, cutoff, t_atom, t_ghost, alpha_ns, beta_byte
 
 
 def sheet_state(W, d=1.0):
-    """A flat W sheet (triangular lattice of spacing d, membrane/sheet's grid: membrane.io.params
-    sheet_grid): atoms, box lengths, density per area."""
-    columns, rows = sheet_grid(W, d)
-    N = columns * rows
-    lengths = (columns * d, rows * d * ROW_HEIGHT, 0.0)
+    """The flat sheet of the benchmarks, bench/in.beam.sheet (W columns of spacing d, ny =
+    round(W / (sqrt(3)/2)) rows: its own lattice, not membrane/sheet's grid of
+    membrane.io.params.sheet_grid): atoms, box lengths, density per area."""
+    rows = round(W / ROW_HEIGHT)
+    N = W * rows
+    lengths = (W * d, rows * d * ROW_HEIGHT, 0.0)
     return N, lengths, N / (lengths[0] * lengths[1])
 
 
