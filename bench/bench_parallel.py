@@ -142,7 +142,8 @@ def case_costmodel(run, state, p, hybrid=None):
                          "states": [dict(s, state=name) for s, (name, _, _) in
                                     zip(per_state, states)],
                          "hours": mean_step * TARGET_STEPS * 1e-9 / 3600.0})
-    large = large_sheet_check(run, p, t_ghost, cutoff)
+    # the deck's own ghost cutoff (the loop above rebinds `cutoff` to each set's)
+    large = large_sheet_check(run, p, t_ghost, ghost_cutoff("paper"))
     return {"what": "cost model of a %.0e-DOF crumple" % TARGET_N_DOF, "checks": checks,
             "large": large, "t_atom_setup": "fix membrane/nve and beams every 4: the fastest "
                                             "set-up of the crumple case",
