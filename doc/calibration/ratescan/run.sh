@@ -10,7 +10,7 @@
 #                                                          also cuts the dumps before its step),
 #                                                          same arguments, log.resumeK.lammps
 # The run's arguments are kept in args.txt; cmd.txt gets each exact lmp command line, its start,
-# end, exit code and wall time (s).
+# end, exit code and wall time (s). RATESCAN_WAIT=1 runs it in the foreground.
 set -e
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 name=${1:?usage: run.sh NAME [-var NAME VALUE]... | run.sh NAME --resume}
@@ -35,5 +35,11 @@ cd "$dir"
 cmd="$LMP -in $root/examples/fig6/in.fig6 -var mode full $args -var checkpoint ${RATESCAN_CHECKPOINT:-175000} -var membrane_dir $root/potentials -log $log"
 echo "cmd: $cmd" >> cmd.txt
 echo "start: $(date -u +%FT%TZ)" >> cmd.txt
-nohup sh -c "t0=\$(date +%s); nice -n 10 $cmd > out.$log.txt 2>&1; rc=\$?; echo \"end: \$(date -u +%FT%TZ) rc \$rc wall_s \$((\$(date +%s) - t0))\" >> cmd.txt" > /dev/null 2>&1 &
-echo "run.sh: $name started in $dir (pid $!)"
+job="t0=\$(date +%s); nice -n 10 $cmd > out.$log.txt 2>&1; rc=\$?; echo \"end: \$(date -u +%FT%TZ) rc \$rc wall_s \$((\$(date +%s) - t0))\" >> cmd.txt"
+if [ "${RATESCAN_WAIT:-0}" = 1 ]; then   # in the foreground (a chain of runs: tethered24/run.sh)
+  sh -c "$job"
+  echo "run.sh: $name ended: $(tail -n 1 cmd.txt)"
+else
+  nohup sh -c "$job" > /dev/null 2>&1 &
+  echo "run.sh: $name started in $dir (pid $!)"
+fi
