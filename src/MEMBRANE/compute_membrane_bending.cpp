@@ -16,6 +16,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_membrane_box.h"
 #include "fix_store_atom.h"
 #include "group.h"
 #include "memory.h"
@@ -49,8 +50,9 @@ constexpr double kIncompleteFraction = 0.01;
 /* ---------------------------------------------------------------------- */
 
 ComputeMembraneBending::ComputeMembraneBending(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), threshold(kDefaultThreshold), min_pairs(1), id_fix(nullptr),
-    fix(nullptr), nmax(0), bending(nullptr), summary{0.0, 0.0, 0.0}
+    Compute(lmp, narg, arg), threshold(kDefaultThreshold), min_pairs(1), bulk(-1.0),
+    id_box(nullptr), box(nullptr), id_fix(nullptr), fix(nullptr), nmax(0),
+    bending(nullptr), summary{0.0, 0.0, 0.0, 0.0}
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -60,14 +62,34 @@ ComputeMembraneBending::ComputeMembraneBending(LAMMPS *lmp, int narg, char **arg
       iarg += 2;
     } else if (strcmp(arg[iarg], "sites") == 0) {
       if (iarg + 2 > narg)
-        error->all(FLERR, "Compute membrane/bending sites needs a value: all or interior");
+        error->all(FLERR, "Compute membrane/bending sites needs a value: all, interior or bulk D");
+      bulk = -1.0;
       if (strcmp(arg[iarg + 1], "all") == 0)
         min_pairs = 1;
       else if (strcmp(arg[iarg + 1], "interior") == 0)
         min_pairs = membrane::kLatticeDirections;    // a full lattice site: three pairs
-      else
-        error->all(FLERR, "Compute membrane/bending sites must be all or interior, not {}",
+      else if (strcmp(arg[iarg + 1], "bulk") == 0) {
+        if (iarg + 3 > narg)
+          error->all(FLERR,
+                     "Compute membrane/bending sites bulk needs a distance D: the sites at "
+                     "least D from every wall of fix membrane/box, e.g. sites bulk 2.0");
+        min_pairs = 1;
+        bulk = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        if (bulk < 0.0)
+          error->all(FLERR,
+                     "Compute membrane/bending sites bulk distance {} must be >= 0 (a distance "
+                     "from the walls, distance units)",
+                     bulk);
+        iarg++;
+      } else
+        error->all(FLERR, "Compute membrane/bending sites must be all, interior or bulk D, not {}",
                    arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "box") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Compute membrane/bending box needs the ID of a fix membrane/box");
+      delete[] id_box;
+      id_box = utils::strdup(arg[iarg + 1]);
       iarg += 2;
     } else
       error->all(FLERR, "Unknown compute membrane/bending keyword: {}", arg[iarg]);
@@ -77,10 +99,16 @@ ComputeMembraneBending::ComputeMembraneBending(LAMMPS *lmp, int narg, char **arg
                "Compute membrane/bending requires bonded atoms (a molecular atom style, e.g. "
                "bpm/sphere)");
 
+  if (id_box && bulk < 0.0)
+    error->all(FLERR,
+               "Compute membrane/bending box {} is only used with sites bulk D: add sites bulk "
+               "D or remove the box keyword",
+               id_box);
+
   peratom_flag = 1;
   size_peratom_cols = 0;
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = kSummarySize;
   extvector = 0;
   vector = summary;
 
@@ -109,6 +137,7 @@ ComputeMembraneBending::~ComputeMembraneBending()
 {
   if (modify->nfix) modify->delete_fix(id_fix);
   delete[] id_fix;
+  delete[] id_box;
   memory->destroy(bending);
 }
 
@@ -116,6 +145,50 @@ void ComputeMembraneBending::init()
 {
   fix = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(id_fix));
   if (!fix) error->all(FLERR, "Could not find compute membrane/bending fix with ID {}", id_fix);
+  if (bulk >= 0.0) find_box();
+}
+
+// sites bulk D: the fix membrane/box whose walls the distances are measured to (keyword box,
+// or the only one defined)
+void ComputeMembraneBending::find_box()
+{
+  if (id_box) {
+    box = dynamic_cast<FixMembraneBox *>(modify->get_fix_by_id(id_box));
+    if (!box)
+      error->all(FLERR,
+                 "Compute membrane/bending box {}: no fix membrane/box with this ID (sites bulk "
+                 "measures the distance to its walls)",
+                 id_box);
+    return;
+  }
+  std::vector<FixMembraneBox *> boxes;
+  for (auto *f : modify->get_fix_list())
+    if (auto *b = dynamic_cast<FixMembraneBox *>(f)) boxes.push_back(b);
+  if (boxes.empty())
+    error->all(FLERR,
+               "Compute membrane/bending {} with sites bulk needs a fix membrane/box (the walls "
+               "it measures the distance to): define one, or use sites all or interior",
+               id);
+  if (boxes.size() > 1)
+    error->all(FLERR,
+               "Compute membrane/bending {} with sites bulk: {} fixes membrane/box are defined; "
+               "name the one whose walls count with the keyword box ID",
+               id, boxes.size());
+  box = boxes.front();
+}
+
+// whether local atom i is one of the sites of the global values (keyword sites)
+bool ComputeMembraneBending::counted(int i) const
+{
+  if (!(atom->mask[i] & groupbit) || fix->astore[i][kStateColumn] < min_pairs) return false;
+  if (bulk < 0.0) return true;
+  double distance = 0.0;
+  if (!box->wall_distance(atom->x[i], distance))
+    error->one(FLERR,
+               "Compute membrane/bending {} with sites bulk used before fix membrane/box {} "
+               "placed its walls: run 0 first",
+               id, box->id);
+  return distance >= bulk;
 }
 
 /* ----------------------------------------------------------------------
@@ -263,8 +336,10 @@ void ComputeMembraneBending::compute_peratom()
 }
 
 /* ----------------------------------------------------------------------
-   [1] mean p, [2] min p, [3] fraction with p < threshold, over the group
-   atoms with at least min_pairs pairs (sites all: one; interior: three)
+   [1] mean p, [2] min p, [3] fraction with p < threshold, [4] the number
+   of sites they are taken over: the group atoms with at least min_pairs
+   pairs (sites all and bulk: one; interior: three), with sites bulk D only
+   those at least D from every wall of the fix membrane/box at this step
 ------------------------------------------------------------------------- */
 
 void ComputeMembraneBending::compute_vector()
@@ -272,12 +347,9 @@ void ComputeMembraneBending::compute_vector()
   invoked_vector = update->ntimestep;
   if (invoked_peratom != update->ntimestep) compute_peratom();
 
-  double **store = fix->astore;
-  int *mask = atom->mask;
   membrane::BendingSummary mine;
   for (int i = 0; i < atom->nlocal; i++)
-    if ((mask[i] & groupbit) && store[i][kStateColumn] >= min_pairs)
-      mine.add(bending[i], threshold);
+    if (counted(i)) mine.add(bending[i], threshold);
 
   double sums[3] = {mine.sum, mine.count, mine.below}, total[3];
   MPI_Allreduce(sums, total, 3, MPI_DOUBLE, MPI_SUM, world);
@@ -290,6 +362,7 @@ void ComputeMembraneBending::compute_vector()
   summary[0] = all.mean();
   summary[1] = all.minimum();
   summary[2] = all.fraction_below();
+  summary[3] = all.count;
 }
 
 double ComputeMembraneBending::memory_usage()

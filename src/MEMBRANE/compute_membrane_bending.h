@@ -33,11 +33,18 @@ class ComputeMembraneBending : public Compute {
  private:
   double threshold;
   int min_pairs;    // sites in the global values: at least this many pairs (keyword sites)
+  double bulk;      // sites bulk D: only sites at least D from every wall; < 0: no such limit
+  char *id_box;     // keyword box: the fix membrane/box of sites bulk (default: the only one)
+  class FixMembraneBox *box;
   char *id_fix;
   class FixStoreAtom *fix;
   int nmax;
   double *bending;
-  double summary[3];
+  static constexpr int kSummarySize = 4;    // mean p, min p, fraction below, sites counted
+  double summary[kSummarySize];
+
+  void find_box();
+  bool counted(int i) const;
 
   void find_pairs(double *interior);
   int partner(int i, tagint tag) const;

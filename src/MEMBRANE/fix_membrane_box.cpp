@@ -614,6 +614,16 @@ double FixMembraneBox::compute_scalar()
   return sums[kSumEnergy];
 }
 
+bool FixMembraneBox::wall_distance(const double x[3], double &distance) const
+{
+  if (!have_side) return false;
+  distance = shape == Shape::sphere ? membrane::shell_wall_distance(center, X, x)
+                                    : membrane::cube_wall_distance(center, X, x);
+  return true;
+}
+
+/* ---------------------------------------------------------------------- */
+
 double FixMembraneBox::compute_vector(int n)
 {
   if (n == kVecSide) return X;

@@ -40,6 +40,11 @@ class FixMembraneBox : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
+  // distance of a point to the nearest wall at the current step ((W1) cube, (W5) shell;
+  // negative outside), for the sites bulk D of compute membrane/bending; false before the
+  // first setup has set the side
+  bool wall_distance(const double x[3], double &distance) const;
+
   enum class Mode { ramp, variable, rate, pressure };
   enum class Shape { cube, sphere };    // X: the cube's side, or the shell's diameter D
 

@@ -34,6 +34,8 @@
 #include "membrane_contact_kernel.h"
 #include "membrane_kernel_defs.h"
 
+#include <algorithm>
+
 namespace membrane {
 
 constexpr int kCubeNumWalls = 6;    // order xlo xhi ylo yhi zlo zhi
@@ -56,6 +58,19 @@ inline void wall_distances(const double c[3], double X, const double x[3], int k
   const double halfX = 0.5 * X;    // (W1) walls at c_k -/+ X/2
   d_lo = x[k] - (c[k] - halfX);    // d = x_k - (c_k - X/2)
   d_hi = (c[k] + halfX) - x[k];    // d = (c_k + X/2) - x_k
+}
+
+// (W1) distance from the centre x to the nearest of the six walls, min over the walls of d
+// (negative outside the cube): the "bulk" of compute membrane/bending sites bulk D is d >= D
+inline double cube_wall_distance(const double c[3], double X, const double x[3])
+{
+  double nearest = 0.5 * X;
+  for (int k = 0; k < 3; ++k) {
+    double d_lo, d_hi;
+    wall_distances(c, X, x, k, d_lo, d_hi);
+    nearest = std::min(nearest, std::min(d_lo, d_hi));
+  }
+  return nearest;
 }
 
 // Whether the sphere is farther than r from all six walls (d > r): then cube_walls() gives
@@ -165,6 +180,14 @@ inline double shell_overlap(const double c[3], double D, const double x[3], doub
   const double dx[3] = {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
   rho = std::sqrt(dot3(dx, dx));
   return r + rho - 0.5 * D;    // (W5) delta = r + rho - R_s
+}
+
+// (W5) distance from the centre x to the shell, R_s - rho (negative outside)
+inline double shell_wall_distance(const double c[3], double D, const double x[3])
+{
+  double rho;
+  shell_overlap(c, D, x, 0.0, rho);
+  return 0.5 * D - rho;
 }
 
 // Whether the sphere is clear of the shell (delta < 0): then sphere_wall() gives no force,

@@ -34,12 +34,13 @@ def run_lmp(cmd, cwd, stdin=None, timeout=600):
     return proc
 
 
-def run_example(lmp, fig, cwd, timeout=900):
+def run_example(lmp, fig, cwd, timeout=900, extra=()):
     """Run the quick variant of examples/<fig>/in.<fig> in cwd (log.lammps) with the
-    repository's potentials; returns the finished process (fails the test if LAMMPS fails)."""
+    repository's potentials and the ``extra`` arguments; returns the finished process (fails
+    the test if LAMMPS fails)."""
     deck = SOURCE / "examples" / fig / f"in.{fig}"
     return run_lmp([lmp, "-in", str(deck), "-var", "membrane_dir", str(SOURCE / "potentials"),
-                    "-log", "log.lammps"], cwd=cwd, timeout=timeout)
+                    "-log", "log.lammps", *extra], cwd=cwd, timeout=timeout)
 
 
 def example_thermo(lmp, tmp_path_factory, fig):

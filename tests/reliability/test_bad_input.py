@@ -409,9 +409,32 @@ CASES = [
     ("bending", "unknown_keyword", {"computes": "compute bend all membrane/bending cutoff 2"},
      "Unknown compute membrane/bending keyword: cutoff"),
     ("bending", "sites_missing", {"computes": "compute bend all membrane/bending sites"},
-     "sites needs a value: all or interior"),
+     "sites needs a value: all, interior or bulk D"),
     ("bending", "sites_value", {"computes": "compute bend all membrane/bending sites edge"},
-     "sites must be all or interior, not edge"),
+     "sites must be all, interior or bulk D, not edge"),
+    ("bending", "bulk_distance_missing",
+     {"computes": "compute bend all membrane/bending sites bulk"},
+     "sites bulk needs a distance D"),
+    ("bending", "bulk_distance_negative",
+     {"computes": "compute bend all membrane/bending sites bulk -1.0"},
+     "sites bulk distance -1 must be >= 0"),
+    ("bending", "bulk_without_box",
+     {"box_fix": "", "computes": "compute bend all membrane/bending sites bulk 2.0",
+      "thermo": "thermo_style custom step c_bend[1]"},
+     "Compute membrane/bending bend with sites bulk needs a fix membrane/box"),
+    ("bending", "bulk_two_boxes",
+     {"box_fix": SECTIONS["box_fix"] + "\nfix box2 all membrane/box 1.0e7 size 9.0 9.0",
+      "computes": "compute bend all membrane/bending sites bulk 2.0",
+      "thermo": "thermo_style custom step c_bend[1]"},
+     "2 fixes membrane/box are defined; name the one whose walls count with the keyword box ID"),
+    ("bending", "bulk_box_not_found",
+     {"computes": "compute bend all membrane/bending sites bulk 2.0 box damp",
+      "thermo": "thermo_style custom step c_bend[1]"},
+     "Compute membrane/bending box damp: no fix membrane/box with this ID"),
+    ("bending", "box_without_bulk", {"computes": "compute bend all membrane/bending box box"},
+     "box box is only used with sites bulk D"),
+    ("bending", "box_missing", {"computes": "compute bend all membrane/bending sites bulk 2 box"},
+     "box needs the ID of a fix membrane/box"),
     ("bending", "no_interior_site",
      {"sheet": "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n"
                "create_atoms 1 single 2 0 0\nset type 1 diameter 1.0 density 1.9\n"
@@ -814,6 +837,10 @@ STYLE_SOURCES = {
 
 # messages no deck reaches, each with the reason (the start of the message -> why)
 UNREACHABLE = {
+    "Compute membrane/bending {} with sites bulk used before fix membrane/box {} placed its walls":
+        "the global values are computed at a run's thermo output, after the fixes' setup placed "
+        "the walls (or the restart file gave their side); between runs LAMMPS hands a variable "
+        "the last values or stops on a compute that is not current",
     "Fix membrane/fire {}: more than {} steps in a row with P <= 0":
         "after each P <= 0 step v = omega = 0, so the next step's power is dt (f^2/m + t^2/I) "
         ">= 0 unless the force vanishes (then the criterion holds first) or the step is unstable; "

@@ -176,6 +176,120 @@ TEST_F(BendingTest, SitesInteriorLeavesTheEdgeOutOfTheGlobalValues)
   EXPECT_EQ(per_atom("c_b"), per_atom("c_bi"));    // the per-atom p is the same
 }
 
+// distance of a position (3 values) to the nearest wall of the cube of side X centred at c,
+// from the cube itself: min over the axes of X/2 - |x_k - c_k|
+double cube_distance(const double *x, double X, const double *c)
+{
+  double d = 0.5 * X;
+  for (int k = 0; k < 3; k++) d = std::min(d, 0.5 * X - std::fabs(x[k] - c[k]));
+  return d;
+}
+
+TEST_F(BendingTest, SitesBulkCountsOnlySitesAwayFromTheWallsAtThisStep)
+{
+  // the fold at 100 degrees in a cube whose x walls are 1.25 (side 14) and then 0.75 (side
+  // 13) beyond the sheet's widest rows: with D = 2 the fold row's end sites (the edge site of
+  // p = 0.120 among them) leave the bulk, and with the smaller cube one more; the global
+  // values over the bulk against the closed form, the bulk from the cube's own geometry
+  const double c[3] = {0.5 * (kNx - 0.5) * kA, site(0, kFoldRow).y, 2.5};
+  const double D = 2.0;
+  commands(sheet_deck() + "variable X equal 14.0\n" +
+           "fix box all membrane/box 1.0e3 size v_X center " + std::to_string(c[0]) + " " +
+           std::to_string(c[1]) + " " + std::to_string(c[2]) +
+           "\n"
+           "compute b all membrane/bending\n"
+           "compute bb all membrane/bending sites bulk " +
+           std::to_string(D) +
+           "\n"
+           "thermo_style custom step c_b[1] c_b[2] c_b[4] c_bb[1] c_bb[2] c_bb[3] c_bb[4]\n");
+  run(0);
+  const double theta = 100.0 * kPi / 180.0;
+  const auto x = folded(theta);
+  scatter_x(x);
+  for (double X : {14.0, 13.0}) {
+    command("variable X equal " + std::to_string(X));
+    run(0);
+    double sum = 0.0, count = 0.0, below = 0.0, min = 1.0, all = 0.0;
+    for (int j = 0; j < kNy; j++)
+      for (int i = 0; i < kNx; i++) {
+        if (pairs_of(i, j) == 0) continue;
+        all += 1.0;
+        if (cube_distance(&x[3 * (j * kNx + i)], X, c) < D) continue;
+        const double p = fold_p(i, j, theta);
+        sum += p;
+        count += 1.0;
+        below += p < 0.6 ? 1.0 : 0.0;
+        min = std::min(min, p);
+      }
+    EXPECT_NEAR(equal("c_bb[1]"), sum / count, kTol) << "X " << X;
+    EXPECT_NEAR(equal("c_bb[2]"), min, kTol) << "X " << X;
+    EXPECT_NEAR(equal("c_bb[3]"), below / count, kTol) << "X " << X;
+    EXPECT_EQ(equal("c_bb[4]"), count) << "X " << X;
+    EXPECT_EQ(equal("c_b[4]"), all) << "X " << X;
+    // the fold row (x = 0 .. kNx - 1, the cube centred on the odd rows' wider span) has its
+    // sites 1 .. kNx - 2 (X 14) or 2 .. kNx - 2 (X 13) at least D from the x walls
+    EXPECT_EQ(below, X > 13.5 ? kNx - 2 : kNx - 3) << "X " << X;
+    EXPECT_GT(equal("c_bb[2]"), 0.4);    // the edge site's 0.120 is in the wall band
+    EXPECT_LT(equal("c_b[2]"), 0.2);
+  }
+  EXPECT_EQ(per_atom("c_b"), per_atom("c_bb"));    // the per-atom p is the same
+}
+
+TEST_F(BendingTest, SitesBulkNamesItsBoxAndZeroDistanceIsSitesAll)
+{
+  // two cubes: the keyword box picks the one whose walls count; D = 0 keeps every site
+  // inside, so it gives the values of sites all
+  commands(sheet_deck() +
+           "fix near all membrane/box 1.0e3 size 13.0 13.0 center 5.75 3.4641 2.5\n"
+           "fix far all membrane/box 1.0e3 size 20.0 20.0 center 7.5 7.5 7.5\n"
+           "compute b all membrane/bending\n"
+           "compute bnear all membrane/bending sites bulk 2.0 box near\n"
+           "compute bfar all membrane/bending sites bulk 2.0 box far\n"
+           "compute b0 all membrane/bending sites bulk 0.0 box near\n"
+           "thermo_style custom step c_b[1] c_b[4] c_bnear[4] c_bfar[4] c_b0[1] c_b0[4]\n");
+  run(0);
+  scatter_x(folded(100.0 * kPi / 180.0));
+  run(0);
+  EXPECT_EQ(equal("c_bfar[4]"), equal("c_b[4]"));
+  EXPECT_LT(equal("c_bnear[4]"), equal("c_b[4]"));
+  EXPECT_EQ(equal("c_b0[4]"), equal("c_b[4]"));
+  EXPECT_EQ(equal("c_b0[1]"), equal("c_b[1]"));
+}
+
+TEST_F(BendingTest, SitesBulkOfAShellIsTheDistanceToTheSphere)
+{
+  // shape sphere: a site is in the bulk when R_s - |x - c| >= D; the count against the
+  // shell's own geometry (the fold's sites near the equator and the corners leave the bulk)
+  const double c[3] = {5.75, 3.4641, 3.5}, Ds = 16.0, D = 2.0;
+  commands(sheet_deck() +
+           "fix shell all membrane/box 1.0e3 size 16.0 16.0 center 5.75 3.4641 "
+           "3.5 shape sphere\n"
+           "compute b all membrane/bending\n"
+           "compute bb all membrane/bending sites bulk 2.0\n"
+           "thermo_style custom step c_b[4] c_bb[2] c_bb[4]\n");
+  run(0);
+  const double theta = 100.0 * kPi / 180.0;
+  const auto x = folded(theta);
+  scatter_x(x);
+  run(0);
+  double count = 0.0, all = 0.0, min = 1.0;
+  for (int j = 0; j < kNy; j++)
+    for (int i = 0; i < kNx; i++) {
+      if (pairs_of(i, j) == 0) continue;
+      all += 1.0;
+      const double *xi = &x[3 * (j * kNx + i)];
+      const double rho = std::sqrt(std::pow(xi[0] - c[0], 2) + std::pow(xi[1] - c[1], 2) +
+                                   std::pow(xi[2] - c[2], 2));
+      if (0.5 * Ds - rho < D) continue;
+      count += 1.0;
+      min = std::min(min, fold_p(i, j, theta));
+    }
+  EXPECT_EQ(equal("c_bb[4]"), count);
+  EXPECT_NEAR(equal("c_bb[2]"), min, kTol);
+  EXPECT_GT(count, 0.0);
+  EXPECT_LT(count, all);
+}
+
 TEST_F(BendingTest, ThresholdFraction)
 {
   // at 100 degrees the interior fold sites have p = 0.413, the row's last site 0.120

@@ -267,6 +267,37 @@ TEST(WallKernel, InteriorSpheresTouchNoWall)
   EXPECT_FALSE(membrane::cube_interior(c, X, touch, r));
 }
 
+// cube_wall_distance / shell_wall_distance (compute membrane/bending sites bulk D): the
+// nearest wall's distance in closed form, and the same geometry as the contacts: a sphere of
+// radius r is clear of every wall exactly when the distance exceeds r
+TEST(WallKernel, WallDistanceIsTheContactsGeometry)
+{
+  const double c[3] = {0.3, -0.2, 0.1};
+  const double X = 2.0;
+  EXPECT_DOUBLE_EQ(membrane::cube_wall_distance(c, X, c), 1.0);
+  EXPECT_DOUBLE_EQ(membrane::shell_wall_distance(c, X, c), 1.0);
+  const double near_y[3] = {c[0] + 0.2, c[1] - 0.7, c[2] + 0.1};    // 0.3 from the ylo wall
+  EXPECT_NEAR(membrane::cube_wall_distance(c, X, near_y), 0.3, 1e-15);
+  const double out_z[3] = {c[0], c[1], c[2] + 1.25};    // 0.25 beyond zhi
+  EXPECT_NEAR(membrane::cube_wall_distance(c, X, out_z), -0.25, 1e-15);
+  EXPECT_NEAR(membrane::shell_wall_distance(c, X, out_z), -0.25, 1e-15);
+  const double diag[3] = {c[0] + 0.3, c[1] + 0.4, c[2]};    // rho = 0.5
+  EXPECT_NEAR(membrane::shell_wall_distance(c, X, diag), 0.5, 1e-15);
+  int checked = 0;
+  for (int a = -6; a <= 6; a++)
+    for (int b = -6; b <= 6; b++)
+      for (int k = -6; k <= 6; k++) {
+        const double x[3] = {c[0] + 0.17 * a, c[1] + 0.16 * b, c[2] + 0.15 * k};
+        for (double r : {0.05, 0.25, 0.6}) {
+          EXPECT_EQ(membrane::cube_interior(c, X, x, r), membrane::cube_wall_distance(c, X, x) > r);
+          EXPECT_EQ(membrane::sphere_interior(c, X, x, r),
+                    membrane::shell_wall_distance(c, X, x) > r);
+          checked++;
+        }
+      }
+  EXPECT_EQ(checked, 13 * 13 * 13 * 3);
+}
+
 TEST(WallKernel, EscapedFlag)
 {
   const double c[3] = {0.0, 0.0, 0.0};

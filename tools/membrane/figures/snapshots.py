@@ -43,10 +43,13 @@ from matplotlib import colors
 from matplotlib.patches import Rectangle
 
 from ..io import params, thermo
-from ..io.output import plt, run_cli, save_figure, write_json
+from ..io.output import number, plt, run_cli, save_figure, write_json
 
-_STAGE = re.compile(r"^FIG1 STAGE (\w+) step (\d+) X (\S+) A/lambda \S+ minp (\S+) frac (\S+)",
+_STAGE = re.compile(r"^FIG1 STAGE (\w+) step (\d+) X (\S+) A/lambda \S+ minp (\S+) frac (\S+)(.*)$",
                     re.M)
+# the stage line's counts over all sites and over the bulk (compute membrane/bending sites bulk)
+_BULK = re.compile(r"\bsites (\S+) bulk_minp (\S+) bulk_frac (\S+) bulk_sites (\S+) band (\S+)")
+THRESHOLD = 0.6   # the deck's compute membrane/bending threshold (the paper's Fig. 3A p < 0.6)
 _DUMP = re.compile(r"^\s*write_dump\s+\S+\s+image\s+([^\s$]+\.png)\s.*?\bzoom\s+([0-9.eE+-]+)\s"
                    r".*?\bamap\s+(\S+)\s+(\S+)\s+ca\s+\S+\s+2\s+min\s+(\S+)\s+max\s+(\S+)", re.M)
 _ZOOM = re.compile(r"^\s*variable\s+zoom\s+equal\s+([0-9.eE+-]+)\*v_L/\(v_L\+1(?:\.0*)?\)", re.M)
@@ -72,7 +75,8 @@ def read_log(log: str) -> Dict[str, dict]:
     text = params.read_text(log)
     zoom_rule = _ZOOM.search(text)
     stages = {m.group(1): {"stage": m.group(1), "step": int(m.group(2)), "X": float(m.group(3)),
-                           "minp": float(m.group(4)), "frac": float(m.group(5))}
+                           "minp": float(m.group(4)), "frac": float(m.group(5)),
+                           **stage_counts(m.group(6))}
               for m in _STAGE.finditer(text)}
     if not zoom_rule or not stages:
         return {}
@@ -102,6 +106,43 @@ def read_log(log: str) -> Dict[str, dict]:
                  phi=phi.get(s["step"]), pmin=float(m.group(3)), pmax=float(m.group(4)),
                  cmin=m.group(5), cmax=m.group(6))
         out[name] = s    # the last echo of a file: the one with the numbers substituted
+    return out
+
+
+def stage_counts(rest: str) -> Dict[str, float]:
+    """The counts at the end of a ``FIG1 STAGE`` line: ``sites`` (the sites of the global
+    values: those with a pair), the bulk's min p, fraction p < 0.6 and number of sites, the
+    band (d): the bulk is the sites at least ``band`` from every wall at that step; the number
+    of sites p < 0.6 overall and in the bulk (fraction x sites). Empty for a log without them
+    (a run before the deck printed them)."""
+    m = _BULK.search(rest)
+    if not m:
+        return {}
+    sites, bminp, bfrac, bsites, band = (float(v) for v in m.groups())
+    return {"sites": sites, "bulk_minp": bminp, "bulk_frac": bfrac, "bulk_sites": bsites,
+            "band": band}
+
+
+def stage_numbers(info: Dict[str, dict]) -> Dict[str, dict]:
+    """fig1.json's numbers: per stage, the lowest p and the number of sites p < 0.6 over all
+    sites and over the bulk (≥ band from every wall), where the log has the bulk counts."""
+    out = {}
+    seen = set()
+    for s in sorted(info.values(), key=lambda s: s["step"]):
+        if s["stage"] in seen or "bulk_sites" not in s:
+            continue
+        seen.add(s["stage"])
+        when = f"t = {s['t']:g}" if s.get("t") is not None else f"step {s['step']}"
+        key = f"{s['stage']} ({when})"
+        out[f"{key}: min p, all sites"] = number(s["minp"], note=f"{s['sites']:.0f} sites")
+        out[f"{key}: sites p<{THRESHOLD:g}, all"] = number(
+            int(round(s["frac"] * s["sites"])), note=f"of {s['sites']:.0f}")
+        out[f"{key}: min p, bulk"] = number(
+            s["bulk_minp"], note=f"sites ≥ {s['band']:g} d from every wall: {s['bulk_sites']:.0f}")
+        out[f"{key}: sites p<{THRESHOLD:g}, bulk"] = number(
+            int(round(s["bulk_frac"] * s["bulk_sites"])),
+            note=f"of {s['bulk_sites']:.0f} in the bulk; the rest of the sites p<{THRESHOLD:g} "
+                 f"are in the wall band")
     return out
 
 
@@ -164,7 +205,10 @@ def contact_sheet(paths: List[str], out: str, name: str = "fig1", columns: int =
         view = "top" if "_top_" in base else "side" if "_side_" in base else ""
         t = f"t = {s['t']:.0f}, " if s["t"] is not None else f"step {s['step']}, "
         phi = f", φ = {s['phi']:.3f}" if s["phi"] is not None else ""
-        ax.set_title(f"{t}X = {X:.1f} d{phi}\n{s['stage']}, {view} view", fontsize=8)
+        low = (f"; p<{THRESHOLD:g}: {round(s['frac'] * s['sites'])} sites, "
+               f"{round(s['bulk_frac'] * s['bulk_sites'])} in the bulk"
+               if "bulk_sites" in s else "")
+        ax.set_title(f"{t}X = {X:.1f} d{phi}\n{s['stage']}, {view} view{low}", fontsize=8)
         panels.append({"file": base, "stage": s["stage"], "view": view, "step": s["step"],
                        "t": s["t"], "X": X, "phi": s["phi"], "d_per_pixel": px,
                        "extent": span.tolist(), "spans_cube": spanned})
@@ -200,7 +244,7 @@ def contact_sheet(paths: List[str], out: str, name: str = "fig1", columns: int =
         notes.append("arranged only (no run log: file names as titles)")
     data = {"figure": name, "inputs": {"snapshots": [os.path.abspath(p) for p in paths],
                                        **({"log": os.path.abspath(log)} if log else {})},
-            "numbers": {}, "fits": {}, "panels": panels, "checks": checks, "files": files, "notes": notes}
+            "numbers": stage_numbers(info) if placed else {}, "fits": {}, "panels": panels, "checks": checks, "files": files, "notes": notes}
     write_json(data, out, name)
     return data
 
