@@ -4,6 +4,7 @@
 fig. 4 (membrane.measures.stiffness) and the report carry them."""
 
 import json
+import pathlib
 
 import numpy as np
 import pytest
@@ -12,6 +13,8 @@ from membrane.measures import stiffness
 from membrane.stats import fits, identify, slopes
 from membrane.workflow import report
 from synthetic import log_text, stiffness_log
+
+SOURCE = pathlib.Path(__file__).resolve().parents[2]
 
 
 def _power(p=-1.85, xc=10.0, n=80, noise=0.0, seed=0):
@@ -154,6 +157,28 @@ def test_fig4_onset_from_the_local_slope_and_nothing_at_a_bound(tmp_path):
     assert len(log["onset"]["curve"]["s"]) == len(log["onset"]["curve"]["eps"]) > 50
     assert {"edges", "windows", "verdict"} <= set(log["profile_A"])
     assert log["joint_granular"]["delta_rms"] == identify.DELTA_RMS
+
+
+@pytest.mark.parametrize("W", [8, 12])
+def test_the_headline_window_is_one_of_the_profile_windows(W):
+    """A regime's headline fit lies in the range its window profile reports, because the
+    profile's windows include the headline window (on the committed quick W = 8 log the
+    granular window starts at the onset's phi, off the profile's grid of lower edges, and its
+    exponent 1.70 lay outside the profile's 0.85-1.19 before)."""
+    log = SOURCE / "examples" / "fig4" / "results" / f"log.W{W}.lammps"
+    run = stiffness.load(str(log), float(W), 1e7, cols=("f_box[1]", "f_favg", "f_box[11]"))
+    res = stiffness.analyse(run)
+    checked = 0
+    for key in ("membrane", "granular"):
+        f, prof = res.get(f"{key}_free"), res.get(f"profile_{key}")
+        if f is None or prof is None:
+            continue
+        win = res["windows"][key]
+        assert [win[0], win[1]] in [[w["lo"], w["hi"]] for w in prof["windows"]]
+        lo, hi = prof["verdict"]["range"]
+        assert lo - 1e-12 <= f.exponent <= hi + 1e-12, (key, f.exponent, lo, hi)
+        checked += 1
+    assert checked >= 1
 
 
 def test_fig4_flags_x_c_at_its_bound_and_the_report_says_not_determined(tmp_path):

@@ -388,3 +388,37 @@ def test_fig5_panel_e_colours_the_drag_in_the_png(tmp_path):
     assert without == 0 and with_split > 20000          # bars of 0.9 and 0.3 of the panel
     b = json.loads((tmp_path / "b" / "fig5.json").read_text())
     assert b["work_split"] is None and any("no no_such column" in n for n in b["notes"])
+
+
+def test_fig4_legend_says_which_exponents_the_data_do_not_determine(tmp_path, monkeypatch):
+    """Panel B's fit lines: an exponent whose window profile does not determine it says so in
+    its legend entry, with the range it spans; a determined one does not (fig4.json's
+    ``determined`` of the same exponent decides)."""
+    kept = _capture(monkeypatch, stiffness)
+    log = tmp_path / "log.W40.lammps"
+    log.write_text(stiffness_log(W=40.0, Xc=20.0, seed=40))
+    out = tmp_path / "out"
+    assert stiffness.main(["--log", str(log), "40", "--out", str(out)]) == 0
+    numbers = json.loads((out / "fig4.json").read_text())["numbers"]
+    b = next(ax for ax in kept[0].axes if ax.get_title().startswith("(B)"))
+    labels = [ln.get_label() for ln in b.get_lines() if " fit: " in ln.get_label()]
+    checked, undetermined = 0, 0
+    for key in ("membrane", "granular"):
+        entry = next((v for k, v in numbers.items() if k.endswith(f": {key} exponent")), None)
+        label = next((t for t in labels if f" {key} fit: " in t), None)
+        if entry is None or label is None or "determined" not in entry:
+            continue
+        checked += 1
+        assert ("not determined" in label) is (not entry["determined"]), (label, entry)
+        if not entry["determined"]:
+            undetermined += 1
+            lo, hi = entry["range"]
+            assert f"{lo:.2f} to {hi:.2f}" in label
+    # the synthetic log has a membrane regime whose free exponent (-3.1) the windows do not
+    # pin down, and no granular one
+    assert checked >= 1 and undetermined >= 1
+    assert stiffness._undetermined({"verdict": {"determined": False, "range": [1.0, 2.5],
+                                                "windows_fitted": 9}}) == \
+        " (exp. not determined: 1.00 to 2.50 over 9 windows)"
+    assert stiffness._undetermined({"verdict": {"determined": True}}) == ""
+    assert stiffness._undetermined(None) == ""

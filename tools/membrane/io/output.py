@@ -74,6 +74,15 @@ def number(value: Any, ci: Optional[Sequence[float]] = None, paper: Any = None,
     return out
 
 
+def finish_axes(ax, xlabel: str, ylabel: str, title: str, legend_size: float = 7) -> None:
+    """Labels, title, a legend and a light log grid: the panels of the workflow plots."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=legend_size)
+    ax.grid(True, which="both", alpha=0.3)
+
+
 def save_figure(fig, out: str, name: str) -> List[str]:
     """Write ``fig`` as ``<out>/<name>.png`` and ``.svg``; return the two paths."""
     os.makedirs(out, exist_ok=True)

@@ -123,9 +123,15 @@ def local_slope_onset(X, y, X_c: float, ci_x_c=None, m: int = SLOPE_M,
                       "se": se[order].tolist()}}
 
 
-def _profile(x, y, side, los, his, select=None) -> Dict:
+def _profile(x, y, side, los, his, select=None, headline=None) -> Dict:
+    """The window profile over ``los`` x ``his`` and, when it is not among them, the headline
+    fit's own window (so that the headline exponent lies in the range the profile reports)."""
     prof = identify.window_profile(x, y, side, los, his, select=select)
+    if headline is not None and [float(headline[0]), float(headline[1])] not in \
+            [[w["lo"], w["hi"]] for w in prof]:
+        prof += identify.window_profile(x, y, side, [headline[0]], [headline[1]], select=select)
     return {"edges": {"lo": list(los), "hi": list(his)}, "windows": prof,
+            "headline": list(headline) if headline is not None else None,
             "verdict": identify.stability(prof)}
 
 
@@ -191,7 +197,8 @@ def analyse(run: Dict, fit_phi: Tuple[float, float] = (0.04, 0.70),
                                     f"{phi_sat:.3f}: membrane regime fitted on phi "
                                     f"{membrane_phi[0]:g}..{phi_sat:.3f}, granular on phi >= "
                                     f"{phi_sat:.3f}")
-        res["profile_A"] = _profile(X, y, "above", PROFILE["A"][0], PROFILE["A"][1], phi)
+        res["profile_A"] = _profile(X, y, "above", PROFILE["A"][0], PROFILE["A"][1], phi,
+                                    headline=fit_phi)
     except ValueError as err:
         res["notes"].append(f"fit A skipped: {err}")
     res["windows"] = {"membrane": list(membrane_phi), "granular": list(granular_phi)}
@@ -211,8 +218,7 @@ def analyse(run: Dict, fit_phi: Tuple[float, float] = (0.04, 0.70),
                 res[f"{key}_{variant}"] = f
             except ValueError as err:
                 res["notes"].append(f"{key} regime ({variant}) skipped: {err}")
-        los, his = PROFILE[key]
-        res[f"profile_{key}"] = _profile(phi, y, side, los, his)
+        res[f"profile_{key}"] = _profile(phi, y, side, *PROFILE[key], headline=win)
         if int(sel.sum()) >= 5:
             res[f"joint_{key}"] = identify.joint_region(phi[sel], y[sel], side, JOINT[key])
     g = res.get("granular_free")
@@ -226,6 +232,17 @@ def analyse(run: Dict, fit_phi: Tuple[float, float] = (0.04, 0.70),
                                            "s": s[order].tolist(), "se": se[order].tolist()},
                                  "range": [float(np.nanmin(s)), float(np.nanmax(s))]}
     return res
+
+
+def _undetermined(profile: Optional[Dict]) -> str:
+    """A fit line's legend suffix when its exponent's window profile does not determine it:
+    the range the exponent spans over the fit windows."""
+    verdict = (profile or {}).get("verdict")
+    if not verdict or verdict.get("determined", True):
+        return ""
+    span = verdict.get("range")
+    return (f" (exp. not determined: {span[0]:.2f} to {span[1]:.2f} over "
+            f"{verdict['windows_fitted']} windows)" if span else " (exp. not determined)")
 
 
 def _exponent_number(f, verdict: Optional[Dict], paper) -> dict:
@@ -372,7 +389,8 @@ def figure(runs: List[Dict], results: List[Dict], out: str, name: str = "fig4",
                     xs = np.linspace(*f.x_range, 100)
                     b.semilogy(xs, f.predict(xs), ls, color=col, lw=1.5,
                                label=f"{tag} {key} fit: {label}={f.x_c:.3f}, "
-                                     f"exp={f.exponent:.2f}")
+                                     f"exp={f.exponent:.2f}"
+                                     + _undetermined(res.get(f"profile_{key}")))
         sg = res.get("slope_granular")
         if sg:
             d.semilogx(sg["curve"]["dphi"], sg["curve"]["s"], "-", color=col, lw=1.2,

@@ -42,7 +42,7 @@ from ..io import thermo
 from ..io.params import set_number, set_values
 from ..paper import T as T_PAPER
 from . import runs
-from ..io.output import plt, run_cli, save_figure, to_jsonable
+from ..io.output import finish_axes, plt, run_cli, save_figure, to_jsonable
 
 PHI_POINTS = (0.05, 0.1, 0.3, 0.6)
 DISSIPATION_WINDOW = (0.02, 0.3)
@@ -302,11 +302,8 @@ def plot(results: Dict[str, Dict[str, object]], out: str,
                if r["rate"] == max(rates) and r["F_over_YsW_geomean_0.05_0.3"]]
         if ref:
             ax.loglog(x, min(ref) * x / max(rates), "k--", lw=0.8, label="∝ rate")
-    ax.set_xlabel(r"rate $\gamma_t\cdot 700/T$")
-    ax.set_ylabel(r"geometric mean of $F/(Y_s W)$ over the window")
-    ax.set_title("force against rate")
-    ax.legend(fontsize=7)
-    ax.grid(True, which="both", alpha=0.3)
+    finish_axes(ax, r"rate $\gamma_t\cdot 700/T$",
+                r"geometric mean of $F/(Y_s W)$ over the window", "force against rate")
     fig.tight_layout()
     return save_figure(fig, out, "ratescan")
 
