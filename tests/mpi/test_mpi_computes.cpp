@@ -21,6 +21,9 @@ std::string computes_deck(const std::string &processors)
       "bond_coeff 1 5000 0.333333 1.0 0.5\n"
       "set type 1 diameter 1.0\nset type 1 mass 1.0\n"
       "compute b all membrane/bending threshold 0.95\n"
+      // the sites at least 3 from the walls of a fixed cube (x walls 2 beyond the sheet)
+      "fix box all membrane/box 1.0e3 size 20.0 20.0 center 8 6.5 6.5\n"
+      "compute bb all membrane/bending sites bulk 3.0\n"
       "compute w all membrane/wrinkle grid 32 10\n"
       "compute w2 all membrane/wrinkle grid 16 10 axis both\n"
       "compute st all membrane/strain threshold 0.01\n"
@@ -31,7 +34,8 @@ std::string computes_deck(const std::string &processors)
       "fix nve all nve/bpm/sphere\n"
       "variable pid atom c_b*id\n"
       "compute r all reduce sum c_b v_pid\n"
-      "thermo_style custom step c_b[1] c_b[2] c_b[3] c_w[1] c_w[2] c_w[4] c_w2[1] c_r[1] "
+      "thermo_style custom step c_b[1] c_b[2] c_b[3] c_bb[1] c_bb[2] c_bb[3] c_bb[4] c_w[1] "
+      "c_w[2] c_w[4] c_w2[1] c_r[1] "
       "c_r[2] c_st[1] c_st[2] c_st[3] c_st[4]\n"
       "timestep 5e-4\n"
       "run 100\n";
@@ -41,13 +45,16 @@ std::string computes_deck(const std::string &processors)
 
 TEST_F(MpiCompareTest, BendingAndWrinkleAgreeOnAllRankCounts)
 {
-  const SnapshotRequest request{{{"x", 3}},
-                                {"c_b[1]", "c_b[2]", "c_b[3]", "c_w[1]", "c_w[2]", "c_w[3]",
-                                 "c_w[4]", "c_w[5]", "c_w[5][4]", "c_w2[1]", "c_w2[2]", "c_r[1]",
-                                 "c_r[2]", "c_st[1]", "c_st[2]", "c_st[3]"}};
+  const SnapshotRequest request{
+      {{"x", 3}}, {"c_b[1]",  "c_b[2]", "c_b[3]", "c_bb[1]", "c_bb[2]", "c_bb[3]",   "c_bb[4]",
+                   "c_w[1]",  "c_w[2]", "c_w[3]", "c_w[4]",  "c_w[5]",  "c_w[5][4]", "c_w2[1]",
+                   "c_w2[2]", "c_r[1]", "c_r[2]", "c_st[1]", "c_st[2]", "c_st[3]"}};
   const auto reference = serial(computes_deck(""), request);
   ASSERT_LT(reference.values.at("c_b[2]"), 0.99);    // the fold is seen
   ASSERT_GT(reference.values.at("c_b[3]"), 0.0);
+  // the bulk leaves sites out, and not all of them
+  ASSERT_GT(reference.values.at("c_bb[4]"), 0.0);
+  ASSERT_LT(reference.values.at("c_bb[4]"), 16.0 * 10.0 - 4.0);
   ASSERT_GT(reference.values.at("c_w[2]"), 0.1);      // the wrinkle is seen
   ASSERT_GT(reference.values.at("c_st[1]"), 0.01);    // beams are stretched, some above 1 %
   ASSERT_GT(reference.values.at("c_st[3]"), 0.0);
