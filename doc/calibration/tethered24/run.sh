@@ -9,6 +9,7 @@
 # run's folder must be removed first, or resumed with ratescan/run.sh NAME --resume).
 #   sh doc/calibration/tethered24/run.sh qs    the quasi-static runs (stages of 4 % of X)
 #   sh doc/calibration/tethered24/run.sh dyn   the dynamic runs (T = 70, then the T = 175 check)
+#   sh doc/calibration/tethered24/run.sh low   the dynamic runs at rate 0.5 (T = 70)
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 runs=${TETHERED24_RUNS:-$HOME/.cache/membrane/tethered24}
@@ -25,7 +26,7 @@ one() {   # NAME ARGS...
   fi
   RATESCAN_RUNS=$runs RATESCAN_WAIT=1 sh "$here/../ratescan/run.sh" "$name" "$@"
 }
-case "${1:?usage: run.sh qs|dyn}" in
+case "${1:?usage: run.sh qs|dyn|low}" in
   qs)
     for seed in 4928459 1111 2222; do
       one "qs-s$seed" $SET $QS -var seed $seed
@@ -36,5 +37,9 @@ case "${1:?usage: run.sh qs|dyn}" in
       one "r50-T70-s$seed" $SET $T70 -var membrane_gamma_t 5.0 -var membrane_gamma_r 0.5 -var seed $seed
     done
     one "r5-T175-s4928459" $SET $T175 -var membrane_gamma_t 1.25 -var membrane_gamma_r 0.125 -var seed 4928459 ;;
-  *) echo "run.sh: qs or dyn" >&2; exit 1 ;;
+  low)
+    for seed in 4928459 1111 2222; do
+      one "r0.5-T70-s$seed" $SET $T70 -var membrane_gamma_t 0.05 -var membrane_gamma_r 0.005 -var seed $seed
+    done ;;
+  *) echo "run.sh: qs, dyn or low" >&2; exit 1 ;;
 esac
