@@ -116,6 +116,38 @@ def test_main_judges_each_rate_over_the_window(tmp_path, factor, within):
     assert (out / "tethered24.png").is_file()
 
 
+def test_a_run_that_stopped_counts_up_to_where_it_got(tmp_path):
+    """A dynamic run that ended with exit code 1 at phi 0.7 (a tether at its length) still
+    judges the window 0.05-0.6, and says where and why it stopped; one that stopped before
+    the window's end leaves NaN at the points it did not reach and fails the criterion."""
+    runs = tmp_path / "runs"
+    runs.mkdir()
+    for seed in ("11", "22"):
+        qs_folder(runs, seed, 1.0)
+    for seed, phi_end in (("11", 0.7), ("22", 0.4)):
+        folder = dyn_folder(runs, f"r5-T70-s{seed}", seed, 1.05)
+        text = (folder / "log.lammps").read_text().splitlines()
+        keep = []
+        for line in text:
+            parts = line.split()
+            if len(parts) == len(DYN_COLUMNS) and parts[0].isdigit() and float(parts[3]) > phi_end:
+                break
+            keep.append(line)
+        keep.append("ERROR on proc 0: Bond style membrane/beam: the bond of atoms 1 and 2 "
+                    "reached its tether length")
+        (folder / "log.lammps").write_text("\n".join(keep) + "\n")
+        (folder / "cmd.txt").write_text((folder / "cmd.txt").read_text().replace(" rc 0 ", " rc 1 "))
+    data = qsensemble.compare(qsensemble.read_runs(str(runs), str(POTENTIALS)), qsensemble.grid())
+    r = data["rate 5, T 70"]
+    assert r["seeds"] == ["11", "22"]
+    assert set(r["errors"]) == {"11", "22"} and r["last_phi"]["11"] <= 0.7
+    at = np.asarray(r["phi"])
+    n = np.asarray(r["n"])
+    assert (n[at < 0.38] == 2).all() and (n[at > 0.42] == 1).all()
+    np.testing.assert_allclose(r["R"], 1.05, rtol=0.01)
+    assert r["within_tolerance"]
+
+
 def test_a_beam_past_sqrt3_in_a_dynamic_run_is_reported(tmp_path):
     runs = tmp_path / "runs"
     runs.mkdir()

@@ -14,6 +14,7 @@ dynamic fig6 deck at that rate gamma_t * 700 / T), on the same sheets (same seed
   R(phi_k) = exp(mean_s d_s), the ratio of the two ensembles' geometric means, with the 95 %
   Student-t CI of mean_s d_s mapped through exp (a paired comparison: ``n`` seeds).
 
+A run that stopped on an error (e.g. a tether at its length) counts up to the phi it reached.
 A rate meets the issue's criterion when |R - 1| <= ``TOLERANCE`` (F within 20 % of F_qs) at
 every point of the window; the JSON gives per rate R, its CI, the largest |R - 1|, the points
 outside, the geometric mean of R over phi 0.05-0.3 and 0.3-0.6, and per run the largest number
@@ -68,8 +69,11 @@ def qs_on_grid(qs: Dict[str, np.ndarray], at: np.ndarray) -> np.ndarray:
 
 def dyn_on_grid(phi: np.ndarray, y: np.ndarray, at: np.ndarray) -> np.ndarray:
     """The dynamic F at the points: the median over phi within (1 +- SMOOTH) of each (NaN
-    where the run has no row there or a force <= 0)."""
-    vals = [ratescan.window_median(phi, y, a, SMOOTH) for a in at]
+    where the run does not cover that whole interval, e.g. it stopped inside it: a median over
+    part of it is biased by the slope of F, or where the median is not a force > 0)."""
+    lo, hi = (phi.min(), phi.max()) if phi.size else (np.inf, -np.inf)
+    vals = [ratescan.window_median(phi, y, a, SMOOTH)
+            if lo <= (1 - SMOOTH) * a and (1 + SMOOTH) * a <= hi else None for a in at]
     return np.array([v if v is not None and v > 0 else np.nan for v in vals])
 
 
@@ -91,10 +95,10 @@ def read_runs(root: str, potentials: str) -> Dict[str, Dict[str, object]]:
         if not os.path.isdir(folder):
             continue
         cmd = ratescan.read_cmd(folder)
-        if not cmd["ended"]:
-            continue                                   # still running, or stopped
+        if not cmd["stopped"]:
+            continue                                   # still running
         m = QS_NAME.match(name)
-        if m and os.path.isfile(os.path.join(folder, "qs.txt")):
+        if m and cmd["ended"] and os.path.isfile(os.path.join(folder, "qs.txt")):
             W = float(ratescan.command_vars(cmd["cmd"].split()).get("W", 40))
             qs = ratescan.read_quasistatic(os.path.join(folder, "qs.txt"), Ys, W)
             out["qs"][m.group(1)] = {"name": name, "phi": qs["phi"], "F_over_YsW": qs["F_over_YsW"],
@@ -103,6 +107,8 @@ def read_runs(root: str, potentials: str) -> Dict[str, Dict[str, object]]:
             continue
         m = DYN_NAME.match(name)
         if m:
+            # a run that stopped on an error counts where it got to (its errors and last phi
+            # are in the JSON; the points it did not reach are NaN)
             run = ratescan.analyse(folder, potentials)
             key = f"rate {run['rate']:g}, T {run['T']:g}"
             out["dyn"].setdefault(key, {})[m.group(3)] = {"name": name, **run}
@@ -157,6 +163,8 @@ def compare(data: Dict[str, Dict[str, object]], at: np.ndarray) -> Dict[str, obj
                     "max_beams_longer_than_sqrt3": {
                         s: members[s]["max_beams_longer_than_sqrt3"] for s in seeds},
                     "finished": {s: members[s]["finished"] for s in seeds},
+                    "last_phi": {s: members[s]["last_phi"] for s in seeds},
+                    "errors": {s: members[s]["errors"] for s in seeds if members[s]["errors"]},
                     "wall_s": {s: members[s]["wall_s"] for s in seeds}}
     return out
 
@@ -211,8 +219,8 @@ def table_md(result: Dict[str, object]) -> str:
         return "—" if v is None else fmt.format(v)
     rows = ["| rate | seeds | R at φ 0.05 | 0.1 | 0.3 | 0.6 | geom. mean R φ 0.05–0.3 | 0.3–0.6 "
             "| largest \\|R − 1\\| | within 20 % | points outside | dissipated 0.02–0.3 "
-            "| most beams > √3 d |",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+            "| most beams > √3 d | stopped on an error (seed: φ) |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for key, r in sorted(result.items()):
         at = np.asarray(r["phi"])
 
@@ -228,7 +236,8 @@ def table_md(result: Dict[str, object]) -> str:
             g(r["max_deviation"]), "yes" if r["within_tolerance"] else "no",
             f"{len(r['phi_outside'])} of {len(at)}",
             f"{np.mean(diss):.2f} ({min(diss):.2f}–{max(diss):.2f})" if diss else "—",
-            g(max(beams), "{:.0f}") if beams else "—"]) + " |")
+            g(max(beams), "{:.0f}") if beams else "—",
+            ", ".join(f"{s}: {r['last_phi'][s]:.3f}" for s in r["errors"]) or "none"]) + " |")
     return "\n".join(rows) + "\n"
 
 
