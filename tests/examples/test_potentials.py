@@ -42,7 +42,10 @@ print "DAMPING ${{membrane_gamma_t}} ${{membrane_gamma_r}}"
      ("paper-tethered.membrane", 1.0, 3.0 ** 0.5, 5e-5, (0.5, 0.05)),
      # doc/CALIBRATION.md; rotations relax as fast as translations: I/gamma_r = m/gamma_t
      # and beams half as thick (h = 0.5): interior folds (doc/CALIBRATION.md)
-     ("calibrated.membrane", 0.5, None, 1e-4, (500.0, 50.0))],
+     ("calibrated.membrane", 0.5, None, 1e-4, (500.0, 50.0)),
+     # the forces issue's candidate: calibrated's beams, paper-tethered's tether and time step,
+     # two decades less damping (doc/calibration/tethered24)
+     ("calibrated-tethered.membrane", 0.5, 3.0 ** 0.5, 5e-5, (5.0, 0.5))],
 )
 @pytest.mark.parametrize("s", [1e-3, 0.5])
 def test_parameter_set(lmp, tmp_path, name, h, lmax, dt, gamma, s):

@@ -25,7 +25,8 @@ def parameter_sets():
 
 
 def test_every_parameter_set_is_checked():
-    assert {"paper", "calibrated", "thin", "paper-tethered"} <= set(parameter_sets())
+    assert {"paper", "calibrated", "thin", "paper-tethered", "calibrated-tethered"} <= \
+        set(parameter_sets())
 
 
 @pytest.mark.parametrize("name", parameter_sets())

@@ -110,6 +110,7 @@ def test_main_judges_each_rate_over_the_window(tmp_path, factor, within):
     assert r["max_beams_longer_than_sqrt3"] == {s: 0.0 for s in SEEDS}
     assert data["quasistatic"]["33"]["max_beams_longer_than_sqrt3"] == 2.0
     assert data["quasistatic"]["11"]["max_beams_longer_than_sqrt3"] == 0.0
+    assert data["quasistatic"]["11"]["errors"] == []
     assert r["dissipated_fraction_0.02_0.3"]["22"] == pytest.approx(0.3)
     table = (out / "table.md").read_text()
     assert ("| rate 5, T 70 | 3 |" in table) and (("| yes |" in table) is within)
@@ -124,6 +125,12 @@ def test_a_run_that_stopped_counts_up_to_where_it_got(tmp_path):
     runs.mkdir()
     for seed in ("11", "22"):
         qs_folder(runs, seed, 1.0)
+    # the quasi-static run of seed 22 stopped in a later stage's move: its stages at rest count
+    qs22 = runs / "qs-s22"
+    (qs22 / "cmd.txt").write_text((qs22 / "cmd.txt").read_text().replace(" rc 0 ", " rc 1 "))
+    (qs22 / "log.lammps").write_text((qs22 / "log.lammps").read_text() +
+                                     "ERROR on proc 0: Pair membrane/contact: atoms 1 and 2 "
+                                     "overlap\n")
     for seed, phi_end in (("11", 0.7), ("22", 0.4)):
         folder = dyn_folder(runs, f"r5-T70-s{seed}", seed, 1.05)
         text = (folder / "log.lammps").read_text().splitlines()
@@ -137,7 +144,9 @@ def test_a_run_that_stopped_counts_up_to_where_it_got(tmp_path):
                     "reached its tether length")
         (folder / "log.lammps").write_text("\n".join(keep) + "\n")
         (folder / "cmd.txt").write_text((folder / "cmd.txt").read_text().replace(" rc 0 ", " rc 1 "))
-    data = qsensemble.compare(qsensemble.read_runs(str(runs), str(POTENTIALS)), qsensemble.grid())
+    got = qsensemble.read_runs(str(runs), str(POTENTIALS))
+    assert len(got["qs"]["22"]["errors"]) == 1 and got["qs"]["11"]["errors"] == []
+    data = qsensemble.compare(got, qsensemble.grid())
     r = data["rate 5, T 70"]
     assert r["seeds"] == ["11", "22"]
     assert set(r["errors"]) == {"11", "22"} and r["last_phi"]["11"] <= 0.7

@@ -86,6 +86,15 @@ def largest_long_beams(folder: str) -> Optional[float]:
     return float(vals.max()) if vals.size else None
 
 
+def log_errors(folder: str) -> List[str]:
+    """The ERROR lines of the folder's logs."""
+    out = []
+    for log in runs.logs(folder):
+        with open(log, encoding="utf-8", errors="replace") as handle:
+            out += [line.strip() for line in handle if line.startswith("ERROR")]
+    return out
+
+
 def read_runs(root: str, potentials: str) -> Dict[str, Dict[str, object]]:
     """Every run folder under ``root``: {"qs": {seed: {...}}, "dyn": {rate label: {seed: ...}}}."""
     Ys = set_number(potentials, "paper", "membrane_Ys")
@@ -98,12 +107,15 @@ def read_runs(root: str, potentials: str) -> Dict[str, Dict[str, object]]:
         if not cmd["stopped"]:
             continue                                   # still running
         m = QS_NAME.match(name)
-        if m and cmd["ended"] and os.path.isfile(os.path.join(folder, "qs.txt")):
+        if m and os.path.isfile(os.path.join(folder, "qs.txt")):
+            # every row of qs.txt is a stage at rest: a run that stopped on an error in a later
+            # stage's move keeps the stages before it (its error is in the JSON)
             W = float(ratescan.command_vars(cmd["cmd"].split()).get("W", 40))
             qs = ratescan.read_quasistatic(os.path.join(folder, "qs.txt"), Ys, W)
             out["qs"][m.group(1)] = {"name": name, "phi": qs["phi"], "F_over_YsW": qs["F_over_YsW"],
                                      "max_beams_longer_than_sqrt3": largest_long_beams(folder),
-                                     "wall_s": cmd["wall_s"], "cmd": cmd["cmd"]}
+                                     "wall_s": cmd["wall_s"], "cmd": cmd["cmd"],
+                                     "errors": log_errors(folder)}
             continue
         m = DYN_NAME.match(name)
         if m:
