@@ -13,10 +13,6 @@
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 runs=${TETHERED24_RUNS:-$HOME/.cache/membrane/tethered24}
-SET="-var W 24 -var membrane_potential calibrated-tethered"
-QS="-var protocol quasistatic -var qs_step 0.04 -var qs_speed 0.5 -var qs_ftol 1.0 -var qs_maxrelax 400000"
-T70="-var nsteps 1400000"      # T = 70 at dt 5e-5
-T175="-var nsteps 3500000"     # T = 175
 one() {   # NAME ARGS...
   name=$1
   shift
@@ -26,20 +22,24 @@ one() {   # NAME ARGS...
   fi
   RATESCAN_RUNS=$runs RATESCAN_WAIT=1 sh "$here/../ratescan/run.sh" "$name" "$@"
 }
+qs() {    # SEED: stages of 4 % of X
+  one "qs-s$1" -var W 24 -var membrane_potential calibrated-tethered -var protocol quasistatic \
+    -var qs_step 0.04 -var qs_speed 0.5 -var qs_ftol 1.0 -var qs_maxrelax 400000 -var seed "$1"
+}
+dyn() {   # NAME NSTEPS GAMMA_T GAMMA_R SEED (nsteps 1400000: T = 70 at dt 5e-5; 3500000: T = 175)
+  one "$1" -var W 24 -var membrane_potential calibrated-tethered -var nsteps "$2" \
+    -var membrane_gamma_t "$3" -var membrane_gamma_r "$4" -var seed "$5"
+}
 case "${1:?usage: run.sh qs|dyn|low}" in
   qs)
-    for seed in 4928459 1111 2222; do
-      one "qs-s$seed" $SET $QS -var seed $seed
-    done ;;
+    for seed in 4928459 1111 2222; do qs "$seed"; done ;;
   dyn)
     for seed in 4928459 1111 2222; do
-      one "r5-T70-s$seed" $SET $T70 -var membrane_gamma_t 0.5 -var membrane_gamma_r 0.05 -var seed $seed
-      one "r50-T70-s$seed" $SET $T70 -var membrane_gamma_t 5.0 -var membrane_gamma_r 0.5 -var seed $seed
+      dyn "r5-T70-s$seed" 1400000 0.5 0.05 "$seed"
+      dyn "r50-T70-s$seed" 1400000 5.0 0.5 "$seed"
     done
-    one "r5-T175-s4928459" $SET $T175 -var membrane_gamma_t 1.25 -var membrane_gamma_r 0.125 -var seed 4928459 ;;
+    dyn r5-T175-s4928459 3500000 1.25 0.125 4928459 ;;
   low)
-    for seed in 4928459 1111 2222; do
-      one "r0.5-T70-s$seed" $SET $T70 -var membrane_gamma_t 0.05 -var membrane_gamma_r 0.005 -var seed $seed
-    done ;;
+    for seed in 4928459 1111 2222; do dyn "r0.5-T70-s$seed" 1400000 0.05 0.005 "$seed"; done ;;
   *) echo "run.sh: qs, dyn or low" >&2; exit 1 ;;
 esac
