@@ -50,6 +50,7 @@ COMMANDS: Dict[str, str] = {
     "report": "membrane.workflow.report",
     "calibration": "membrane.workflow.calibration",
     "ratescan": "membrane.workflow.ratescan",
+    "qs-ensemble": "membrane.workflow.qsensemble",
     "runlog": "membrane.io.runlog",
     "run-cost": "membrane.workflow.runcost",
 }

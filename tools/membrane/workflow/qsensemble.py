@@ -24,7 +24,7 @@ paper.membrane, force/length; W in d), phi unitless.
 
 Command line::
 
-    python3 -m membrane.workflow.qsensemble [--runs ~/.cache/membrane/tethered24]
+    python3 -m membrane.workflow.qsensemble (or membrane qs-ensemble) [--runs ~/.cache/membrane/tethered24]
         [--out doc/calibration/tethered24] [--potentials potentials] [--logs]
 """
 
