@@ -89,6 +89,18 @@ def test_main_writes_json_and_plot(tmp_path):
     assert not (out / "logs" / "c.log.lammps.gz").exists()
 
 
+def test_saved_command_lines_are_relative_to_the_repository(tmp_path):
+    """run.sh writes absolute paths into cmd.txt; the committed copy (save_log) has them
+    relative to the repository (tests/static/check_results.py rejects a machine's path)."""
+    root = pathlib.Path(ratescan.__file__).resolve().parents[3]
+    folder = run_folder(tmp_path, "r")
+    text = (folder / "cmd.txt").read_text().replace("/x/", f"{root}/")
+    (folder / "cmd.txt").write_text(text)
+    ratescan.save_log(str(folder), str(tmp_path / "out"), "r")
+    saved = (tmp_path / "out" / "logs" / "r.cmd.txt").read_text()
+    assert str(root) not in saved and "cmd: lmp -in in.fig6" in saved
+
+
 def _qs_table(path, phi, F):
     rows = "\n".join(f"{k + 1} {100 * k} 20 {p} {f} 0 0 0 0 0 0 0 0 0 1 0"
                      for k, (p, f) in enumerate(zip(phi, F)))

@@ -310,7 +310,8 @@ def plot(results: Dict[str, Dict[str, object]], out: str,
 
 def save_log(folder: str, out: str, name: str, limit: int = 200_000) -> Optional[str]:
     """Write the folder's stitched log (:func:`membrane.workflow.runs.stitch_logs`) as
-    ``out/logs/<name>.log.lammps.gz`` and its cmd.txt as ``<name>.cmd.txt``; a compressed log
+    ``out/logs/<name>.log.lammps.gz`` and its cmd.txt as ``<name>.cmd.txt`` (paths of this
+    repository made relative to it); a compressed log
     larger than ``limit`` bytes is not kept (None)."""
     os.makedirs(os.path.join(out, "logs"), exist_ok=True)
     path = os.path.join(out, "logs", f"{name}.log.lammps.gz")
@@ -319,9 +320,12 @@ def save_log(folder: str, out: str, name: str, limit: int = 200_000) -> Optional
         return None
     with open(path, "wb") as handle:
         handle.write(data)
+    # the command lines with paths relative to the repository (run.sh writes absolute ones)
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(
+        os.path.abspath(__file__))))) + os.sep
     with open(os.path.join(folder, "cmd.txt"), encoding="utf-8") as src, \
             open(os.path.join(out, "logs", f"{name}.cmd.txt"), "w", encoding="utf-8") as dst:
-        dst.write(src.read())
+        dst.write(src.read().replace(root, ""))
     return path
 
 
