@@ -185,6 +185,29 @@ double cube_distance(const double *x, double X, const double *c)
   return d;
 }
 
+// the closed-form global values of the fold at theta over the sites with a pair whose
+// distance to the walls (given for a position) is at least D; `all`: every site with a pair
+struct BulkExpected {
+  double sum = 0.0, count = 0.0, below = 0.0, min = 1.0, all = 0.0;
+};
+template <class Distance>
+BulkExpected expected_bulk(const std::vector<double> &x, double theta, double D, Distance distance)
+{
+  BulkExpected e;
+  for (int j = 0; j < kNy; j++)
+    for (int i = 0; i < kNx; i++) {
+      if (pairs_of(i, j) == 0) continue;
+      e.all += 1.0;
+      if (distance(&x[3 * (j * kNx + i)]) < D) continue;
+      const double p = fold_p(i, j, theta);
+      e.sum += p;
+      e.count += 1.0;
+      e.below += p < 0.6 ? 1.0 : 0.0;
+      e.min = std::min(e.min, p);
+    }
+  return e;
+}
+
 TEST_F(BendingTest, SitesBulkCountsOnlySitesAwayFromTheWallsAtThisStep)
 {
   // the fold at 100 degrees in a cube whose x walls are 1.25 (side 14) and then 0.75 (side
@@ -209,26 +232,17 @@ TEST_F(BendingTest, SitesBulkCountsOnlySitesAwayFromTheWallsAtThisStep)
   for (double X : {14.0, 13.0}) {
     command("variable X equal " + std::to_string(X));
     run(0);
-    double sum = 0.0, count = 0.0, below = 0.0, min = 1.0, all = 0.0;
-    for (int j = 0; j < kNy; j++)
-      for (int i = 0; i < kNx; i++) {
-        if (pairs_of(i, j) == 0) continue;
-        all += 1.0;
-        if (cube_distance(&x[3 * (j * kNx + i)], X, c) < D) continue;
-        const double p = fold_p(i, j, theta);
-        sum += p;
-        count += 1.0;
-        below += p < 0.6 ? 1.0 : 0.0;
-        min = std::min(min, p);
-      }
-    EXPECT_NEAR(equal("c_bb[1]"), sum / count, kTol) << "X " << X;
-    EXPECT_NEAR(equal("c_bb[2]"), min, kTol) << "X " << X;
-    EXPECT_NEAR(equal("c_bb[3]"), below / count, kTol) << "X " << X;
-    EXPECT_EQ(equal("c_bb[4]"), count) << "X " << X;
-    EXPECT_EQ(equal("c_b[4]"), all) << "X " << X;
+    const auto e = expected_bulk(x, theta, D, [&](const double *xi) {
+      return cube_distance(xi, X, c);
+    });
+    EXPECT_NEAR(equal("c_bb[1]"), e.sum / e.count, kTol) << "X " << X;
+    EXPECT_NEAR(equal("c_bb[2]"), e.min, kTol) << "X " << X;
+    EXPECT_NEAR(equal("c_bb[3]"), e.below / e.count, kTol) << "X " << X;
+    EXPECT_EQ(equal("c_bb[4]"), e.count) << "X " << X;
+    EXPECT_EQ(equal("c_b[4]"), e.all) << "X " << X;
     // the fold row (x = 0 .. kNx - 1, the cube centred on the odd rows' wider span) has its
     // sites 1 .. kNx - 2 (X 14) or 2 .. kNx - 2 (X 13) at least D from the x walls
-    EXPECT_EQ(below, X > 13.5 ? kNx - 2 : kNx - 3) << "X " << X;
+    EXPECT_EQ(e.below, X > 13.5 ? kNx - 2 : kNx - 3) << "X " << X;
     EXPECT_GT(equal("c_bb[2]"), 0.4);    // the edge site's 0.120 is in the wall band
     EXPECT_LT(equal("c_b[2]"), 0.2);
   }
@@ -272,22 +286,15 @@ TEST_F(BendingTest, SitesBulkOfAShellIsTheDistanceToTheSphere)
   const auto x = folded(theta);
   scatter_x(x);
   run(0);
-  double count = 0.0, all = 0.0, min = 1.0;
-  for (int j = 0; j < kNy; j++)
-    for (int i = 0; i < kNx; i++) {
-      if (pairs_of(i, j) == 0) continue;
-      all += 1.0;
-      const double *xi = &x[3 * (j * kNx + i)];
-      const double rho = std::sqrt(std::pow(xi[0] - c[0], 2) + std::pow(xi[1] - c[1], 2) +
-                                   std::pow(xi[2] - c[2], 2));
-      if (0.5 * Ds - rho < D) continue;
-      count += 1.0;
-      min = std::min(min, fold_p(i, j, theta));
-    }
-  EXPECT_EQ(equal("c_bb[4]"), count);
-  EXPECT_NEAR(equal("c_bb[2]"), min, kTol);
-  EXPECT_GT(count, 0.0);
-  EXPECT_LT(count, all);
+  const auto e = expected_bulk(x, theta, D, [&](const double *xi) {
+    return 0.5 * Ds -
+        std::sqrt(std::pow(xi[0] - c[0], 2) + std::pow(xi[1] - c[1], 2) +
+                  std::pow(xi[2] - c[2], 2));
+  });
+  EXPECT_EQ(equal("c_bb[4]"), e.count);
+  EXPECT_NEAR(equal("c_bb[2]"), e.min, kTol);
+  EXPECT_GT(e.count, 0.0);
+  EXPECT_LT(e.count, e.all);
 }
 
 TEST_F(BendingTest, ThresholdFraction)
