@@ -76,7 +76,7 @@ def read_log(log: str) -> Dict[str, dict]:
     zoom_rule = _ZOOM.search(text)
     stages = {m.group(1): {"stage": m.group(1), "step": int(m.group(2)), "X": float(m.group(3)),
                            "minp": float(m.group(4)), "frac": float(m.group(5)),
-                           **stage_counts(m.group(6))}
+                           **stage_counts(m.group(6), float(m.group(5)))}
               for m in _STAGE.finditer(text)}
     if not zoom_rule or not stages:
         return {}
@@ -109,18 +109,18 @@ def read_log(log: str) -> Dict[str, dict]:
     return out
 
 
-def stage_counts(rest: str) -> Dict[str, float]:
+def stage_counts(rest: str, frac: float) -> Dict[str, float]:
     """The counts at the end of a ``FIG1 STAGE`` line: ``sites`` (the sites of the global
     values: those with a pair), the bulk's min p, fraction p < 0.6 and number of sites, the
     band (d): the bulk is the sites at least ``band`` from every wall at that step; the number
-    of sites p < 0.6 overall and in the bulk (fraction x sites). Empty for a log without them
-    (a run before the deck printed them)."""
+    of sites p < 0.6 overall (``low``, the line's ``frac`` x sites) and in the bulk
+    (``bulk_low``). Empty for a log without them (a run before the deck printed them)."""
     m = _BULK.search(rest)
     if not m:
         return {}
     sites, bminp, bfrac, bsites, band = (float(v) for v in m.groups())
     return {"sites": sites, "bulk_minp": bminp, "bulk_frac": bfrac, "bulk_sites": bsites,
-            "band": band}
+            "band": band, "low": int(round(frac * sites)), "bulk_low": int(round(bfrac * bsites))}
 
 
 def stage_numbers(info: Dict[str, dict]) -> Dict[str, dict]:
@@ -136,11 +136,11 @@ def stage_numbers(info: Dict[str, dict]) -> Dict[str, dict]:
         key = f"{s['stage']} ({when})"
         out[f"{key}: min p, all sites"] = number(s["minp"], note=f"{s['sites']:.0f} sites")
         out[f"{key}: sites p<{THRESHOLD:g}, all"] = number(
-            int(round(s["frac"] * s["sites"])), note=f"of {s['sites']:.0f}")
+            s["low"], note=f"of {s['sites']:.0f}")
         out[f"{key}: min p, bulk"] = number(
             s["bulk_minp"], note=f"sites ≥ {s['band']:g} d from every wall: {s['bulk_sites']:.0f}")
         out[f"{key}: sites p<{THRESHOLD:g}, bulk"] = number(
-            int(round(s["bulk_frac"] * s["bulk_sites"])),
+            s["bulk_low"],
             note=f"of {s['bulk_sites']:.0f} in the bulk; the rest of the sites p<{THRESHOLD:g} "
                  f"are in the wall band")
     return out
@@ -205,8 +205,7 @@ def contact_sheet(paths: List[str], out: str, name: str = "fig1", columns: int =
         view = "top" if "_top_" in base else "side" if "_side_" in base else ""
         t = f"t = {s['t']:.0f}, " if s["t"] is not None else f"step {s['step']}, "
         phi = f", φ = {s['phi']:.3f}" if s["phi"] is not None else ""
-        low = (f"; p<{THRESHOLD:g}: {round(s['frac'] * s['sites'])} sites, "
-               f"{round(s['bulk_frac'] * s['bulk_sites'])} in the bulk"
+        low = (f"; p<{THRESHOLD:g}: {s['low']} sites, {s['bulk_low']} in the bulk"
                if "bulk_sites" in s else "")
         ax.set_title(f"{t}X = {X:.1f} d{phi}\n{s['stage']}, {view} view{low}", fontsize=8)
         panels.append({"file": base, "stage": s["stage"], "view": view, "step": s["step"],

@@ -270,10 +270,9 @@ def main(argv: Optional[List[str]] = None) -> int:
         data = read_runs(args.runs, args.potentials)
         result = compare(data, grid())
         os.makedirs(args.out, exist_ok=True)
-        qs = {s: {k: v for k, v in q.items()} for s, q in data["qs"].items()}
         with open(os.path.join(args.out, "tethered24.json"), "w", encoding="utf-8") as handle:
             json.dump(to_jsonable({"window": list(WINDOW), "tolerance": TOLERANCE,
-                                   "quasistatic": qs, "rates": result}), handle, indent=1)
+                                   "quasistatic": data["qs"], "rates": result}), handle, indent=1)
         with open(os.path.join(args.out, "table.md"), "w", encoding="utf-8") as handle:
             handle.write(table_md(result))
         plot(data, result, args.out)

@@ -32,6 +32,7 @@ import argparse
 import gzip
 import json
 import os
+import pathlib
 import re
 import shlex
 from typing import Dict, List, Optional, Sequence
@@ -321,8 +322,7 @@ def save_log(folder: str, out: str, name: str, limit: int = 200_000) -> Optional
     with open(path, "wb") as handle:
         handle.write(data)
     # the command lines with paths relative to the repository (run.sh writes absolute ones)
-    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(
-        os.path.abspath(__file__))))) + os.sep
+    root = str(pathlib.Path(__file__).resolve().parents[3]) + os.sep
     with open(os.path.join(folder, "cmd.txt"), encoding="utf-8") as src, \
             open(os.path.join(out, "logs", f"{name}.cmd.txt"), "w", encoding="utf-8") as dst:
         dst.write(src.read().replace(root, ""))
